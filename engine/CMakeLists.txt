@@ -1,0 +1,16 @@
+# engine/: the one engine core, identical for every target. It includes platform/gl.h and
+# never tests which platform it is on.
+add_library(teardrop_engine STATIC
+  Engine.cpp
+  core/Image.cpp core/ImageCompare.cpp core/Json.cpp core/Log.cpp core/StbImplementation.cpp
+  scene/Camera.cpp scene/GameObject.cpp scene/Mesh.cpp scene/Scene.cpp scene/Script.cpp
+  scene/Transform.cpp
+  assets/ObjLoader.cpp assets/Primitives.cpp assets/TinyObjImplementation.cpp
+  render/ForwardRenderer.cpp render/FrameStats.cpp render/GpuMesh.cpp render/Material.cpp
+  render/Shader.cpp render/Texture.cpp
+  scenes/BuiltinScenes.cpp)
+target_include_directories(teardrop_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(teardrop_engine PUBLIC teardrop_platform)
+# Third-party implementation units are not ours to lint.
+set_source_files_properties(core/StbImplementation.cpp assets/TinyObjImplementation.cpp
+  PROPERTIES COMPILE_OPTIONS "-w")

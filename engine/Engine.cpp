@@ -1,0 +1,118 @@
+#include "Engine.h"
+
+#include <chrono>
+
+#include "core/Log.h"
+#include "platform/MainLoop.h"
+#include "platform/gl.h"
+
+namespace td {
+
+namespace {
+int64_t nowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+}  // namespace
+
+Engine::~Engine() {
+  // GPU objects in the scene and renderer must go while their context is still current.
+  scene_.reset();
+  renderer_.reset();
+  context_.reset();
+}
+
+void Engine::fail(const std::string& message) {
+  log::error() << message;
+  failed_ = true;
+  quitRequested_ = true;
+}
+
+int Engine::run() {
+  std::string error;
+  context_ = platform::createContext(options_.context, error);
+  if (!context_) {
+    log::error() << error;
+    return 1;
+  }
+  const platform::Capabilities& caps = context_->capabilities();
+  log::info() << caps.describe();
+  renderer_ = std::make_unique<ForwardRenderer>(caps);
+  stats_.api = platform::apiName(caps.api);
+  stats_.renderer = "forward";
+  stats_.capabilitiesJson = caps.toJson();
+
+  setup();
+  auto exitCode = std::make_shared<int>(0);
+  platform::runMainLoop([this] { return frame(); },
+                        [this, exitCode] {
+                          *exitCode = finish();
+                          if (deleteWhenFinished_) delete this;
+                        });
+  return *exitCode;
+}
+
+bool Engine::frame() {
+  if (quitRequested_) return false;
+  if (!context_->pollEvents()) return false;
+  const int64_t start = nowNs();
+  if (options_.fixedDeltaTime > 0) {
+    deltaTime_ = options_.fixedDeltaTime;
+  } else {
+    deltaTime_ = lastFrameStartNs_ < 0 ? 0.0 : double(start - lastFrameStartNs_) * 1e-9;
+  }
+  lastFrameStartNs_ = start;
+
+  scene_->updateScripts(deltaTime_);
+  update();
+  if (quitRequested_) return false;
+
+  const RenderTarget target{context_->outputFramebuffer(), context_->width(), context_->height()};
+  FrameStats frameStats;
+  std::string error;
+  if (!renderer_->render(*scene_, target, frameStats, error)) {
+    fail(error);
+    return false;
+  }
+  for (const auto& t : context_->ownedTargets()) {
+    frameStats.renderTargets.push_back({t.name, t.format, t.width, t.height, int64_t(t.bytes)});
+    frameStats.memory.renderTargetBytes += int64_t(t.bytes);
+  }
+  if (options_.finishEachFrame) glFinish();
+  stats_.frameMs.push_back(double(nowNs() - start) * 1e-6);
+  stats_.lastFrame = frameStats;
+  stats_.width = target.width;
+  stats_.height = target.height;
+  context_->present();
+  ++frameCount_;
+  stats_.frames = static_cast<int>(frameCount_);
+  if (options_.maxFrames > 0 && frameCount_ >= uint64_t(options_.maxFrames)) return false;
+  return !quitRequested_;
+}
+
+int Engine::finish() {
+  scene_->cleanScripts();
+  clean();
+  return failed_ ? 1 : 0;
+}
+
+int runApp(std::unique_ptr<Engine> app, int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  EngineOptions& o = app->options();
+  o.context.surface = platform::Surface::Window;
+  std::string error;
+  if (!platform::applyPlatformOptions(o.context, args, error)) {
+    log::error() << error;
+    return 2;
+  }
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--headless") o.context.surface = platform::Surface::Headless;
+    else if (args[i] == "--frames" && i + 1 < args.size()) o.maxFrames = std::stoi(args[++i]);
+  }
+  Engine* raw = app.release();
+  raw->deleteWhenFinished();
+  return raw->run();
+}
+
+}  // namespace td

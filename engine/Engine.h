@@ -1,0 +1,89 @@
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "platform/Context.h"
+#include "render/ForwardRenderer.h"
+#include "render/FrameStats.h"
+#include "scene/Scene.h"
+
+namespace td {
+
+struct EngineOptions {
+  platform::ContextOptions context;
+  int maxFrames = 0;             // stop after this many frames; 0 = until the window closes
+  double fixedDeltaTime = 0.0;   // > 0: every frame advances this many seconds (reproducible)
+  bool finishEachFrame = false;  // wait for the GPU each frame, so frame times include it
+};
+
+// The application: subclass it, build the scene in setup(), animate in update(), release in
+// clean(). run() is the Template Method that calls them (thesis 3.1.1):
+//   create context -> setup() -> every frame { scripts, update(), render, present } -> clean()
+class Engine {
+ public:
+  Engine() = default;
+  explicit Engine(EngineOptions options) : options_(std::move(options)) {}
+  virtual ~Engine();
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+
+  // Returns 0 on success, 1 when the context could not be created or a frame failed.
+  // In the browser it returns as soon as the loop is scheduled (frames run as callbacks).
+  int run();
+
+  // Seconds the previous frame took (fixed when options.fixedDeltaTime > 0); 0 before the
+  // first frame. Multiply speeds by it to make motion independent of the frame rate.
+  double deltaTime() const { return deltaTime_; }
+  uint64_t frameCount() const { return frameCount_; }
+
+  Scene& scene() { return *scene_; }
+  GameObject& createObject(const std::string& name = "GameObject") {
+    return scene_->createObject(name);
+  }
+  EngineOptions& options() { return options_; }
+  platform::Context* context() const { return context_.get(); }
+  const RunStats& stats() const { return stats_; }
+
+  void quit() { quitRequested_ = true; }
+  // Ends the run with exit code 1 after logging `message` (fatal errors in setup or update).
+  void fail(const std::string& message);
+  bool failed() const { return failed_; }
+
+  // For runApp(): the engine deletes itself when its loop ends (needed in the browser, where
+  // run() returns before the last frame).
+  void deleteWhenFinished() { deleteWhenFinished_ = true; }
+
+ protected:
+  virtual void setup() {}
+  virtual void update() {}
+  virtual void clean() {}
+
+ private:
+  bool frame();
+  int finish();
+
+  EngineOptions options_;
+  // Declaration order is destruction order reversed: the scene (GPU meshes) goes first, then
+  // the renderer, then the context they were created in.
+  std::unique_ptr<platform::Context> context_;
+  std::unique_ptr<ForwardRenderer> renderer_;
+  std::unique_ptr<Scene> scene_ = std::make_unique<Scene>();
+  RunStats stats_;
+  double deltaTime_ = 0.0;
+  uint64_t frameCount_ = 0;
+  int64_t lastFrameStartNs_ = -1;
+  bool quitRequested_ = false, failed_ = false, deleteWhenFinished_ = false;
+};
+
+// Parses the platform flags (--api, --disable-extensions and their environment variables) and
+// --frames N, then runs `app`. Used by TEARDROP_MAIN.
+int runApp(std::unique_ptr<Engine> app, int argc, char** argv);
+
+}  // namespace td
+
+// Declares main() for an Engine subclass (the thesis' DECLARE_MAIN).
+#define TEARDROP_MAIN(AppType)                                        \
+  int main(int argc, char** argv) {                                   \
+    return ::td::runApp(std::make_unique<AppType>(), argc, argv);     \
+  }

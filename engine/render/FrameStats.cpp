@@ -1,0 +1,53 @@
+#include "FrameStats.h"
+
+#include <algorithm>
+
+#include "core/Json.h"
+
+namespace td {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string RunStats::toJson() const {
+  JsonWriter j;
+  const FrameStats& f = lastFrame;
+  j.beginObject();
+  j.field("api", api).field("renderer", renderer).field("scene", scene);
+  j.field("width", width).field("height", height).field("frames", frames);
+  j.key("passes").beginArray();
+  for (const auto& p : f.passes) j.value(p);
+  j.endArray();
+  j.key("culled_passes").beginArray();
+  for (const auto& p : f.culledPasses) j.value(p);
+  j.endArray();
+  j.field("draw_calls", f.drawCalls).field("triangles", f.triangles);
+  j.field("objects_drawn", f.objectsDrawn);
+  j.field("gpu_bytes", f.memory.total());
+  j.key("gpu_bytes_by_kind").beginObject();
+  j.field("buffers", f.memory.bufferBytes).field("textures", f.memory.textureBytes);
+  j.field("render_targets", f.memory.renderTargetBytes).endObject();
+  j.key("render_targets").beginArray();
+  for (const auto& t : f.renderTargets) {
+    j.beginObject().field("name", t.name).field("format", t.format).field("width", t.width);
+    j.field("height", t.height).field("bytes", t.bytes).endObject();
+  }
+  j.endArray();
+  j.key("programs").beginArray();
+  for (const auto& p : f.programs) j.value(p);
+  j.endArray();
+  j.field("frame_ms", median(frameMs));
+  j.key("frame_ms_all").beginArray();
+  for (double ms : frameMs) j.value(ms);
+  j.endArray();
+  if (!capabilitiesJson.empty()) j.key("capabilities").raw(capabilitiesJson);
+  if (!extraJson.empty()) j.key("extra").raw(extraJson);
+  j.endObject();
+  return j.str();
+}
+
+}  // namespace td

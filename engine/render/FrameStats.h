@@ -1,0 +1,41 @@
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "GpuMemory.h"
+
+namespace td {
+
+struct RenderTargetStat {
+  std::string name, format;
+  int width = 0, height = 0;
+  int64_t bytes = 0;
+};
+
+// What one frame did. The engine keeps the last frame's and the frame times of the run.
+struct FrameStats {
+  std::vector<std::string> passes;        // passes that ran, in order
+  std::vector<std::string> culledPasses;  // passes set up but skipped (nothing reads them)
+  int drawCalls = 0;
+  int64_t triangles = 0;
+  int objectsDrawn = 0;
+  std::vector<RenderTargetStat> renderTargets;
+  GpuMemory memory;
+  std::vector<std::string> programs;  // shader variants compiled so far
+};
+
+// Statistics of a run, as written by `teardrop render --stats`.
+struct RunStats {
+  std::string api, renderer, scene;
+  int width = 0, height = 0, frames = 0;
+  FrameStats lastFrame;
+  std::vector<double> frameMs;  // CPU time of each frame, including GPU completion when headless
+  std::string capabilitiesJson;
+  std::string extraJson;  // optional object merged as "extra"
+  std::string toJson() const;
+};
+
+double median(std::vector<double> values);
+
+}  // namespace td

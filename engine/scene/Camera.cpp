@@ -1,0 +1,41 @@
+#include "Camera.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "GameObject.h"
+
+namespace td {
+
+void Camera::setClipPlanes(float n, float f) {
+  // Keep 0 < near < far, else depth is inverted or divides by zero.
+  near_ = std::max(n, 1e-6f);
+  far_ = std::max(f, near_ * 1.0001f);
+}
+
+void Camera::setAspectFromSize(int width, int height) {
+  if (width > 0 && height > 0) aspect_ = float(width) / float(height);
+}
+
+glm::mat4 Camera::projectionMatrix() const {
+  const float fov = std::clamp(fovDegrees_, 1e-3f, 179.0f);
+  return glm::perspective(glm::radians(fov), aspect_, near_, far_);
+}
+
+glm::mat4 Camera::viewMatrix() const {
+  // Rigid part of the world transform only: a scaled camera must not scale the world.
+  const Transform& t = owner().transform();
+  glm::mat4 world = t.parent() ? t.parent()->worldMatrix() : glm::mat4(1.0f);
+  glm::mat4 local = glm::mat4_cast(t.rotation());
+  local[3] = glm::vec4(t.position(), 1.0f);
+  world = world * local;
+  for (int i = 0; i < 3; ++i) {
+    const float len = glm::length(glm::vec3(world[i]));
+    if (len > 0.0f) world[i] /= len;
+  }
+  return glm::inverse(world);
+}
+
+}  // namespace td

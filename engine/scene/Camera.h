@@ -1,0 +1,33 @@
+#pragma once
+#include <glm/glm.hpp>
+
+#include "Component.h"
+
+namespace td {
+
+// Perspective camera with the thesis' defaults: 45 degree vertical field of view, near 0.1,
+// far 1000, aspect from the render target (setAspect is called by the renderer each frame).
+class Camera final : public Component {
+ public:
+  using Component::Component;
+
+  float fieldOfView() const { return fovDegrees_; }
+  float aspect() const { return aspect_; }
+  float nearPlane() const { return near_; }
+  float farPlane() const { return far_; }
+  void setFieldOfView(float degrees) { fovDegrees_ = degrees; }
+  void setClipPlanes(float nearPlane, float farPlane);
+  // A 0-height target keeps the previous aspect: 0 or infinity would poison the projection.
+  void setAspectFromSize(int width, int height);
+
+  glm::mat4 projectionMatrix() const;
+  glm::mat4 viewMatrix() const;  // inverse of the owner's world matrix (without scale)
+
+ private:
+  float fovDegrees_ = 45.0f;
+  float aspect_ = 16.0f / 9.0f;
+  float near_ = 0.1f;
+  float far_ = 1000.0f;
+};
+
+}  // namespace td

@@ -1,0 +1,155 @@
+#include "BuiltinScenes.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "assets/Primitives.h"
+#include "render/Material.h"
+#include "render/Renderer.h"
+#include "scene/Camera.h"
+#include "scene/Light.h"
+#include "scene/Mesh.h"
+#include "scene/Script.h"
+
+namespace td {
+
+namespace {
+
+// Turns its object about the object's own Y axis at a fixed rate (degrees per second).
+class Spin final : public Script {
+ public:
+  Spin(GameObject& owner, float degreesPerSecond) : Script(owner), rate_(degreesPerSecond) {}
+  void update() override { owner().transform().rotate(0, float(rate_ * deltaTime()), 0); }
+
+ private:
+  float rate_;
+};
+
+GameObject& addShape(Scene& scene, const char* name, MeshShape shape,
+                     std::shared_ptr<Material> material, const glm::vec3& position) {
+  GameObject& o = scene.createObject(name);
+  o.addComponent<Mesh>()->setData(primitives::single(std::move(shape)));
+  o.addComponent<Renderer>()->setMaterial(std::move(material));
+  o.transform().setPosition(position);
+  return o;
+}
+
+void addCamera(Scene& scene) {
+  GameObject& cam = scene.createObject("camera");
+  cam.addComponent<Camera>();
+}
+
+void addKeyAndFill(Scene& scene) {
+  GameObject& sun = scene.createObject("sun");
+  Light* key = sun.addComponent<Light>();
+  key->type = Light::Type::Directional;
+  key->diffuse = srgb(1.0f, 0.96f, 0.88f);
+  key->ambient = glm::vec3(0.06f);
+  sun.transform().lookAt({-0.5f, -1.0f, -0.35f});
+
+  GameObject& fill = scene.createObject("fill");
+  Light* f = fill.addComponent<Light>();
+  f->type = Light::Type::Directional;
+  f->diffuse = srgb(0.35f, 0.42f, 0.55f);
+  f->specular = glm::vec3(0.0f);
+  f->ambient = glm::vec3(0.02f);
+  fill.transform().lookAt({0.6f, -0.3f, 0.8f});
+}
+
+void buildPrimitives(Scene& scene) {
+  scene.background = srgb(0.12f, 0.14f, 0.18f);
+  auto floorTex = Texture::checker(256, 8, {210, 210, 200, 255}, {90, 95, 105, 255});
+  auto stripes = Texture::checker(64, 4, {255, 255, 255, 255}, {40, 120, 200, 255});
+
+  addShape(scene, "floor", primitives::plane(12, 12, 3),
+           Material::phong(glm::vec3(1.0f), glm::vec3(0.1f), 16.0f, floorTex), {0, 0, 0});
+  addShape(scene, "cube", primitives::cube(1.4f), Material::basic(srgb(0.95f, 0.55f, 0.15f)),
+           {-3.0f, 0.7f, 0.0f})
+      .transform()
+      .rotate(0, 30, 0);
+  addShape(scene, "sphere", primitives::uvSphere(0.9f, 48, 24),
+           Material::phong(srgb(0.2f, 0.45f, 0.9f), glm::vec3(0.8f), 64.0f), {-0.9f, 0.9f, 0.6f});
+  GameObject& torus = addShape(scene, "torus", primitives::torus(0.8f, 0.3f, 48, 24),
+                               Material::phong(srgb(0.85f, 0.15f, 0.2f), glm::vec3(0.6f), 32.0f),
+                               {1.3f, 1.1f, 0.2f});
+  torus.transform().rotate(70, 0, 0);
+  torus.addComponent<Spin>(45.0f);
+  addShape(scene, "cylinder", primitives::cylinder(0.6f, 1.6f, 40),
+           Material::basic(glm::vec3(1.0f), stripes), {3.2f, 0.8f, -0.4f});
+  // A child of the cylinder: proves the hierarchy (it rides on its parent's transform).
+  GameObject& cap = addShape(scene, "cylinder-cap", primitives::uvSphere(0.35f, 24, 12),
+                             Material::phong(srgb(0.3f, 0.8f, 0.35f)), {0, 1.15f, 0});
+  cap.transform().setParent(&scene.find("cylinder")->transform());
+
+  GameObject& lamp = scene.createObject("lamp");
+  Light* point = lamp.addComponent<Light>();
+  point->type = Light::Type::Point;
+  point->diffuse = srgb(1.0f, 0.8f, 0.5f);
+  point->intensity = 3.0f;
+  point->range = 8.0f;
+  point->ambient = glm::vec3(0.0f);
+  lamp.transform().setPosition(0.5f, 2.5f, 2.0f);
+
+  addKeyAndFill(scene);
+  addCamera(scene);
+  placeCamera(scene, {0.0f, 3.6f, 8.5f}, {0.0f, 0.7f, 0.0f});
+}
+
+}  // namespace
+
+std::vector<std::string> builtinSceneNames() { return {"primitives", "empty"}; }
+
+bool buildBuiltinScene(const std::string& name, Scene& scene, std::string& error) {
+  if (name == "primitives") {
+    buildPrimitives(scene);
+    return true;
+  }
+  if (name == "empty") {
+    scene.background = srgb(0.12f, 0.14f, 0.18f);
+    addCamera(scene);
+    return true;
+  }
+  error = "unknown scene '" + name + "' (built-in scenes:";
+  for (const auto& n : builtinSceneNames()) error += " " + n;
+  error += "; or give an .obj file)";
+  return false;
+}
+
+bool buildModelScene(const std::string& objPath, Scene& scene, std::string& error,
+                     ObjLoadReport* report) {
+  MeshData data;
+  if (!loadObj(objPath, data, error, report)) return false;
+  const Bounds bounds = data.bounds();
+  scene.background = srgb(0.12f, 0.14f, 0.18f);
+  GameObject& model = scene.createObject("model");
+  model.addComponent<Mesh>()->setData(std::move(data));
+  model.addComponent<Renderer>()->setMaterial(
+      Material::phong(srgb(0.78f, 0.78f, 0.75f), glm::vec3(0.3f), 32.0f));
+  addKeyAndFill(scene);
+  addCamera(scene);
+  frameCamera(scene, bounds);
+  return true;
+}
+
+void placeCamera(Scene& scene, const glm::vec3& eye, const glm::vec3& target) {
+  Camera* cam = scene.currentCamera();
+  if (!cam) return;
+  Transform& t = cam->owner().transform();
+  t.setPosition(eye);
+  t.lookAt(target);
+}
+
+void frameCamera(Scene& scene, const Bounds& bounds) {
+  Camera* cam = scene.currentCamera();
+  if (!cam || bounds.empty()) return;
+  const glm::vec3 c = bounds.center();
+  const float r = std::max(bounds.radius(), 1e-3f);
+  // Distance at which a sphere of radius r fits the vertical field of view, with 10% margin.
+  const float halfFov = glm::radians(cam->fieldOfView()) * 0.5f;
+  const float distance = 1.1f * r / std::sin(halfFov);
+  const glm::vec3 dir = glm::normalize(glm::vec3(0.55f, 0.4f, 1.0f));
+  placeCamera(scene, c + dir * distance, c);
+  cam->setClipPlanes(std::max(distance - 2.0f * r, distance * 1e-3f), distance + 2.0f * r);
+}
+
+}  // namespace td

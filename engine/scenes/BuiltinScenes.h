@@ -1,0 +1,30 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "assets/ObjLoader.h"
+#include "scene/Scene.h"
+
+namespace td {
+
+// Names of the scenes built into the engine (for --scene NAME).
+std::vector<std::string> builtinSceneNames();
+
+// Fills `scene` with a built-in scene. False with `error` listing the known names.
+bool buildBuiltinScene(const std::string& name, Scene& scene, std::string& error);
+
+// One OBJ model, lit by a key and a fill light, with a camera framed on its bounds.
+bool buildModelScene(const std::string& objPath, Scene& scene, std::string& error,
+                     ObjLoadReport* report = nullptr);
+
+// Places the scene's current camera so that `bounds` fills the view (from the front-right,
+// slightly above) and sets near/far to enclose it.
+void frameCamera(Scene& scene, const Bounds& bounds);
+
+// Puts the current camera at `eye`, looking at `target`.
+void placeCamera(Scene& scene, const glm::vec3& eye, const glm::vec3& target);
+
+}  // namespace td

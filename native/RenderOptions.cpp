@@ -1,0 +1,121 @@
+#include "RenderOptions.h"
+
+#include <cstdio>
+
+#include "core/Json.h"
+#include "scenes/BuiltinScenes.h"
+
+namespace td::cli {
+
+namespace {
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+bool parseInt(const std::string& s, int& out) {
+  char* end = nullptr;
+  const long v = std::strtol(s.c_str(), &end, 10);
+  if (s.empty() || *end || v < 0 || v > 1 << 20) return false;
+  out = int(v);
+  return true;
+}
+}  // namespace
+
+bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::string& error) {
+  if (!platform::applyPlatformOptions(o.engine.context, args, error)) return false;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    std::string value;
+    const auto eq = a.find('=');
+    std::string flag = a.substr(0, eq);
+    const bool inlineValue = eq != std::string::npos;
+    auto next = [&]() -> bool {
+      if (inlineValue) {
+        value = a.substr(eq + 1);
+        return true;
+      }
+      if (i + 1 >= args.size()) {
+        error = flag + " needs a value";
+        return false;
+      }
+      value = args[++i];
+      return true;
+    };
+    if (flag == "--scene") {
+      if (!next()) return false;
+      o.scene = value;
+    } else if (flag == "--model") {
+      if (!next()) return false;
+      o.model = value;
+    } else if (flag == "--renderer") {
+      if (!next()) return false;
+      if (value != "forward") {
+        error = "--renderer " + value +
+                ": not available yet (forward only; deferred and ssao arrive with the deferred "
+                "renderer)";
+        return false;
+      }
+      o.renderer = value;
+    } else if (flag == "--size") {
+      if (!next()) return false;
+      const auto x = value.find('x');
+      if (x == std::string::npos || !parseInt(value.substr(0, x), o.width) ||
+          !parseInt(value.substr(x + 1), o.height)) {
+        error = "--size " + value + ": expected WIDTHxHEIGHT, e.g. 1280x720";
+        return false;
+      }
+    } else if (flag == "--frames") {
+      if (!next()) return false;
+      if (!parseInt(value, o.frames) || o.frames < 1) {
+        error = "--frames " + value + ": expected a positive integer";
+        return false;
+      }
+    } else if (flag == "--out") {
+      if (!next()) return false;
+      o.out = value;
+    } else if (flag == "--stats") {
+      if (!next()) return false;
+      o.stats = value;
+    } else if (flag == "--camera") {
+      if (!next()) return false;
+      float v[6];
+      char tail = 0;
+      if (std::sscanf(value.c_str(), "%f,%f,%f,%f,%f,%f%c", &v[0], &v[1], &v[2], &v[3], &v[4],
+                      &v[5], &tail) != 6) {
+        error = "--camera " + value + ": expected ex,ey,ez,tx,ty,tz";
+        return false;
+      }
+      o.camera = {{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+    } else {
+      error = "unknown option '" + a + "'";
+      return false;
+    }
+  }
+  o.engine.context.width = o.width;
+  o.engine.context.height = o.height;
+  o.engine.maxFrames = o.frames;
+  return true;
+}
+
+bool buildRequestedScene(const RenderOptions& o, Scene& scene, std::string& loadJson,
+                         std::string& error) {
+  std::string model = o.model;
+  if (model.empty() && endsWith(o.scene, ".obj")) model = o.scene;
+  if (!model.empty()) {
+    ObjLoadReport report;
+    if (!buildModelScene(model, scene, error, &report)) return false;
+    JsonWriter j;
+    j.beginObject().field("file", model).field("total_ms", report.milliseconds);
+    j.field("positions", uint64_t(report.positions)).field("vertices", uint64_t(report.vertices));
+    j.field("triangles", uint64_t(report.triangles));
+    j.field("dropped", uint64_t(report.droppedFaces));
+    j.field("generated_normals", uint64_t(report.generatedNormals)).endObject();
+    loadJson = j.str();
+  } else if (!buildBuiltinScene(o.scene, scene, error)) {
+    return false;
+  }
+  if (o.camera) placeCamera(scene, o.camera->first, o.camera->second);
+  return true;
+}
+
+}  // namespace td::cli

@@ -1,0 +1,32 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "Engine.h"
+
+namespace td::cli {
+
+// Options shared by `render` and `view`: what to show and how.
+struct RenderOptions {
+  std::string scene = "primitives";  // built-in name, or an .obj file
+  std::string model;                 // --model FILE.obj (wins over --scene)
+  std::optional<std::pair<glm::vec3, glm::vec3>> camera;  // eye, target
+  std::string renderer = "forward";
+  int width = 1280, height = 720;
+  int frames = 1;
+  std::string out = "out/render.png";
+  std::string stats;  // JSON path; empty = none
+  EngineOptions engine;
+};
+
+// Parses `args` (platform flags included). False with `error` naming the bad option.
+bool parseRenderOptions(std::vector<std::string> args, RenderOptions& out, std::string& error);
+
+// Builds the scene the options ask for into `scene`; `loadJson` receives the load report.
+bool buildRequestedScene(const RenderOptions& o, Scene& scene, std::string& loadJson,
+                         std::string& error);
+
+}  // namespace td::cli

@@ -1,0 +1,205 @@
+#include "Capabilities.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include "gl.h"
+
+namespace td::platform {
+
+std::string canonicalExtensionName(std::string name) {
+  if (name.rfind("GL_", 0) == 0) name.erase(0, 3);
+  return name;
+}
+
+bool Capabilities::has(const std::string& extension) const {
+  return extensions.count(canonicalExtensionName(extension)) != 0;
+}
+
+static bool isDisabled(const Capabilities& caps, const std::string& name) {
+  return std::find(caps.disabledExtensions.begin(), caps.disabledExtensions.end(), name) !=
+         caps.disabledExtensions.end();
+}
+
+void deriveFeatures(Capabilities& caps) {
+  const bool core = caps.api == Api::GL;
+  // Float colour targets: core in desktop GL 3.0+; an extension on GLES 3.0 and WebGL2.
+  // Disabling EXT_color_buffer_float also forces the fallback on desktop GL, so the fallback
+  // path can be tested on a machine that does not need it.
+  if (isDisabled(caps, "EXT_color_buffer_float")) {
+    caps.colorBufferFloat = {false, "EXT_color_buffer_float disabled by option"};
+  } else if (core) {
+    caps.colorBufferFloat = {true, "core in OpenGL 3.0+"};
+  } else if (caps.has("EXT_color_buffer_float")) {
+    caps.colorBufferFloat = {true, "EXT_color_buffer_float"};
+  } else {
+    caps.colorBufferFloat = {false, "EXT_color_buffer_float missing"};
+  }
+
+  if (caps.colorBufferFloat.available) {
+    caps.colorBufferHalfFloat = {true, "implied by float colour buffers"};
+  } else if (isDisabled(caps, "EXT_color_buffer_half_float")) {
+    caps.colorBufferHalfFloat = {false, "EXT_color_buffer_half_float disabled by option"};
+  } else if (caps.has("EXT_color_buffer_half_float")) {
+    caps.colorBufferHalfFloat = {true, "EXT_color_buffer_half_float"};
+  } else {
+    caps.colorBufferHalfFloat = {false, "EXT_color_buffer_half_float missing"};
+  }
+
+  if (core) {
+    caps.gpuTimerQuery = isDisabled(caps, "ARB_timer_query")
+                             ? Capabilities::Feature{false, "ARB_timer_query disabled by option"}
+                             : Capabilities::Feature{true, "core in OpenGL 3.3+"};
+  } else if (caps.has("EXT_disjoint_timer_query_webgl2")) {
+    caps.gpuTimerQuery = {true, "EXT_disjoint_timer_query_webgl2"};
+  } else if (caps.has("EXT_disjoint_timer_query")) {
+    caps.gpuTimerQuery = {true, "EXT_disjoint_timer_query"};
+  } else {
+    caps.gpuTimerQuery = {false, "no timer query extension; CPU timing only"};
+  }
+
+  if (caps.has("EXT_texture_filter_anisotropic") || caps.has("ARB_texture_filter_anisotropic")) {
+    caps.textureFilterAnisotropic = {true, "EXT/ARB_texture_filter_anisotropic"};
+  } else {
+    caps.textureFilterAnisotropic = {false, "EXT_texture_filter_anisotropic missing"};
+  }
+
+  // RGBA32UI is colour-renderable in every GLES 3.0 context, so packed G-buffer data always
+  // has a home; positions need float targets, else the 16-bit fallback.
+  caps.formats.gbufferPosition = caps.colorBufferFloat.available ? "RGBA32F" : "RGBA16F";
+  if (!caps.colorBufferFloat.available && !caps.colorBufferHalfFloat.available) {
+    caps.formats.gbufferPosition = "RGBA32UI";  // floats stored as bits (floatBitsToUint)
+  }
+}
+
+static int getInt(GLenum e) {
+  GLint v = 0;
+  glGetIntegerv(e, &v);
+  return v;
+}
+
+static std::string getString(GLenum e) {
+  const GLubyte* s = glGetString(e);
+  return s ? reinterpret_cast<const char*>(s) : "";
+}
+
+Capabilities queryCapabilities(Api api, const std::vector<std::string>& disabled) {
+  Capabilities caps;
+  caps.api = api;
+  for (const auto& d : disabled) caps.disabledExtensions.push_back(canonicalExtensionName(d));
+  caps.version = getString(GL_VERSION);
+  caps.renderer = getString(GL_RENDERER);
+  caps.vendor = getString(GL_VENDOR);
+  caps.shadingLanguage = getString(GL_SHADING_LANGUAGE_VERSION);
+  caps.versionMajor = getInt(GL_MAJOR_VERSION);
+  caps.versionMinor = getInt(GL_MINOR_VERSION);
+
+  auto& l = caps.limits;
+  l.maxTextureSize = getInt(GL_MAX_TEXTURE_SIZE);
+  l.maxRenderbufferSize = getInt(GL_MAX_RENDERBUFFER_SIZE);
+  GLint vp[2] = {0, 0};
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, vp);
+  l.maxViewportWidth = vp[0];
+  l.maxViewportHeight = vp[1];
+  l.maxDrawBuffers = getInt(GL_MAX_DRAW_BUFFERS);
+  l.maxColorAttachments = getInt(GL_MAX_COLOR_ATTACHMENTS);
+  l.maxVertexAttribs = getInt(GL_MAX_VERTEX_ATTRIBS);
+  l.maxCombinedTextureUnits = getInt(GL_MAX_COMBINED_TEXTURE_IMAGE_UNITS);
+  l.maxUniformBlockSize = getInt(GL_MAX_UNIFORM_BLOCK_SIZE);
+  l.maxUniformBufferBindings = getInt(GL_MAX_UNIFORM_BUFFER_BINDINGS);
+  l.maxSamples = getInt(GL_MAX_SAMPLES);
+
+  const int count = getInt(GL_NUM_EXTENSIONS);
+  for (int i = 0; i < count; ++i) {
+    const GLubyte* s = glGetStringi(GL_EXTENSIONS, static_cast<GLuint>(i));
+    if (!s) continue;
+    std::string name = canonicalExtensionName(reinterpret_cast<const char*>(s));
+    if (std::find(caps.disabledExtensions.begin(), caps.disabledExtensions.end(), name) ==
+        caps.disabledExtensions.end())
+      caps.extensions.insert(name);
+  }
+  while (glGetError() != GL_NO_ERROR) {
+  }  // a limit unknown to this flavour must not leak an error into the first frame
+  deriveFeatures(caps);
+  return caps;
+}
+
+static std::string escape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (static_cast<unsigned char>(c) < 0x20) continue;
+    out += c;
+  }
+  return out;
+}
+
+std::string Capabilities::describe() const {
+  std::ostringstream o;
+  o << "teardrop: context " << apiName(api) << " " << versionMajor << "." << versionMinor
+    << " | " << version << "\n"
+    << "  renderer: " << renderer << " (" << vendor << ")\n"
+    << "  glsl: " << shadingLanguage << "\n"
+    << "  limits: texture " << limits.maxTextureSize << ", renderbuffer "
+    << limits.maxRenderbufferSize << ", draw buffers " << limits.maxDrawBuffers
+    << ", colour attachments " << limits.maxColorAttachments << ", uniform block "
+    << limits.maxUniformBlockSize << " B, samples " << limits.maxSamples << "\n"
+    << "  float colour targets: " << (colorBufferFloat.available ? "yes" : "no") << " ("
+    << colorBufferFloat.reason << ")\n"
+    << "  gpu timer: " << (gpuTimerQuery.available ? "yes" : "no") << " (" << gpuTimerQuery.reason
+    << ")\n"
+    << "  formats: output " << formats.outputColor << ", depth " << formats.depth
+    << ", gbuffer packed " << formats.gbufferPacked << ", gbuffer position "
+    << formats.gbufferPosition << "\n"
+    << "  extensions: " << extensions.size();
+  if (!disabledExtensions.empty()) {
+    o << " (disabled:";
+    for (const auto& d : disabledExtensions) o << " " << d;
+    o << ")";
+  }
+  return o.str();
+}
+
+std::string Capabilities::toJson() const {
+  std::ostringstream o;
+  auto feature = [&](const char* name, const Feature& f) {
+    o << "\"" << name << "\":{\"available\":" << (f.available ? "true" : "false")
+      << ",\"reason\":\"" << escape(f.reason) << "\"}";
+  };
+  o << "{\"api\":\"" << apiName(api) << "\",\"version\":\"" << escape(version)
+    << "\",\"renderer\":\"" << escape(renderer) << "\",\"vendor\":\"" << escape(vendor)
+    << "\",\"glsl\":\"" << escape(shadingLanguage) << "\",\"limits\":{"
+    << "\"max_texture_size\":" << limits.maxTextureSize
+    << ",\"max_renderbuffer_size\":" << limits.maxRenderbufferSize
+    << ",\"max_draw_buffers\":" << limits.maxDrawBuffers
+    << ",\"max_color_attachments\":" << limits.maxColorAttachments
+    << ",\"max_vertex_attribs\":" << limits.maxVertexAttribs
+    << ",\"max_combined_texture_units\":" << limits.maxCombinedTextureUnits
+    << ",\"max_uniform_block_size\":" << limits.maxUniformBlockSize
+    << ",\"max_samples\":" << limits.maxSamples << "},\"features\":{";
+  feature("color_buffer_float", colorBufferFloat);
+  o << ",";
+  feature("color_buffer_half_float", colorBufferHalfFloat);
+  o << ",";
+  feature("gpu_timer_query", gpuTimerQuery);
+  o << ",";
+  feature("texture_filter_anisotropic", textureFilterAnisotropic);
+  o << "},\"formats\":{\"output_color\":\"" << formats.outputColor << "\",\"depth\":\""
+    << formats.depth << "\",\"gbuffer_packed\":\"" << formats.gbufferPacked
+    << "\",\"gbuffer_position\":\"" << formats.gbufferPosition << "\"},\"extensions\":[";
+  bool first = true;
+  for (const auto& e : extensions) {
+    o << (first ? "" : ",") << "\"" << escape(e) << "\"";
+    first = false;
+  }
+  o << "],\"disabled_extensions\":[";
+  first = true;
+  for (const auto& e : disabledExtensions) {
+    o << (first ? "" : ",") << "\"" << escape(e) << "\"";
+    first = false;
+  }
+  o << "]}";
+  return o.str();
+}
+
+}  // namespace td::platform

@@ -1,0 +1,70 @@
+#pragma once
+#include <set>
+#include <string>
+#include <vector>
+
+#include "Api.h"
+
+namespace td::platform {
+
+// Everything the engine may branch on about the GL context, filled once when the context is
+// created. Renderers ask this object; they never ask which platform they run on.
+struct Capabilities {
+  Api api = Api::GL;
+  int versionMajor = 0, versionMinor = 0;
+  std::string version, renderer, vendor, shadingLanguage;
+
+  struct Limits {
+    int maxTextureSize = 0;
+    int maxRenderbufferSize = 0;
+    int maxViewportWidth = 0, maxViewportHeight = 0;
+    int maxDrawBuffers = 0;
+    int maxColorAttachments = 0;
+    int maxVertexAttribs = 0;
+    int maxCombinedTextureUnits = 0;
+    int maxUniformBlockSize = 0;
+    int maxUniformBufferBindings = 0;
+    int maxSamples = 0;
+  } limits;
+
+  // Extension names as the specs spell them, without the "GL_" prefix (EXT_color_buffer_float),
+  // which is also how WebGL names them. Extensions the user disabled are not in this set.
+  std::set<std::string> extensions;
+  std::vector<std::string> disabledExtensions;
+
+  // Derived features, each with the reason it is on or off (printed at start-up).
+  struct Feature {
+    bool available = false;
+    std::string reason;
+  };
+  Feature colorBufferFloat;   // RGBA32F/RGBA16F colour-renderable
+  Feature colorBufferHalfFloat;
+  Feature gpuTimerQuery;      // GL_TIME_ELAPSED queries
+  Feature textureFilterAnisotropic;
+
+  // Formats chosen for render targets, by spec name (see chooseFormats()).
+  struct Formats {
+    std::string outputColor = "RGBA8";
+    std::string depth = "DEPTH_COMPONENT24";
+    std::string gbufferPacked = "RGBA32UI";      // renderable in every GLES 3.0 context
+    std::string gbufferPosition = "RGBA32F";     // RGBA16F when float targets are missing
+  } formats;
+
+  bool has(const std::string& extension) const;
+  bool isEs() const { return platform::isEs(api); }
+
+  std::string describe() const;  // multi-line, for start-up logs
+  std::string toJson() const;    // one JSON object, embedded in frame statistics
+};
+
+// Normalises "GL_EXT_foo" and "EXT_foo" to "EXT_foo".
+std::string canonicalExtensionName(std::string name);
+
+// Reads the current context. `disabled` names extensions to treat as absent.
+Capabilities queryCapabilities(Api api, const std::vector<std::string>& disabled);
+
+// Derives features and formats from api + extensions; separate from the GL queries so the
+// decision logic is unit-tested without a context.
+void deriveFeatures(Capabilities& caps);
+
+}  // namespace td::platform

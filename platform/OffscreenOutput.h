@@ -1,0 +1,25 @@
+#pragma once
+#include <string>
+
+#include "Context.h"
+
+namespace td::platform {
+
+// The output image of a headless context: an FBO with an RGBA8 colour and a 24-bit depth
+// renderbuffer, both formats renderable in GL 4.2 core and GLES 3.0 alike.
+class OffscreenOutput {
+ public:
+  ~OffscreenOutput();
+  bool allocate(int width, int height, std::string& error);
+  unsigned framebuffer() const { return fbo_; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  std::vector<OwnedTarget> targets() const;
+
+ private:
+  void release();
+  unsigned fbo_ = 0, color_ = 0, depth_ = 0;
+  int width_ = 0, height_ = 0;
+};
+
+}  // namespace td::platform

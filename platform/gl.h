@@ -1,0 +1,14 @@
+#pragma once
+// The one place that chooses the GL flavour. Everything above platform/ includes this header and
+// uses only the OpenGL ES 3.0 subset that GL 4.2 core also has; differences that matter at run
+// time (formats, extensions, limits) are answered by the Capabilities object, never by #if.
+#if defined(__EMSCRIPTEN__)
+#include <GLES3/gl3.h>
+#else
+// glvnd's libOpenGL exports the GL entry points and dispatches them to the current context,
+// desktop or ES, so no loader is needed natively.
+#ifndef GL_GLEXT_PROTOTYPES
+#define GL_GLEXT_PROTOTYPES 1
+#endif
+#include <GL/glcorearb.h>
+#endif

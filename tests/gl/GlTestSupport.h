@@ -1,0 +1,35 @@
+#pragma once
+#include <functional>
+#include <string>
+
+#include "Engine.h"
+#include "core/Image.h"
+#include "core/ImageCompare.h"
+
+#include <gtest/gtest.h>
+
+namespace td::test {
+
+// The API and disabled extensions under test, from TEARDROP_API / TEARDROP_DISABLE_EXTENSIONS
+// (CTest runs the GL suite once per API, and once with float targets disabled).
+platform::ContextOptions contextUnderTest(int width, int height);
+std::string apiUnderTest();  // "gl" or "gles"
+
+struct Capture {
+  int exitCode = -1;
+  Image image;
+  RunStats stats;
+  std::string capabilitiesJson;
+};
+
+// Runs an engine headless for `frames` frames with a fixed 1/60 s step, the scene built by
+// `build`, and captures the last frame and its statistics.
+Capture renderHeadless(const std::function<void(Scene&)>& build, int width, int height,
+                       int frames = 1, platform::ContextOptions* options = nullptr);
+
+// Compares against goldens/NAME.png; with TEARDROP_BLESS=1 writes it instead. On mismatch the
+// actual image and a diff go to the test output folder, named in the failure message.
+::testing::AssertionResult matchesGolden(const Image& actual, const std::string& name,
+                                         const ImageTolerance& tolerance);
+
+}  // namespace td::test

@@ -1,0 +1,80 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "scene/Camera.h"
+#include "scene/GameObject.h"
+
+namespace td {
+namespace {
+
+TEST(Camera, ThesisDefaults) {
+  GameObject o;
+  Camera* c = o.addComponent<Camera>();
+  EXPECT_FLOAT_EQ(c->fieldOfView(), 45.0f);
+  EXPECT_FLOAT_EQ(c->nearPlane(), 0.1f);
+  EXPECT_FLOAT_EQ(c->farPlane(), 1000.0f);
+  EXPECT_FLOAT_EQ(c->aspect(), 16.0f / 9.0f);
+  EXPECT_TRUE(c->enabled());
+}
+
+TEST(Camera, AspectFollowsTargetAndIgnoresEmptyTargets) {
+  GameObject o;
+  Camera* c = o.addComponent<Camera>();
+  c->setAspectFromSize(800, 600);
+  EXPECT_FLOAT_EQ(c->aspect(), 800.0f / 600.0f);
+  c->setAspectFromSize(0, 0);
+  c->setAspectFromSize(640, 0);
+  EXPECT_FLOAT_EQ(c->aspect(), 800.0f / 600.0f);
+  const glm::mat4 p = c->projectionMatrix();
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) EXPECT_TRUE(std::isfinite(p[i][j]));
+}
+
+// Points on the near and far planes map to NDC depth -1 and +1.
+TEST(Camera, ProjectionMapsClipPlanesToNdc) {
+  GameObject o;
+  Camera* c = o.addComponent<Camera>();
+  const glm::mat4 p = c->projectionMatrix();
+  glm::vec4 n = p * glm::vec4(0, 0, -0.1f, 1), f = p * glm::vec4(0, 0, -1000.0f, 1);
+  EXPECT_NEAR(n.z / n.w, -1.0f, 1e-4f);
+  EXPECT_NEAR(f.z / f.w, 1.0f, 1e-4f);
+  // The top of the 45-degree frustum at distance 1 is tan(22.5 deg) above the axis.
+  glm::vec4 top = p * glm::vec4(0, std::tan(glm::radians(22.5f)), -1, 1);
+  EXPECT_NEAR(top.y / top.w, 1.0f, 1e-5f);
+}
+
+TEST(Camera, ViewMatrixIsInverseOfPlacementWithoutScale) {
+  GameObject o;
+  Camera* c = o.addComponent<Camera>();
+  o.transform().setPosition(3, 4, 5);
+  o.transform().lookAt({3, 4, 0});
+  o.transform().setScale({5, 5, 5});  // must not shrink the world
+  const glm::vec4 target = c->viewMatrix() * glm::vec4(3, 4, 0, 1);
+  EXPECT_NEAR(target.x, 0, 1e-5f);
+  EXPECT_NEAR(target.y, 0, 1e-5f);
+  EXPECT_NEAR(target.z, -5, 1e-5f);
+}
+
+TEST(Camera, ClipPlanesStayOrdered) {
+  GameObject o;
+  Camera* c = o.addComponent<Camera>();
+  c->setClipPlanes(-1.0f, -5.0f);
+  EXPECT_GT(c->nearPlane(), 0.0f);
+  EXPECT_GT(c->farPlane(), c->nearPlane());
+  const glm::mat4 p = c->projectionMatrix();
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) EXPECT_TRUE(std::isfinite(p[i][j]));
+}
+
+TEST(Camera, ChildCameraFollowsParent) {
+  GameObject rig("rig"), eye("eye");
+  Camera* c = eye.addComponent<Camera>();
+  eye.transform().setParent(&rig.transform());
+  rig.transform().setPosition(0, 0, 10);
+  const glm::vec4 origin = c->viewMatrix() * glm::vec4(0, 0, 0, 1);
+  EXPECT_NEAR(origin.z, -10.0f, 1e-5f);
+}
+
+}  // namespace
+}  // namespace td

@@ -1,0 +1,153 @@
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "assets/ObjLoader.h"
+
+namespace td {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kModels = std::string(TEARDROP_TESTDATA_DIR) + "/obj/tinyobjloader-models";
+
+std::string writeTemp(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "teardrop-obj-tests";
+  fs::create_directories(dir);
+  const fs::path p = dir / name;
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+TEST(ObjLoader, LoadsTheTinyobjCube) {
+  MeshData mesh;
+  std::string error;
+  ObjLoadReport report;
+  ASSERT_TRUE(loadObj(kModels + "/cube.obj", mesh, error, &report)) << error;
+  EXPECT_EQ(report.positions, 8u);
+  EXPECT_EQ(mesh.triangleCount(), 12u);  // six quads
+  EXPECT_EQ(report.droppedFaces, 0u);
+  const Bounds b = mesh.bounds();
+  EXPECT_FALSE(b.empty());
+  EXPECT_GT(b.radius(), 0.0f);
+}
+
+TEST(ObjLoader, FanTriangulatesPolygons) {
+  MeshData mesh;
+  std::string error;
+  ASSERT_TRUE(loadObj(kModels + "/issue-319-003.obj", mesh, error)) << error;
+  EXPECT_EQ(mesh.triangleCount(), 8u);  // one 10-gon
+}
+
+TEST(ObjLoader, MissingFileNamesTheFile) {
+  MeshData mesh;
+  std::string error;
+  EXPECT_FALSE(loadObj("/nonexistent/dir/missing.obj", mesh, error));
+  EXPECT_NE(error.find("/nonexistent/dir/missing.obj"), std::string::npos) << error;
+  EXPECT_NE(error.find("cannot open"), std::string::npos) << error;
+}
+
+TEST(ObjLoader, ZeroFaceIndexIsAnErrorWithFileAndLine) {
+  MeshData mesh;
+  std::string error;
+  const std::string path = kModels + "/issue-140-zero-face-idx.obj";
+  EXPECT_FALSE(loadObj(path, mesh, error));
+  EXPECT_EQ(error.rfind(path + ":", 0), 0u) << error;
+  EXPECT_NE(error.find(":16:"), std::string::npos) << error;  // the first `f 0/0/0 ...` line
+}
+
+TEST(ObjLoader, IndexOutOfRangeNamesTheLine) {
+  const std::string path = writeTemp("out-of-range.obj",
+                                     "# three vertices\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                     "f 1 2 3\nf 1 2 7\n");
+  MeshData mesh;
+  std::string error;
+  EXPECT_FALSE(loadObj(path, mesh, error));
+  EXPECT_EQ(error.rfind(path + ":6: face vertex index 7 is out of range", 0), 0u) << error;
+}
+
+TEST(ObjLoader, NegativeIndexBeforeItsVertexNamesTheLine) {
+  MeshData mesh;
+  std::string error;
+  const std::string path = kModels + "/invalid-relative-vertex-index.obj";
+  EXPECT_FALSE(loadObj(path, mesh, error));
+  EXPECT_EQ(error.rfind(path + ":", 0), 0u) << error;
+}
+
+TEST(ObjLoader, NoFacesIsAnError) {
+  const std::string path = writeTemp("points-only.obj", "v 0 0 0\nv 1 0 0\n");
+  MeshData mesh;
+  std::string error;
+  EXPECT_FALSE(loadObj(path, mesh, error));
+  EXPECT_NE(error.find("no triangles"), std::string::npos) << error;
+}
+
+TEST(ObjLoader, DegenerateFacesAreDroppedAndCounted) {
+  const std::string path = writeTemp("degenerate.obj",
+                                     "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\n"
+                                     "f 1 2 3\nf 1 2 4\nf 1 1 1\n");
+  MeshData mesh;
+  std::string error;
+  ObjLoadReport report;
+  ASSERT_TRUE(loadObj(path, mesh, error, &report)) << error;
+  EXPECT_EQ(mesh.triangleCount(), 1u);
+  EXPECT_EQ(report.droppedFaces, 2u);  // collinear and repeated corners
+}
+
+TEST(ObjLoader, MissingNormalsAreGeneratedAreaWeighted) {
+  const std::string path = writeTemp("quad.obj",
+                                     "v 0 0 0\nv 2 0 0\nv 2 2 0\nv 0 2 0\nf 1 2 3 4\n");
+  MeshData mesh;
+  std::string error;
+  ObjLoadReport report;
+  ASSERT_TRUE(loadObj(path, mesh, error, &report)) << error;
+  EXPECT_EQ(report.generatedNormals, 4u);
+  for (const Vertex& v : mesh.shapes[0].vertices) {
+    EXPECT_NEAR(v.normal.z, 1.0f, 1e-6f);
+    EXPECT_NEAR(glm::length(v.normal), 1.0f, 1e-6f);
+  }
+}
+
+TEST(ObjLoader, ZeroAndNaNNormalsAreReplaced) {
+  const std::string path = writeTemp("bad-normals.obj",
+                                     "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 0\nvn nan 0 0\n"
+                                     "f 1//1 2//2 3//1\n");
+  MeshData mesh;
+  std::string error;
+  ASSERT_TRUE(loadObj(path, mesh, error)) << error;
+  for (const Vertex& v : mesh.shapes[0].vertices) {
+    ASSERT_TRUE(std::isfinite(v.normal.x) && std::isfinite(v.normal.y) &&
+                std::isfinite(v.normal.z));
+    EXPECT_NEAR(v.normal.z, 1.0f, 1e-6f);
+  }
+}
+
+// Every file of the shared test set either loads or fails with an error that starts with its
+// path; none crashes, and a loaded mesh has only in-range indices and finite normals.
+TEST(ObjLoader, EveryTestModelLoadsOrFailsCleanly) {
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(kModels)) {
+    if (entry.path().extension() != ".obj") continue;
+    ++files;
+    const std::string path = entry.path().string();
+    MeshData mesh;
+    std::string error;
+    if (loadObj(path, mesh, error)) {
+      for (const auto& s : mesh.shapes) {
+        for (uint32_t i : s.indices) ASSERT_LT(i, s.vertices.size()) << path;
+        for (const auto& v : s.vertices)
+          ASSERT_TRUE(std::isfinite(v.normal.x) && std::isfinite(v.normal.y) &&
+                      std::isfinite(v.normal.z))
+              << path;
+      }
+    } else {
+      EXPECT_EQ(error.rfind(path, 0), 0u) << error;
+    }
+  }
+  EXPECT_GT(files, 40);
+}
+
+}  // namespace
+}  // namespace td

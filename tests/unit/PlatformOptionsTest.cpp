@@ -1,0 +1,130 @@
+#include <cstdlib>
+
+#include <gtest/gtest.h>
+
+#include "platform/Capabilities.h"
+#include "platform/ContextOptions.h"
+
+namespace td::platform {
+namespace {
+
+// The environment is part of the input; each test states it.
+struct CleanEnv {
+  CleanEnv() {
+    unsetenv("TEARDROP_API");
+    unsetenv("TEARDROP_DISABLE_EXTENSIONS");
+  }
+  ~CleanEnv() {
+    unsetenv("TEARDROP_API");
+    unsetenv("TEARDROP_DISABLE_EXTENSIONS");
+  }
+};
+
+TEST(PlatformOptions, FlagsSelectApiAndDisabledExtensions) {
+  CleanEnv env;
+  ContextOptions o;
+  std::vector<std::string> args = {"--size", "8x8", "--api", "gles",
+                                   "--disable-extensions=GL_EXT_color_buffer_float,OES_foo"};
+  std::string error;
+  ASSERT_TRUE(applyPlatformOptions(o, args, error)) << error;
+  EXPECT_EQ(o.api, Api::GLES);
+  EXPECT_EQ(o.disabledExtensions,
+            (std::vector<std::string>{"GL_EXT_color_buffer_float", "OES_foo"}));
+  EXPECT_EQ(args, (std::vector<std::string>{"--size", "8x8"}));  // the rest is left alone
+}
+
+TEST(PlatformOptions, EnvironmentAppliesAndFlagsWin) {
+  CleanEnv env;
+  setenv("TEARDROP_API", "gles", 1);
+  setenv("TEARDROP_DISABLE_EXTENSIONS", "EXT_a, EXT_b", 1);
+  ContextOptions o;
+  std::vector<std::string> none;
+  std::string error;
+  ASSERT_TRUE(applyPlatformOptions(o, none, error)) << error;
+  EXPECT_EQ(o.api, Api::GLES);
+  EXPECT_EQ(o.disabledExtensions, (std::vector<std::string>{"EXT_a", "EXT_b"}));
+  std::vector<std::string> args = {"--api=gl"};
+  ASSERT_TRUE(applyPlatformOptions(o, args, error)) << error;
+  EXPECT_EQ(o.api, Api::GL);
+}
+
+TEST(PlatformOptions, BadValuesAreErrorsNamingTheSource) {
+  CleanEnv env;
+  ContextOptions o;
+  std::string error;
+  std::vector<std::string> args = {"--api", "vulkan"};
+  EXPECT_FALSE(applyPlatformOptions(o, args, error));
+  EXPECT_NE(error.find("--api"), std::string::npos) << error;
+  EXPECT_NE(error.find("vulkan"), std::string::npos) << error;
+  std::vector<std::string> dangling = {"--api"};
+  EXPECT_FALSE(applyPlatformOptions(o, dangling, error));
+  setenv("TEARDROP_API", "dx12", 1);
+  std::vector<std::string> none;
+  EXPECT_FALSE(applyPlatformOptions(o, none, error));
+  EXPECT_NE(error.find("TEARDROP_API"), std::string::npos) << error;
+}
+
+TEST(Capabilities, ExtensionNamesAreCanonical) {
+  EXPECT_EQ(canonicalExtensionName("GL_EXT_color_buffer_float"), "EXT_color_buffer_float");
+  EXPECT_EQ(canonicalExtensionName("EXT_color_buffer_float"), "EXT_color_buffer_float");
+  Capabilities c;
+  c.extensions = {"EXT_color_buffer_float"};
+  EXPECT_TRUE(c.has("GL_EXT_color_buffer_float"));
+  EXPECT_FALSE(c.has("OES_texture_float_linear"));
+}
+
+TEST(Capabilities, FloatTargetsAreCoreOnDesktopAndAnExtensionOnEs) {
+  Capabilities gl;
+  gl.api = Api::GL;
+  deriveFeatures(gl);
+  EXPECT_TRUE(gl.colorBufferFloat.available);
+  EXPECT_EQ(gl.formats.gbufferPosition, "RGBA32F");
+  EXPECT_TRUE(gl.gpuTimerQuery.available);
+
+  Capabilities es;
+  es.api = Api::GLES;
+  deriveFeatures(es);
+  EXPECT_FALSE(es.colorBufferFloat.available);
+  EXPECT_EQ(es.formats.gbufferPosition, "RGBA32UI");  // not even half floats
+  EXPECT_EQ(es.formats.gbufferPacked, "RGBA32UI");
+  EXPECT_FALSE(es.gpuTimerQuery.available);
+
+  es.extensions = {"EXT_color_buffer_half_float"};
+  deriveFeatures(es);
+  EXPECT_EQ(es.formats.gbufferPosition, "RGBA16F");
+
+  Capabilities web;
+  web.api = Api::WebGL2;
+  web.extensions = {"EXT_color_buffer_float", "EXT_disjoint_timer_query_webgl2"};
+  deriveFeatures(web);
+  EXPECT_TRUE(web.colorBufferFloat.available);
+  EXPECT_EQ(web.formats.gbufferPosition, "RGBA32F");
+  EXPECT_TRUE(web.gpuTimerQuery.available);
+}
+
+// Disabling an extension forces its fallback even where the feature is core.
+TEST(Capabilities, DisablingColorBufferFloatForcesTheFallbackEverywhere) {
+  Capabilities gl;
+  gl.api = Api::GL;
+  gl.disabledExtensions = {"EXT_color_buffer_float"};
+  deriveFeatures(gl);
+  EXPECT_FALSE(gl.colorBufferFloat.available);
+  EXPECT_NE(gl.colorBufferFloat.reason.find("disabled"), std::string::npos);
+  EXPECT_NE(gl.formats.gbufferPosition, "RGBA32F");
+}
+
+TEST(Capabilities, JsonNamesFormatsAndFeatures) {
+  Capabilities c;
+  c.api = Api::GLES;
+  c.renderer = "llvmpipe \"quoted\"";
+  c.extensions = {"EXT_color_buffer_float"};
+  deriveFeatures(c);
+  const std::string j = c.toJson();
+  EXPECT_NE(j.find("\"api\":\"gles\""), std::string::npos) << j;
+  EXPECT_NE(j.find("\"gbuffer_position\":\"RGBA32F\""), std::string::npos) << j;
+  EXPECT_NE(j.find("llvmpipe \\\"quoted\\\""), std::string::npos) << j;
+  EXPECT_NE(j.find("\"EXT_color_buffer_float\""), std::string::npos) << j;
+}
+
+}  // namespace
+}  // namespace td::platform
