@@ -63,6 +63,7 @@ bool Engine::frame() {
     deltaTime_ = lastFrameStartNs_ < 0 ? 0.0 : double(start - lastFrameStartNs_) * 1e-9;
   }
   lastFrameStartNs_ = start;
+  deltaTime_ *= timeScale_;
 
   scene_->updateScripts(deltaTime_);
   update();
@@ -80,10 +81,14 @@ bool Engine::frame() {
     frameStats.memory.renderTargetBytes += int64_t(t.bytes);
   }
   if (options_.finishEachFrame) glFinish();
+  // A bounded history: interactive sessions run for hours; the median needs only recent frames.
+  constexpr size_t kFrameHistory = 4096;
+  if (stats_.frameMs.size() == kFrameHistory) stats_.frameMs.erase(stats_.frameMs.begin());
   stats_.frameMs.push_back(double(nowNs() - start) * 1e-6);
   stats_.lastFrame = frameStats;
   stats_.width = target.width;
   stats_.height = target.height;
+  frameRendered();
   context_->present();
   ++frameCount_;
   stats_.frames = static_cast<int>(frameCount_);

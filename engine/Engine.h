@@ -35,6 +35,9 @@ class Engine {
   // Seconds the previous frame took (fixed when options.fixedDeltaTime > 0); 0 before the
   // first frame. Multiply speeds by it to make motion independent of the frame rate.
   double deltaTime() const { return deltaTime_; }
+  // Scales deltaTime (1 = real time, 0 = paused: frames still render, nothing moves).
+  void setTimeScale(double scale) { timeScale_ = scale > 0 ? scale : 0.0; }
+  double timeScale() const { return timeScale_; }
   uint64_t frameCount() const { return frameCount_; }
 
   Scene& scene() { return *scene_; }
@@ -58,6 +61,9 @@ class Engine {
   virtual void setup() {}
   virtual void update() {}
   virtual void clean() {}
+  // Called after each frame is rendered, before it is presented: the output still holds the
+  // frame (read pixels here; in a browser the canvas is cleared once presented).
+  virtual void frameRendered() {}
 
  private:
   bool frame();
@@ -71,6 +77,7 @@ class Engine {
   std::unique_ptr<Scene> scene_ = std::make_unique<Scene>();
   RunStats stats_;
   double deltaTime_ = 0.0;
+  double timeScale_ = 1.0;
   uint64_t frameCount_ = 0;
   int64_t lastFrameStartNs_ = -1;
   bool quitRequested_ = false, failed_ = false, deleteWhenFinished_ = false;

@@ -4,13 +4,22 @@
 #include <string>
 #include <vector>
 
+#include <filesystem>
+
 #include "RenderOptions.h"
 #include "core/Image.h"
+#include "core/ImageCompare.h"
 #include "core/Log.h"
 
 namespace {
 
 using namespace td;
+
+void ensureParentDirectory(const std::string& path) {
+  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
+  std::error_code ignored;  // a failure shows up, with its cause, when the file is written
+  if (!parent.empty()) std::filesystem::create_directories(parent, ignored);
+}
 
 // Renders N frames headless, then writes the last one as PNG and the statistics as JSON.
 class RenderApp final : public Engine {
@@ -36,6 +45,7 @@ class RenderApp final : public Engine {
     image.height = context()->height();
     if (!context()->readOutput(image.pixels)) return fail("reading the rendered image failed");
     if (image.width > 0 && image.height > 0) {
+      ensureParentDirectory(opts_.out);
       if (!writePng(opts_.out, image, error)) return fail(error);
       log::info() << "wrote " << opts_.out << " (" << image.width << "x" << image.height << ")";
     } else {
@@ -47,6 +57,7 @@ class RenderApp final : public Engine {
       s.scene = opts_.model.empty() ? opts_.scene : opts_.model;
       std::string json = s.toJson();
       if (!loadJson_.empty()) json.insert(json.size() - 1, ",\"load\":" + loadJson_);
+      ensureParentDirectory(opts_.stats);
       if (!writeFileAtomic(opts_.stats, json + "\n", error)) return fail(error);
       log::info() << "wrote " << opts_.stats;
     }
@@ -81,6 +92,7 @@ int usage(FILE* to) {
       "  render   render headless to PNG (+ --stats JSON)\n"
       "  view     open the scene in a window (Escape quits)\n"
       "  info     print the context's capabilities as JSON\n"
+      "  compare  A.png B.png [--max-channel N] [--max-fraction F]: exit 0 when they match\n"
       "options: --scene NAME|FILE.obj  --model FILE.obj  --camera ex,ey,ez,tx,ty,tz\n"
       "         --api gl|gles  --disable-extensions A,B  --renderer forward\n"
       "         --size WxH  --frames N  --out FILE.png  --stats FILE.json\n",
@@ -102,11 +114,38 @@ class InfoApp final : public Engine {
 
 }  // namespace
 
+// `compare A B`: the golden-image rule (ImageCompare) on two files, for scripts and CI.
+int compareCommand(const std::vector<std::string>& args) {
+  std::vector<std::string> files;
+  ImageTolerance tolerance{0, 0.0};
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--max-channel" && i + 1 < args.size()) tolerance.maxChannelDifference = std::stoi(args[++i]);
+    else if (args[i] == "--max-fraction" && i + 1 < args.size()) tolerance.maxDifferingFraction = std::stod(args[++i]);
+    else files.push_back(args[i]);
+  }
+  if (files.size() != 2) {
+    log::error() << "compare: expected two PNG files";
+    return 2;
+  }
+  Image a, b;
+  std::string error;
+  if (!loadImage(files[0], a, error) || !loadImage(files[1], b, error)) {
+    log::error() << "compare: " << error;
+    return 2;
+  }
+  const ImageComparison cmp = compareImages(a, b, tolerance);
+  std::printf("%s vs %s: %s\n", files[0].c_str(), files[1].c_str(), cmp.describe().c_str());
+  return cmp.passes(tolerance) ? 0 : 1;
+}
+
 int main(int argc, char** argv) {
   if (argc < 2) return usage(stderr);
   const std::string command = argv[1];
   if (command == "-h" || command == "--help" || command == "help") return usage(stdout);
+  if (command == "compare") return compareCommand({argv + 2, argv + argc});
   std::vector<std::string> args(argv + 2, argv + argc);
+  for (const auto& a : args)
+    if (a == "-h" || a == "--help") return usage(stdout);
   cli::RenderOptions options;
   std::string error;
   if (command != "render" && command != "view" && command != "info") {

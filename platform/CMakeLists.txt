@@ -8,7 +8,6 @@ target_include_directories(teardrop_platform SYSTEM PUBLIC ${TEARDROP_DEPS_INCLU
 if(TEARDROP_WEB)
   target_sources(teardrop_platform PRIVATE ContextFactoryWeb.cpp MainLoopWeb.cpp)
   target_compile_definitions(teardrop_platform PRIVATE TEARDROP_SHADER_DIR="/shaders_es")
-  target_compile_options(teardrop_platform PUBLIC -sUSE_GLFW=3)
   target_link_options(teardrop_platform PUBLIC -sUSE_GLFW=3 -sMIN_WEBGL_VERSION=2
                       -sMAX_WEBGL_VERSION=2)
 else()

@@ -9,11 +9,16 @@ namespace td::platform {
 
 namespace {
 
-std::string lastGlfwError() {
-  const char* description = nullptr;
-  glfwGetError(&description);
-  return description ? description : "no description";
+// GLFW reports failures through a callback (glfwGetError is missing from Emscripten's port).
+std::string& lastGlfwErrorText() {
+  static std::string text = "no description";
+  return text;
 }
+void onGlfwError(int code, const char* description) {
+  lastGlfwErrorText() = std::string(description ? description : "?") + " (GLFW error 0x" +
+                        std::to_string(code) + ")";
+}
+std::string lastGlfwError() { return lastGlfwErrorText(); }
 
 class GlfwContext final : public Context {
  public:
@@ -23,6 +28,7 @@ class GlfwContext final : public Context {
   }
 
   bool create(const ContextOptions& o, Api api, std::string& error) {
+    glfwSetErrorCallback(onGlfwError);
     if (!glfwInit()) {
       error = "cannot initialise GLFW: " + lastGlfwError();
       return false;

@@ -1,4 +1,4 @@
-// Shared helpers. Bodies here are GLSL ES 3.00; the platform adds #version and precisions.
+// Shared helpers, GLSL ES 3.00 like every body here; the platform adds the prologue.
 
 // Lighting happens in linear RGB; the framebuffer receives sRGB-encoded values. A non-finite
 // input becomes black, so NaN/Inf never reach the framebuffer.

@@ -28,3 +28,12 @@ gtest_discover_tests(teardrop_gl_tests TEST_PREFIX "gles-nofloat."
                      PROPERTIES ENVIRONMENT
                      "TEARDROP_API=gles;TEARDROP_DISABLE_EXTENSIONS=EXT_color_buffer_float"
                      LABELS "gl;gles;fallback" DISCOVERY_TIMEOUT 60)
+
+# The command-line renderer end to end (PNG vs golden, statistics JSON, bad input).
+foreach(api gl gles)
+  add_test(NAME cli.render.${api}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_cli_test.sh $<TARGET_FILE:teardrop> ${api}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/goldens ${CMAKE_SOURCE_DIR}/../shared/testdata
+                   ${CMAKE_BINARY_DIR}/test-output/cli)
+  set_tests_properties(cli.render.${api} PROPERTIES LABELS "cli;${api}")
+endforeach()

@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <iomanip>
 #include <memory>
 #include <regex>
 #include <set>
@@ -113,8 +114,7 @@ std::string formatShaderError(const std::string& program, const char* stage,
     for (size_t k = from; k < to; ++k) {
       const Loc& l = lines[k].first;
       if (l.line < 0) continue;
-      o << (k == i ? "  >" : "   ") << std::string(l.line < 10 ? 3 : l.line < 100 ? 2 : 1, ' ')
-        << l.line << " | " << lines[k].second << "\n";
+      o << (k == i ? "  >" : "   ") << std::setw(4) << l.line << " | " << lines[k].second << "\n";
     }
   }
   std::string s = o.str();

@@ -229,7 +229,7 @@ TEST(Shaders, TypoReportsStageProgramAndLine) {
   EXPECT_EQ(app.run(), 0);
   EXPECT_NE(app.error.find("shader 'typo': fragment stage failed"), std::string::npos) << app.error;
   EXPECT_NE(app.error.find("undefinedThing"), std::string::npos) << app.error;
-  EXPECT_NE(app.error.find(">  3 |   o_color = vec4(1.0) * undefinedThing;"), std::string::npos)
+  EXPECT_NE(app.error.find(">   3 |   o_color = vec4(1.0) * undefinedThing;"), std::string::npos)
       << app.error;
 }
 

@@ -74,8 +74,8 @@ TEST(ShaderSource, ErrorReportQuotesTheNumberedFaultyLine) {
       << report;
   EXPECT_NE(report.find("`oops' undeclared"), std::string::npos) << report;
   EXPECT_NE(report.find("in basic.frag"), std::string::npos) << report;
-  EXPECT_NE(report.find(">  3 |   oops;"), std::string::npos) << report;
-  EXPECT_NE(report.find("   2 |   gl_FragColor"), std::string::npos) << report;
+  EXPECT_NE(report.find(">   3 |   oops;"), std::string::npos) << report;
+  EXPECT_NE(report.find("    2 |   gl_FragColor"), std::string::npos) << report;
 }
 
 }  // namespace

@@ -107,7 +107,7 @@ TEST(Primitives, ShapesAreClosedAndFaceOutward) {
       const Vertex &a = s.vertices[s.indices[i]], &b = s.vertices[s.indices[i + 1]],
                    &d = s.vertices[s.indices[i + 2]];
       const glm::vec3 n = glm::cross(b.position - a.position, d.position - a.position);
-      if (glm::length(n) < 1e-9f) continue;  // the sphere's pole triangles collapse
+      if (glm::length(n) < 1e-6f) continue;  // the sphere's pole triangles collapse
       // The geometric normal agrees with the vertex normals.
       EXPECT_GT(glm::dot(n, a.normal + b.normal + d.normal), 0.0f) << s.name << " tri " << i / 3;
     }

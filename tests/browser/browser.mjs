@@ -1,0 +1,53 @@
+// Shared helpers for the browser tests: Debian's Chromium through playwright-core.
+import { execFileSync } from "node:child_process";
+import { readFileSync } from "node:fs";
+import { chromium } from "playwright-core";
+import { PNG } from "pngjs";
+
+export function chromiumPath() {
+  if (process.env.TEARDROP_CHROMIUM) return process.env.TEARDROP_CHROMIUM;
+  return execFileSync("sh", ["-c", "command -v chromium || command -v chromium-browser"])
+    .toString().trim();
+}
+
+// Flags: no sandbox (root in CI), no background traffic (the network is closed), and
+// SwiftShader for WebGL2 with no GPU.
+export async function launch() {
+  return chromium.launch({
+    executablePath: chromiumPath(),
+    headless: true,
+    args: ["--no-sandbox", "--disable-background-networking", "--disable-component-update",
+           "--disable-sync", "--no-first-run", "--disable-quic", "--use-angle=swiftshader",
+           "--enable-unsafe-swiftshader"],
+  });
+}
+
+export function readPng(path) {
+  const png = PNG.sync.read(readFileSync(path));
+  return { width: png.width, height: png.height, pixels: png.data };
+}
+
+export function decodePng(buffer) {
+  const png = PNG.sync.read(buffer);
+  return { width: png.width, height: png.height, pixels: png.data };
+}
+
+// Same rule as the engine's ImageCompare: a pixel differs when a channel differs by more than
+// maxChannel; returns the fraction of differing pixels and the largest difference.
+export function compare(a, b, maxChannel) {
+  if (a.width !== b.width || a.height !== b.height) return { sameSize: false, fraction: 1, max: 255 };
+  let differing = 0, max = 0;
+  for (let i = 0; i < a.pixels.length; i += 4) {
+    let d = 0;
+    for (let c = 0; c < 3; ++c) d = Math.max(d, Math.abs(a.pixels[i + c] - b.pixels[i + c]));
+    max = Math.max(max, d);
+    if (d > maxChannel) ++differing;
+  }
+  return { sameSize: true, fraction: differing / (a.width * a.height), max };
+}
+
+export function writePng(path, image) {
+  const png = new PNG({ width: image.width, height: image.height });
+  png.data = Buffer.from(image.pixels);
+  return PNG.sync.write(png);
+}

@@ -1,0 +1,98 @@
+// The web build in headless Chromium: the page renders the primitives scene, and its real
+// canvas pixels match the native GLES golden (same GLSL ES source, another rasteriser).
+import { after, before, test } from "node:test";
+import assert from "node:assert/strict";
+import { mkdirSync, writeFileSync } from "node:fs";
+import { dirname, join } from "node:path";
+import { fileURLToPath } from "node:url";
+import { startServer } from "../../tools/serve.mjs";
+import { compare, decodePng, launch, readPng, writePng } from "./browser.mjs";
+
+const here = dirname(fileURLToPath(import.meta.url));
+const root = join(here, "..", "..");
+const site = process.env.TEARDROP_WEB_SITE ?? join(root, "build", "web", "site");
+const outDir = join(root, "build", "browser-test-output");
+
+let server, url, browser;
+before(async () => {
+  ({ server, url } = await startServer(site));
+  browser = await launch();
+});
+after(async () => {
+  await browser?.close();
+  server?.close();
+});
+
+async function openPage(query) {
+  const page = await browser.newPage({ viewport: { width: 800, height: 600 } });
+  const logs = [];
+  page.on("console", (m) => logs.push(m.text()));
+  page.on("pageerror", (e) => logs.push("pageerror: " + e.message));
+  await page.goto(url + query);
+  return { page, logs };
+}
+
+// Tolerances against the native GLES golden (llvmpipe), each with its reason (measured on
+// Chromium 156 / SwiftShader vs Mesa 22.3 llvmpipe: 28% of pixels differ by 1-2, 0.075% by more
+// than 4, all on silhouettes):
+// - channel limit 4/255: the two rasterisers round the sRGB encode and interpolants
+//   differently by a step or two; a shading change moves colours by far more;
+// - 0.5% of pixels (~7x the measured 0.075%): silhouette pixels covered by one rasteriser and
+//   not the other. A missing object or a wrong material changes several percent.
+const kMaxChannel = 4;
+const kMaxFraction = 0.005;
+
+test("the page renders the primitives scene and its pixels match the GLES golden", async () => {
+  const { page, logs } = await openPage("?size=320x180&capture=3");
+  try {
+    await page.waitForFunction(() => window.teardropError || window.teardropFrames >= 4,
+                               null, { timeout: 60000 });
+    const error = await page.evaluate(() => window.teardropError);
+    assert.equal(error, undefined, `page error: ${error}\n${logs.join("\n")}`);
+
+    const stats = await page.evaluate(() => JSON.parse(
+      window.teardropModule.UTF8ToString(window.teardropModule._teardrop_stats_json())));
+    assert.equal(stats.api, "webgl2");
+    assert.deepEqual(stats.passes, ["forward"]);
+    assert.equal(stats.draw_calls, 6);
+    assert.equal(stats.width, 320);
+    assert.equal(stats.height, 180);
+
+    // Frame 3 as the engine read it back from the WebGL drawing buffer.
+    const captured = await page.evaluate(() => {
+      const m = window.teardropModule;
+      const w = m._teardrop_capture_width(), h = m._teardrop_capture_height();
+      const ptr = m._teardrop_capture_pixels();
+      return { width: w, height: h, pixels: Array.from(m.HEAPU8.subarray(ptr, ptr + w * h * 4)) };
+    });
+    const golden = readPng(join(root, "tests", "goldens", "primitives_gles.png"));
+    const vsGolden = compare(captured, golden, kMaxChannel);
+    mkdirSync(outDir, { recursive: true });
+    writeFileSync(join(outDir, "primitives_webgl2.png"), writePng(join(outDir, "x"), captured));
+    assert.ok(vsGolden.sameSize, "capture size differs from the golden");
+    assert.ok(vsGolden.fraction <= kMaxFraction,
+              `WebGL2 frame vs GLES golden: ${(vsGolden.fraction * 100).toFixed(2)}% of pixels ` +
+              `differ by more than ${kMaxChannel} (max ${vsGolden.max}); see ${outDir}`);
+
+    // What the page shows: a screenshot of the canvas element, composited by the browser.
+    const shot = decodePng(await page.locator("#canvas").screenshot());
+    writeFileSync(join(outDir, "primitives_screenshot.png"), writePng(join(outDir, "y"), shot));
+    const vsCapture = compare(shot, captured, 2);
+    assert.ok(vsCapture.sameSize, `screenshot ${shot.width}x${shot.height} vs canvas 320x180`);
+    assert.ok(vsCapture.fraction <= 0.001,
+              `the displayed canvas differs from the rendered frame (${vsCapture.fraction})`);
+  } finally {
+    await page.close();
+  }
+});
+
+test("an unknown scene shows a readable error in the page", async () => {
+  const { page } = await openPage("?scene=no-such-scene");
+  try {
+    await page.waitForFunction(() => window.teardropError, null, { timeout: 60000 });
+    const text = await page.locator("#status").textContent();
+    assert.match(text, /unknown scene 'no-such-scene'/);
+  } finally {
+    await page.close();
+  }
+});

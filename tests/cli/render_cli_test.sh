@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# `teardrop render` end to end, for one API: the PNG matches its golden, the statistics JSON has
+# the documented fields, and bad input fails with a message naming the file.
+#   render_cli_test.sh TEARDROP_BINARY API GOLDEN_DIR TESTDATA_DIR OUT_DIR
+set -euo pipefail
+bin=$1 api=$2 goldens=$3 testdata=$4 out=$5
+mkdir -p "$out"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+"$bin" render --api "$api" --scene primitives --size 320x180 --frames 3 \
+  --out "$out/cli_primitives_$api.png" --stats "$out/cli_primitives_$api.json" 2>"$out/log_$api.txt" \
+  || fail "render exited non-zero: $(cat "$out/log_$api.txt")"
+# Same tolerance as the golden tests (tests/gl/GoldenTest.cpp states the reasons).
+"$bin" compare "$out/cli_primitives_$api.png" "$goldens/primitives_$api.png" \
+  --max-channel 4 --max-fraction 0.003 || fail "the rendered PNG differs from its golden"
+
+node -e '
+  const s = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8"));
+  const want = ["api", "renderer", "passes", "draw_calls", "triangles", "gpu_bytes", "render_targets", "frame_ms"];
+  for (const k of want) if (!(k in s)) throw new Error("stats lack " + k);
+  if (s.api !== process.argv[2]) throw new Error("api " + s.api);
+  if (s.renderer !== "forward" || JSON.stringify(s.passes) !== "[\"forward\"]") throw new Error("passes");
+  if (s.draw_calls !== 6 || s.triangles <= 0 || s.gpu_bytes <= 0 || !(s.frame_ms > 0)) throw new Error("counts");
+  if (s.render_targets.length !== 2 || s.render_targets[0].width !== 320) throw new Error("targets");
+  if (s.capabilities.api !== process.argv[2]) throw new Error("capabilities");
+' "$out/cli_primitives_$api.json" "$api" || fail "statistics JSON"
+
+# --model frames any OBJ and reports the load.
+"$bin" render --api "$api" --model "$testdata/obj/tinyobjloader-models/cube.obj" --size 64x64 \
+  --out "$out/cli_cube_$api.png" --stats "$out/cli_cube_$api.json" 2>/dev/null || fail "--model"
+node -e '
+  const s = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8"));
+  if (s.load.triangles !== 12 || !(s.load.total_ms >= 0)) throw new Error("load report");
+' "$out/cli_cube_$api.json" || fail "load report"
+
+# Bad input: an error naming the file (and line), a non-zero exit, no crash, no output written.
+rm -f "$out/never.png"
+if "$bin" render --api "$api" --model "$testdata/obj/tinyobjloader-models/issue-140-zero-face-idx.obj" \
+     --out "$out/never.png" 2>"$out/err_$api.txt"; then fail "a malformed OBJ rendered"; fi
+grep -q "issue-140-zero-face-idx.obj:16:" "$out/err_$api.txt" || fail "error lacks file:line: $(cat "$out/err_$api.txt")"
+[ ! -e "$out/never.png" ] || fail "a failed render wrote its PNG"
+if "$bin" render --api "$api" --model /nonexistent/missing.obj 2>"$out/err2_$api.txt"; then fail "missing OBJ"; fi
+grep -q "/nonexistent/missing.obj: cannot open" "$out/err2_$api.txt" || fail "missing-file error: $(cat "$out/err2_$api.txt")"
+if "$bin" render --size 12 2>/dev/null; then fail "bad --size accepted"; fi
+echo "render CLI ($api): ok"
