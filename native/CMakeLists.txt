@@ -1,3 +1,8 @@
 add_executable(teardrop main.cpp RenderOptions.cpp)
 target_link_libraries(teardrop PRIVATE teardrop_engine)
 set_target_properties(teardrop PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# The thesis' first scene, written against the public API (see README).
+add_executable(teardrop-hello examples/hello.cpp)
+target_link_libraries(teardrop-hello PRIVATE teardrop_engine)
+set_target_properties(teardrop-hello PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -37,3 +37,9 @@ foreach(api gl gles)
                    ${CMAKE_BINARY_DIR}/test-output/cli)
   set_tests_properties(cli.render.${api} PROPERTIES LABELS "cli;${api}")
 endforeach()
+
+# The example app runs headless through TEARDROP_MAIN on both APIs.
+foreach(api gl gles)
+  add_test(NAME example.hello.${api} COMMAND teardrop-hello --headless --frames 3 --api ${api})
+  set_tests_properties(example.hello.${api} PROPERTIES LABELS "example;${api}")
+endforeach()
