@@ -1,14 +1,29 @@
 # engine/: the one engine core, identical for every target. It includes platform/gl.h and
-# never tests which platform it is on.
+# never tests which platform it is on. One source per line, grouped by folder.
 add_library(teardrop_engine STATIC
   Engine.cpp
-  core/Image.cpp core/ImageCompare.cpp core/Json.cpp core/Log.cpp core/StbImplementation.cpp
-  scene/Camera.cpp scene/GameObject.cpp scene/Mesh.cpp scene/Scene.cpp scene/Script.cpp
+  core/Image.cpp
+  core/ImageCompare.cpp
+  core/Json.cpp
+  core/Log.cpp
+  core/StbImplementation.cpp
+  scene/Camera.cpp
+  scene/GameObject.cpp
+  scene/Mesh.cpp
+  scene/Scene.cpp
+  scene/Script.cpp
   scene/Transform.cpp
-  assets/ObjLoader.cpp assets/Primitives.cpp assets/TinyObjImplementation.cpp
-  render/ForwardRenderer.cpp render/FrameStats.cpp render/GpuMesh.cpp render/Material.cpp
-  render/Shader.cpp render/Texture.cpp
-  scenes/BuiltinScenes.cpp)
+  assets/ObjLoader.cpp
+  assets/Primitives.cpp
+  assets/TinyObjImplementation.cpp
+  render/ForwardRenderer.cpp
+  render/FrameStats.cpp
+  render/GpuMesh.cpp
+  render/Material.cpp
+  render/Shader.cpp
+  render/Texture.cpp
+  scenes/BuiltinScenes.cpp
+)
 target_include_directories(teardrop_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(teardrop_engine PUBLIC teardrop_platform)
 # Third-party implementation units are not ours to lint.

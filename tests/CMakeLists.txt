@@ -3,8 +3,14 @@ include(GoogleTest)
 
 # CPU tests: no GL context (the engine's scene logic is testable without one).
 add_executable(teardrop_unit_tests
-  unit/TransformTest.cpp unit/CameraTest.cpp unit/SceneTest.cpp unit/ObjLoaderTest.cpp
-  unit/PlatformOptionsTest.cpp unit/ShaderSourceTest.cpp unit/SupportTest.cpp)
+  unit/CameraTest.cpp
+  unit/ObjLoaderTest.cpp
+  unit/PlatformOptionsTest.cpp
+  unit/SceneTest.cpp
+  unit/ShaderSourceTest.cpp
+  unit/SupportTest.cpp
+  unit/TransformTest.cpp
+)
 target_link_libraries(teardrop_unit_tests PRIVATE teardrop_engine GTest::gtest_main)
 target_compile_definitions(teardrop_unit_tests PRIVATE
   TEARDROP_TESTDATA_DIR="${CMAKE_SOURCE_DIR}/../shared/testdata"
@@ -12,7 +18,11 @@ target_compile_definitions(teardrop_unit_tests PRIVATE
 gtest_discover_tests(teardrop_unit_tests DISCOVERY_TIMEOUT 60)
 
 # GL tests: headless EGL contexts, run once per API (the GLES run proves the web shaders).
-add_executable(teardrop_gl_tests gl/GoldenTest.cpp gl/RenderHardCasesTest.cpp gl/GlTestSupport.cpp)
+add_executable(teardrop_gl_tests
+  gl/GlTestSupport.cpp
+  gl/GoldenTest.cpp
+  gl/RenderHardCasesTest.cpp
+)
 target_link_libraries(teardrop_gl_tests PRIVATE teardrop_engine GTest::gtest_main)
 target_compile_definitions(teardrop_gl_tests PRIVATE
   TEARDROP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/goldens"
@@ -20,14 +30,14 @@ target_compile_definitions(teardrop_gl_tests PRIVATE
   TEARDROP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 foreach(api gl gles)
   gtest_discover_tests(teardrop_gl_tests TEST_PREFIX "${api}."
-                       PROPERTIES ENVIRONMENT "TEARDROP_API=${api}" LABELS "gl;${api}"
+                       PROPERTIES ENVIRONMENT "TEARDROP_API=${api}" LABELS "${api}"
                        DISCOVERY_TIMEOUT 60)
 endforeach()
 # The fallback path: float colour targets switched off, as on a GLES 3.0 device without them.
 gtest_discover_tests(teardrop_gl_tests TEST_PREFIX "gles-nofloat."
                      PROPERTIES ENVIRONMENT
                      "TEARDROP_API=gles;TEARDROP_DISABLE_EXTENSIONS=EXT_color_buffer_float"
-                     LABELS "gl;gles;fallback" DISCOVERY_TIMEOUT 60)
+                     LABELS "fallback" DISCOVERY_TIMEOUT 60)
 
 # The command-line renderer end to end (PNG vs golden, statistics JSON, bad input).
 foreach(api gl gles)
