@@ -14,18 +14,26 @@ add_library(teardrop_engine STATIC
   scene/Script.cpp
   scene/Transform.cpp
   assets/ObjLoader.cpp
+  assets/Dds.cpp
   assets/Primitives.cpp
+  assets/ProceduralTextures.cpp
+  assets/Tangents.cpp
   assets/TinyObjImplementation.cpp
   render/ForwardRenderer.cpp
   render/FrameStats.cpp
+  render/FrameUniforms.cpp
   render/GpuMesh.cpp
   render/Material.cpp
   render/Shader.cpp
+  render/ShaderLibrary.cpp
   render/Texture.cpp
+  text/FontAtlas.cpp
+  text/StbTruetypeImplementation.cpp
   scenes/BuiltinScenes.cpp
 )
 target_include_directories(teardrop_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(teardrop_engine PUBLIC teardrop_platform)
 # Third-party implementation units are not ours to lint.
 set_source_files_properties(core/StbImplementation.cpp assets/TinyObjImplementation.cpp
+  text/StbTruetypeImplementation.cpp
   PROPERTIES COMPILE_OPTIONS "-w")

@@ -4,6 +4,7 @@
 
 #include "core/Log.h"
 #include "platform/MainLoop.h"
+#include "platform/ShaderSource.h"
 #include "platform/gl.h"
 
 namespace td {
@@ -38,7 +39,9 @@ int Engine::run() {
   }
   const platform::Capabilities& caps = context_->capabilities();
   log::info() << caps.describe();
-  renderer_ = std::make_unique<ForwardRenderer>(caps);
+  renderer_ = std::make_unique<ForwardRenderer>(
+      caps, options_.shaderDirectory.empty() ? platform::shaderDirectory() : options_.shaderDirectory);
+  renderer_->setLinearOutput(context_->hasFloatOutput());
   stats_.api = platform::apiName(caps.api);
   stats_.renderer = "forward";
   stats_.capabilitiesJson = caps.toJson();
@@ -69,6 +72,12 @@ bool Engine::frame() {
   update();
   if (quitRequested_) return false;
 
+  std::vector<std::string> reloadErrors;
+  if (options_.hotReloadShaders && start - lastShaderPollNs_ >= 250'000'000) {
+    lastShaderPollNs_ = start;
+    renderer_->shaders().reloadChanged(reloadErrors);
+  }
+
   const RenderTarget target{context_->outputFramebuffer(), context_->width(), context_->height()};
   FrameStats frameStats;
   std::string error;
@@ -76,6 +85,8 @@ bool Engine::frame() {
     fail(error);
     return false;
   }
+  frameStats.shaderErrors = reloadErrors;
+  shaderErrors_.insert(shaderErrors_.end(), reloadErrors.begin(), reloadErrors.end());
   for (const auto& t : context_->ownedTargets()) {
     frameStats.renderTargets.push_back({t.name, t.format, t.width, t.height, int64_t(t.bytes)});
     frameStats.memory.renderTargetBytes += int64_t(t.bytes);
@@ -94,6 +105,14 @@ bool Engine::frame() {
   stats_.frames = static_cast<int>(frameCount_);
   if (options_.maxFrames > 0 && frameCount_ >= uint64_t(options_.maxFrames)) return false;
   return !quitRequested_;
+}
+
+int Engine::reloadShaders() {
+  if (!renderer_) return 0;
+  std::vector<std::string> errors;
+  const int replaced = renderer_->shaders().reloadAll(errors);
+  shaderErrors_.insert(shaderErrors_.end(), errors.begin(), errors.end());
+  return replaced;
 }
 
 int Engine::finish() {

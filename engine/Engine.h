@@ -15,6 +15,10 @@ struct EngineOptions {
   int maxFrames = 0;             // stop after this many frames; 0 = until the window closes
   double fixedDeltaTime = 0.0;   // > 0: every frame advances this many seconds (reproducible)
   bool finishEachFrame = false;  // wait for the GPU each frame, so frame times include it
+  // Shader hot reload: poll the sources' modification times (every 250 ms) and rebuild what
+  // changed; a failing edit keeps the last good program and is reported.
+  bool hotReloadShaders = true;
+  std::string shaderDirectory;   // empty = the platform's (source tree natively, embedded on web)
 };
 
 // The application: subclass it, build the scene in setup(), animate in update(), release in
@@ -49,6 +53,12 @@ class Engine {
   const RunStats& stats() const { return stats_; }
 
   void quit() { quitRequested_ = true; }
+
+  // Rebuilds every shader now (the browser's reload call; natively files are watched).
+  // Returns how many programs were replaced; failures go to shaderErrors().
+  int reloadShaders();
+  // Reports of hot-reload failures since the run began (the last good program was kept).
+  const std::vector<std::string>& shaderErrors() const { return shaderErrors_; }
   // Ends the run with exit code 1 after logging `message` (fatal errors in setup or update).
   void fail(const std::string& message);
   bool failed() const { return failed_; }
@@ -80,6 +90,8 @@ class Engine {
   double timeScale_ = 1.0;
   uint64_t frameCount_ = 0;
   int64_t lastFrameStartNs_ = -1;
+  int64_t lastShaderPollNs_ = 0;
+  std::vector<std::string> shaderErrors_;
   bool quitRequested_ = false, failed_ = false, deleteWhenFinished_ = false;
 };
 

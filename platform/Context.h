@@ -35,6 +35,9 @@ class Context {
   virtual std::vector<OwnedTarget> ownedTargets() const { return {}; }
   // Reads the output as tightly packed RGBA8, top row first.
   bool readOutput(std::vector<uint8_t>& rgba) const;
+  // Reads a float output as RGBA floats, top row first (false for 8-bit outputs).
+  bool readOutputFloat(std::vector<float>& rgba) const;
+  virtual bool hasFloatOutput() const { return false; }
 
  protected:
   Capabilities caps_;

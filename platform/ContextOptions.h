@@ -14,6 +14,9 @@ struct ContextOptions {
   int width = 1280, height = 720;
   std::string title = "Teardrop";
   std::vector<std::string> disabledExtensions;  // treated as absent by Capabilities
+  // Headless only: a float output (RGBA32F, or RGBA16F where only half floats render) for
+  // linear HDR readback in tests and references; RGBA8 otherwise.
+  bool floatOutput = false;
 };
 
 // Applies TEARDROP_API and TEARDROP_DISABLE_EXTENSIONS from the environment, then the

@@ -78,9 +78,23 @@ class EglContext final : public Context {
       return fail("eglMakeCurrent(EGL_NO_SURFACE)");
 
     caps_ = queryCapabilities(o.api, o.disabledExtensions);
+    caps_.formats.outputColor = "RGBA8";
+    if (o.floatOutput) {
+      if (caps_.colorBufferFloat.available) {
+        caps_.formats.outputColor = "RGBA32F";
+      } else if (caps_.colorBufferHalfFloat.available) {
+        caps_.formats.outputColor = "RGBA16F";
+      } else {
+        error = "a float output needs EXT_color_buffer_float or EXT_color_buffer_half_float (" +
+                caps_.colorBufferFloat.reason + "; " + caps_.colorBufferHalfFloat.reason + ")";
+        return false;
+      }
+    }
     output_ = std::make_unique<OffscreenOutput>();
-    return output_->allocate(o.width, o.height, error);
+    return output_->allocate(o.width, o.height, caps_.formats.outputColor, error);
   }
+
+  bool hasFloatOutput() const override { return output_->colorFormat() != "RGBA8"; }
 
   int width() const override { return output_->width(); }
   int height() const override { return output_->height(); }

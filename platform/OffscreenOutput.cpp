@@ -13,7 +13,19 @@ void OffscreenOutput::release() {
   fbo_ = color_ = depth_ = 0;
 }
 
-bool OffscreenOutput::allocate(int width, int height, std::string& error) {
+static GLenum internalFormat(const std::string& f) {
+  if (f == "RGBA32F") return GL_RGBA32F;
+  if (f == "RGBA16F") return GL_RGBA16F;
+  return GL_RGBA8;
+}
+
+static uint64_t bytesPerPixel(const std::string& f) {
+  return f == "RGBA32F" ? 16 : f == "RGBA16F" ? 8 : 4;
+}
+
+bool OffscreenOutput::allocate(int width, int height, const std::string& colorFormat,
+                               std::string& error) {
+  format_ = colorFormat;
   if (width < 0 || height < 0) {
     error = "output size " + std::to_string(width) + "x" + std::to_string(height) + " is negative";
     return false;
@@ -34,7 +46,7 @@ bool OffscreenOutput::allocate(int width, int height, std::string& error) {
   if (width > 0 && height > 0) {
     glGenRenderbuffers(1, &color_);
     glBindRenderbuffer(GL_RENDERBUFFER, color_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+    glRenderbufferStorage(GL_RENDERBUFFER, internalFormat(format_), width, height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
     glGenRenderbuffers(1, &depth_);
     glBindRenderbuffer(GL_RENDERBUFFER, depth_);
@@ -42,8 +54,8 @@ bool OffscreenOutput::allocate(int width, int height, std::string& error) {
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
-      error = "offscreen output " + std::to_string(width) + "x" + std::to_string(height) +
-              " is incomplete (status 0x" + std::to_string(status) + ")";
+      error = "offscreen output " + std::to_string(width) + "x" + std::to_string(height) + " " +
+              format_ + " is incomplete (status " + std::to_string(status) + ")";
       return false;
     }
   }
@@ -53,7 +65,7 @@ bool OffscreenOutput::allocate(int width, int height, std::string& error) {
 
 std::vector<OwnedTarget> OffscreenOutput::targets() const {
   const uint64_t pixels = static_cast<uint64_t>(width_) * static_cast<uint64_t>(height_);
-  return {{"output_color", "RGBA8", width_, height_, pixels * 4},
+  return {{"output_color", format_, width_, height_, pixels * bytesPerPixel(format_)},
           {"output_depth", "DEPTH_COMPONENT24", width_, height_, pixels * 4}};
 }
 

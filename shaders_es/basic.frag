@@ -3,17 +3,17 @@
 
 in vec2 v_uv;
 
-uniform vec3 u_color;
-#ifdef TD_TEXTURED
-uniform sampler2D u_texture;
+uniform vec3 color;
+#ifdef TD_DIFFUSE_MAP
+uniform sampler2D diffuseMap;
 #endif
 
 layout(location = 0) out vec4 o_color;
 
 void main() {
-  vec3 color = u_color;
-#ifdef TD_TEXTURED
-  color *= texture(u_texture, v_uv).rgb;
+  vec3 c = color;
+#ifdef TD_DIFFUSE_MAP
+  c *= texture(diffuseMap, v_uv).rgb;
 #endif
-  o_color = vec4(td_outputColor(color), 1.0);
+  o_color = vec4(td_outputColor(c), 1.0);
 }

@@ -1,12 +1,26 @@
 // Shared helpers, GLSL ES 3.00 like every body here; the platform adds the prologue.
 
-// Lighting happens in linear RGB; the framebuffer receives sRGB-encoded values. A non-finite
-// input becomes black, so NaN/Inf never reach the framebuffer.
+// Normalises, or returns `fallback` for a zero/NaN/huge vector (degenerate normals, a light at
+// the surface point): normalize(0) is undefined and would poison the pixel.
+vec3 td_safeNormalize(vec3 v, vec3 fallback) {
+  float len2 = dot(v, v);
+  return (len2 > 1e-24 && len2 < 1e30) ? v * inversesqrt(len2) : fallback;
+}
+
+// Lighting happens in linear RGB. The sRGB output (8-bit targets, the screen) is clamped and
+// encoded, and a non-finite value becomes black, so NaN/Inf never reach the framebuffer.
+// TD_LINEAR_OUTPUT (float targets: tests, references) keeps linear HDR values, clamped only
+// to the largest half float (65504) so RGBA16F targets never overflow to Inf; NaN is not
+// masked there, so a float readback proves the lighting itself stays finite.
 vec3 td_outputColor(vec3 linear) {
+#ifdef TD_LINEAR_OUTPUT
+  return min(max(linear, vec3(0.0)), vec3(65504.0));
+#else
   bvec3 bad = bvec3(isnan(linear.x) || isinf(linear.x), isnan(linear.y) || isinf(linear.y),
                     isnan(linear.z) || isinf(linear.z));
-  vec3 c = clamp(mix(linear, vec3(0.0), bvec3(bad)), 0.0, 1.0);
+  vec3 c = clamp(mix(linear, vec3(0.0), bad), 0.0, 1.0);
   vec3 lo = c * 12.92;
   vec3 hi = 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055;
   return mix(hi, lo, lessThanEqual(c, vec3(0.0031308)));
+#endif
 }

@@ -1,66 +1,60 @@
-// Phong shader (thesis 2.3.1 and 4.2, code 5): ambient + diffuse + specular per light, with
-// the Blinn half vector. Textured variant: the diffuse albedo comes from u_texture.
+// Phong shader (thesis 2.3.1 and 4.2, codes 5 and 6) with its variants:
+//   TD_DIFFUSE_MAP  the diffuse albedo comes from a texture (thesis "Phong V2");
+//   TD_NORMAL_MAP   a tangent-space normal map perturbs the normal (thesis 2.4.3);
+//   TD_RIM          adds rim lighting (thesis 2.3.2); the rim shader defines it.
 #include "common.glsl"
-
-#define TD_MAX_LIGHTS 8
+#include "lighting.glsl"
 
 in vec3 v_worldPos;
 in vec3 v_normal;
 in vec2 v_uv;
-
-uniform vec3 u_cameraPos;
-uniform vec3 u_color;          // diffuse albedo
-uniform vec3 u_ambient;
-uniform vec3 u_specular;
-uniform float u_specularPower;
-#ifdef TD_TEXTURED
-uniform sampler2D u_texture;
+#ifdef TD_NORMAL_MAP
+in vec4 v_tangent;
+uniform sampler2D normalMap;  // linear, xyz in [0,1] encoding [-1,1]
+uniform float normalScale;    // 0 flattens the map, 1 as authored
 #endif
 
-uniform int u_lightCount;
-uniform vec4 u_lightVector[TD_MAX_LIGHTS];   // w = 0: direction to the light; w = 1: position
-uniform vec3 u_lightAmbient[TD_MAX_LIGHTS];
-uniform vec3 u_lightDiffuse[TD_MAX_LIGHTS];
-uniform vec3 u_lightSpecular[TD_MAX_LIGHTS];
-uniform float u_lightRange[TD_MAX_LIGHTS];
+uniform vec3 diffuse;
+uniform vec3 ambient;
+uniform vec3 specular;
+uniform float shininess;
+#ifdef TD_DIFFUSE_MAP
+uniform sampler2D diffuseMap;
+#endif
+#ifdef TD_RIM
+uniform vec3 rimColor;
+uniform float rimPower;
+#endif
 
 layout(location = 0) out vec4 o_color;
 
-// Normalises, or returns `fallback` for a zero/NaN vector (degenerate normals, a light at the
-// surface point): normalize(0) is undefined and would poison the pixel.
-vec3 safeNormalize(vec3 v, vec3 fallback) {
-  float len2 = dot(v, v);
-  return (len2 > 1e-24 && !isinf(len2)) ? v * inversesqrt(len2) : fallback;
-}
-
 void main() {
-  vec3 albedo = u_color;
-#ifdef TD_TEXTURED
-  albedo *= texture(u_texture, v_uv).rgb;
+  TdSurface s;
+  s.position = v_worldPos;
+  s.normal = td_safeNormalize(v_normal, vec3(0.0, 1.0, 0.0));
+  if (!gl_FrontFacing) s.normal = -s.normal;
+  s.toEye = td_safeNormalize(td_cameraPosition.xyz - v_worldPos, s.normal);
+#ifdef TD_NORMAL_MAP
+  // Gram-Schmidt against the interpolated normal, then the bitangent from the handedness.
+  vec3 fallbackT = abs(s.normal.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0);
+  vec3 T = td_safeNormalize(v_tangent.xyz - s.normal * dot(s.normal, v_tangent.xyz),
+                            td_safeNormalize(cross(fallbackT, s.normal), fallbackT));
+  vec3 B = cross(s.normal, T) * (v_tangent.w < 0.0 ? -1.0 : 1.0);
+  vec3 m = texture(normalMap, v_uv).xyz * 2.0 - 1.0;
+  m.xy *= normalScale;
+  s.normal = td_safeNormalize(mat3(T, B, s.normal) * m, s.normal);
 #endif
-  vec3 N = safeNormalize(v_normal, vec3(0.0, 1.0, 0.0));
-  vec3 V = safeNormalize(u_cameraPos - v_worldPos, N);
-  if (!gl_FrontFacing) N = -N;
-
-  vec3 color = vec3(0.0);
-  for (int i = 0; i < TD_MAX_LIGHTS; ++i) {
-    if (i >= u_lightCount) break;
-    vec3 toLight = u_lightVector[i].xyz - v_worldPos * u_lightVector[i].w;
-    float attenuation = 1.0;
-    if (u_lightVector[i].w > 0.5) {
-      // Bounded at distance 0 (1/(1+d^2) <= 1) and exactly 0 at the light's range.
-      float d = length(toLight);
-      float window = clamp(1.0 - pow(d / u_lightRange[i], 4.0), 0.0, 1.0);
-      attenuation = window * window / (1.0 + d * d);
-    }
-    vec3 L = safeNormalize(toLight, N);
-    vec3 H = safeNormalize(L + V, N);
-    float nl = max(dot(N, L), 0.0);
-    float nh = max(dot(N, H), 0.0);
-    // pow(0, 0) is undefined in GLSL; a zero exponent means "no highlight falloff".
-    float spec = (nl > 0.0 && nh > 0.0) ? pow(nh, max(u_specularPower, 1e-4)) : 0.0;
-    color += u_lightAmbient[i] * u_ambient * albedo;
-    color += attenuation * (u_lightDiffuse[i] * albedo * nl + u_lightSpecular[i] * u_specular * spec);
-  }
-  o_color = vec4(td_outputColor(color), 1.0);
+  s.albedo = diffuse;
+#ifdef TD_DIFFUSE_MAP
+  s.albedo *= texture(diffuseMap, v_uv).rgb;
+#endif
+  s.ambient = ambient;
+  s.specular = specular;
+  s.shininess = shininess;
+  vec3 c = td_shade(s);
+#ifdef TD_RIM
+  float edge = 1.0 - max(dot(s.normal, s.toEye), 0.0);
+  c += edge > 0.0 ? rimColor * pow(edge, max(rimPower, 1e-4)) : vec3(0.0);
+#endif
+  o_color = vec4(td_outputColor(c), 1.0);
 }

@@ -4,6 +4,8 @@ include(GoogleTest)
 # CPU tests: no GL context (the engine's scene logic is testable without one).
 add_executable(teardrop_unit_tests
   unit/CameraTest.cpp
+  unit/FontAtlasTest.cpp
+  unit/DdsTest.cpp
   unit/ObjLoaderTest.cpp
   unit/PlatformOptionsTest.cpp
   unit/SceneTest.cpp

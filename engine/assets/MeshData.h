@@ -8,11 +8,14 @@
 
 namespace td {
 
-// Interleaved so one buffer and one attribute setup serve every shader (32 bytes).
+// Interleaved so one buffer and one attribute setup serve every shader (48 bytes).
+// tangent.xyz is the direction of increasing u, orthogonal to the normal; tangent.w = +-1 is
+// the handedness: bitangent = w * cross(normal, tangent.xyz).
 struct Vertex {
   glm::vec3 position{0.0f};
   glm::vec3 normal{0.0f, 1.0f, 0.0f};
   glm::vec2 uv{0.0f};
+  glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};
 };
 
 struct Bounds {

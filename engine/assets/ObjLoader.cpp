@@ -11,6 +11,8 @@
 
 #include <tiny_obj_loader.h>
 
+#include "Tangents.h"
+
 namespace td {
 
 namespace {
@@ -176,6 +178,7 @@ bool loadObj(const std::string& path, MeshData& out, std::string& error, ObjLoad
     }
     for (const auto& v : s.vertices)
       if (finiteVec(v.position)) s.bounds.expand(v.position);
+    generateTangents(s);
     s.materialIndex = m.material_ids.empty() ? -1 : m.material_ids[0];
     rep.triangles += s.triangleCount();
     rep.vertices += s.vertices.size();

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "Tangents.h"
+
 namespace td::primitives {
 
 namespace {
@@ -10,6 +12,7 @@ constexpr float kPi = 3.14159265358979323846f;
 void finish(MeshShape& s, const char* name) {
   s.name = name;
   for (const auto& v : s.vertices) s.bounds.expand(v.position);
+  generateTangents(s);
 }
 
 // Appends a (rows+1) x (cols+1) vertex grid and its two triangles per cell, wound so that the

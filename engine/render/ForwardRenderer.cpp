@@ -7,6 +7,7 @@
 
 #include "GpuMesh.h"
 #include "Renderer.h"
+#include "core/Log.h"
 #include "platform/gl.h"
 #include "scene/Camera.h"
 #include "scene/Light.h"
@@ -16,34 +17,65 @@
 namespace td {
 
 namespace {
+
 float linearToSrgb(float c) {
   c = std::clamp(std::isfinite(c) ? c : 0.0f, 0.0f, 1.0f);
   return c <= 0.0031308f ? c * 12.92f : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
 }
+
+// World-space bounds of a local box under `m` (the box of its eight transformed corners).
+Bounds transformBounds(const Bounds& b, const glm::mat4& m) {
+  Bounds out;
+  if (b.empty()) return out;
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 corner{i & 1 ? b.max.x : b.min.x, i & 2 ? b.max.y : b.min.y,
+                           i & 4 ? b.max.z : b.min.z};
+    out.expand(glm::vec3(m * glm::vec4(corner, 1.0f)));
+  }
+  return out;
+}
+
+// Whether a point light's sphere of influence touches a box (closest point on the box).
+bool reaches(const GpuLight& light, const Bounds& box) {
+  if (light.position.w < 0.5f) return true;  // directional: everywhere
+  if (box.empty()) return false;
+  const glm::vec3 p(light.position);
+  const glm::vec3 closest = glm::clamp(p, box.min, box.max);
+  const float range = light.diffuse.a;
+  return glm::dot(closest - p, closest - p) <= range * range;
+}
+
+GpuLight toGpu(const Light& l) {
+  GpuLight g{};
+  const glm::mat4 w = l.owner().transform().worldMatrix();
+  if (l.type == Light::Type::Directional) {
+    const glm::vec3 towards = -glm::vec3(w * glm::vec4(0, 0, -1, 0));
+    const float len = glm::length(towards);
+    g.position = glm::vec4(len > 0 ? towards / len : glm::vec3(0, 1, 0), 0.0f);
+  } else {
+    g.position = glm::vec4(glm::vec3(w[3]), 1.0f);
+  }
+  const float i = std::isfinite(l.intensity) ? std::max(l.intensity, 0.0f) : 0.0f;
+  g.diffuse = glm::vec4(l.diffuse * i, std::max(l.range, 1e-4f));
+  g.specular = glm::vec4(l.specular * i, 0.0f);
+  g.ambient = glm::vec4(l.ambient * i, 0.0f);
+  return g;
+}
+
 }  // namespace
 
-ForwardRenderer::ForwardRenderer(const platform::Capabilities& caps) : caps_(caps) {
-  defaultMaterial_.name = "default";
+ForwardRenderer::ForwardRenderer(const platform::Capabilities& caps, std::string shaderDirectory)
+    : caps_(caps), shaders_(caps.api, std::move(shaderDirectory)) {
+  defaultMaterial_ = Material::phong(glm::vec3(0.7f));
+  defaultMaterial_->setName("default");
 }
 
 ForwardRenderer::~ForwardRenderer() = default;
 
-std::vector<std::string> ForwardRenderer::programNames() const {
-  std::vector<std::string> names;
-  for (const auto& [key, shader] : programs_) names.push_back(key);
-  return names;
-}
-
-Shader* ForwardRenderer::program(const Material& m, std::string& error) {
-  std::vector<std::string> defines;
-  if (m.texture) defines.push_back("TD_TEXTURED");
-  std::string key = shadingModelName(m.model);
-  for (const auto& d : defines) key += "+" + d;
-  auto it = programs_.find(key);
-  if (it != programs_.end()) return it->second.get();
-  auto shader = Shader::load(caps_.api, shadingModelName(m.model), defines, error);
-  if (!shader) return nullptr;
-  return (programs_[key] = std::move(shader)).get();
+Shader* ForwardRenderer::programFor(const Material& m, std::string& error) {
+  std::vector<std::string> defines = m.defines();
+  if (linearOutput_) defines.push_back("TD_LINEAR_OUTPUT");
+  return shaders_.get(m.shader(), defines, error);
 }
 
 bool ForwardRenderer::render(Scene& scene, const RenderTarget& target, FrameStats& stats,
@@ -54,6 +86,11 @@ bool ForwardRenderer::render(Scene& scene, const RenderTarget& target, FrameStat
     stats.culledPasses.push_back("forward");
     stats.memory = memory_;
     return true;
+  }
+  if (!frameUniforms_) frameUniforms_ = std::make_unique<FrameUniforms>(memory_);
+  if (validatedGeneration_ != shaders_.generation()) {
+    validated_.clear();  // hot-reloaded programs must be checked again
+    validatedGeneration_ = shaders_.generation();
   }
   stats.passes.push_back("forward");
   glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
@@ -68,39 +105,36 @@ bool ForwardRenderer::render(Scene& scene, const RenderTarget& target, FrameStat
   // Shaders write sRGB-encoded colour (portable: default framebuffers differ in sRGB support
   // between GL, GLES and WebGL), so the clear colour is encoded the same way.
   const glm::vec3 bg = scene.background;
-  glClearColor(linearToSrgb(bg.r), linearToSrgb(bg.g), linearToSrgb(bg.b), 1.0f);
+  if (linearOutput_) glClearColor(bg.r, bg.g, bg.b, 1.0f);
+  else glClearColor(linearToSrgb(bg.r), linearToSrgb(bg.g), linearToSrgb(bg.b), 1.0f);
   glClearDepthf(1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
   Camera* camera = scene.currentCamera();
   if (camera) {
     camera->setAspectFromSize(target.width, target.height);
-    const glm::mat4 viewProj = camera->projectionMatrix() * camera->viewMatrix();
-    const glm::vec3 cameraPos = camera->owner().transform().worldPosition();
-
-    // Lights, in world space. w = 0: direction towards the light; w = 1: position.
-    glm::vec4 lightVec[kMaxLights];
-    glm::vec3 lightAmbient[kMaxLights], lightDiffuse[kMaxLights], lightSpecular[kMaxLights];
-    float lightRange[kMaxLights];
-    int lightCount = 0;
-    for (Light* l : scene.lights()) {
-      if (lightCount == kMaxLights) break;
-      const Transform& t = l->owner().transform();
-      const glm::mat4 w = t.worldMatrix();
-      if (l->type == Light::Type::Directional) {
-        glm::vec3 towards = -glm::vec3(w * glm::vec4(0, 0, -1, 0));
-        const float len = glm::length(towards);
-        lightVec[lightCount] = glm::vec4(len > 0 ? towards / len : glm::vec3(0, 1, 0), 0.0f);
-      } else {
-        lightVec[lightCount] = glm::vec4(glm::vec3(w[3]), 1.0f);
-      }
-      lightAmbient[lightCount] = l->ambient * l->intensity;
-      lightDiffuse[lightCount] = l->diffuse * l->intensity;
-      lightSpecular[lightCount] = l->specular * l->intensity;
-      lightRange[lightCount] = std::max(l->range, 1e-4f);
-      ++lightCount;
+    GpuFrameBlock block{};
+    block.view = camera->viewMatrix();
+    block.projection = camera->projectionMatrix();
+    block.viewProjection = block.projection * block.view;
+    block.cameraPosition = glm::vec4(camera->owner().transform().worldPosition(), 1.0f);
+    const std::vector<Light*> lights = scene.lights();
+    int count = 0;
+    for (Light* l : lights) {
+      if (count == kMaxLights) break;
+      block.lights[count++] = toGpu(*l);
     }
+    stats.lights = count;
+    if (int(lights.size()) > kMaxLights) {
+      stats.lightsDropped = int(lights.size()) - kMaxLights;
+      log::warning() << "the scene has " << lights.size() << " lights; the first " << kMaxLights
+                     << " are used";
+    }
+    block.lightCount = glm::ivec4(count, 0, 0, 0);
+    frameUniforms_->upload(block);
+    ++stats.frameBlockUploads;
 
+    std::vector<bool> lightUsed(size_t(count), false);
     for (const auto& object : scene.objects()) {
       if (!object->active()) continue;
       Mesh* mesh = object->getComponent<Mesh>();
@@ -111,49 +145,51 @@ bool ForwardRenderer::render(Scene& scene, const RenderTarget& target, FrameStat
       const glm::mat4 model = object->transform().worldMatrix();
       // Inverse-transpose keeps normals perpendicular under non-uniform scale.
       const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(model)));
+      const Bounds worldBounds = transformBounds(mesh->data()->bounds(), model);
+      // Only the lights whose range reaches the object are evaluated for it.
+      glm::ivec4 lightIndex[kMaxLights / 4] = {};
+      int objectLights = 0;
+      for (int i = 0; i < count; ++i) {
+        if (!reaches(block.lights[i], worldBounds)) {
+          ++stats.lightObjectPairsCulled;
+          continue;
+        }
+        lightIndex[objectLights / 4][objectLights % 4] = i;
+        ++objectLights;
+        lightUsed[size_t(i)] = true;
+      }
       ++stats.objectsDrawn;
-      for (size_t i = 0; i < gpu.shapes().size(); ++i) {
-        const auto& shape = gpu.shapes()[i];
+      for (size_t s = 0; s < gpu.shapes().size(); ++s) {
+        const auto& shape = gpu.shapes()[s];
         if (shape.indexCount == 0) continue;
-        const Material* m = renderer->materialFor(i);
-        if (!m) m = &defaultMaterial_;
-        Shader* shader = program(*m, error);
-        if (!shader) return false;
-        glUseProgram(shader->program());
-        glUniformMatrix4fv(shader->uniform("u_model"), 1, GL_FALSE, glm::value_ptr(model));
-        glUniformMatrix4fv(shader->uniform("u_viewProj"), 1, GL_FALSE, glm::value_ptr(viewProj));
-        glUniformMatrix3fv(shader->uniform("u_normalMatrix"), 1, GL_FALSE,
+        const Material* m = renderer->materialFor(s);
+        if (!m) m = defaultMaterial_.get();
+        Shader* program = programFor(*m, error);
+        if (!program) return false;
+        auto key = std::make_tuple(m, m->revision(), static_cast<const Shader*>(program));
+        if (!validated_.count(key)) {
+          if (!m->validate(*program, error)) return false;
+          validated_[key] = true;
+        }
+        glUseProgram(program->program());
+        glUniformMatrix4fv(program->uniform("td_model"), 1, GL_FALSE, glm::value_ptr(model));
+        glUniformMatrix3fv(program->uniform("td_normalMatrix"), 1, GL_FALSE,
                            glm::value_ptr(normalMatrix));
-        glUniform3fv(shader->uniform("u_color"), 1, glm::value_ptr(m->color));
-        if (m->model == ShadingModel::Phong) {
-          glUniform3fv(shader->uniform("u_cameraPos"), 1, glm::value_ptr(cameraPos));
-          glUniform3fv(shader->uniform("u_ambient"), 1, glm::value_ptr(m->ambient));
-          glUniform3fv(shader->uniform("u_specular"), 1, glm::value_ptr(m->specular));
-          glUniform1f(shader->uniform("u_specularPower"), m->specularPower);
-          glUniform1i(shader->uniform("u_lightCount"), lightCount);
-          if (lightCount > 0) {
-            glUniform4fv(shader->uniform("u_lightVector"), lightCount, &lightVec[0].x);
-            glUniform3fv(shader->uniform("u_lightAmbient"), lightCount, &lightAmbient[0].x);
-            glUniform3fv(shader->uniform("u_lightDiffuse"), lightCount, &lightDiffuse[0].x);
-            glUniform3fv(shader->uniform("u_lightSpecular"), lightCount, &lightSpecular[0].x);
-            glUniform1fv(shader->uniform("u_lightRange"), lightCount, lightRange);
-          }
-        }
-        if (m->texture) {
-          m->texture->bind(0, memory_);
-          glUniform1i(shader->uniform("u_texture"), 0);
-        }
+        glUniform1i(program->uniform("td_objectLightCount"), objectLights);
+        glUniform4iv(program->uniform("td_objectLights"), kMaxLights / 4, &lightIndex[0].x);
+        stats.uniformCalls += 4 + m->apply(*program, 0, memory_);
         glBindVertexArray(shape.vao);
         glDrawElements(GL_TRIANGLES, shape.indexCount, GL_UNSIGNED_INT, nullptr);
         ++stats.drawCalls;
         stats.triangles += shape.indexCount / 3;
       }
     }
+    for (bool used : lightUsed) stats.lightsSkipped += used ? 0 : 1;
     glBindVertexArray(0);
     glUseProgram(0);
   }
   stats.memory = memory_;
-  stats.programs = programNames();
+  stats.programs = shaders_.programNames();
   const GLenum glError = glGetError();
   if (glError != GL_NO_ERROR) {
     error = "forward pass: GL error 0x" + std::to_string(glError);

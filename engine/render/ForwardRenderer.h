@@ -2,11 +2,13 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <tuple>
 
 #include "FrameStats.h"
+#include "FrameUniforms.h"
 #include "GpuMemory.h"
 #include "Material.h"
-#include "Shader.h"
+#include "ShaderLibrary.h"
 #include "platform/Capabilities.h"
 
 namespace td {
@@ -20,27 +22,34 @@ struct RenderTarget {
 };
 
 // The thesis' MainRenderer: one pass that draws every enabled Renderer with its material's
-// program, lit by the scene's lights. Shader variants are compiled on first use, so only the
-// variants a scene uses exist.
+// program. Camera matrices and lights live in one uniform block uploaded once per frame; each
+// draw sends only its model matrices and the indices of the lights that reach its bounds.
 class ForwardRenderer {
  public:
-  static constexpr int kMaxLights = 8;
-  explicit ForwardRenderer(const platform::Capabilities& caps);
+  ForwardRenderer(const platform::Capabilities& caps, std::string shaderDirectory);
   ~ForwardRenderer();
 
-  // Draws `scene` into `target`. False with `error` (e.g. a shader that does not compile,
-  // which is never replaced by a silent fallback).
+  // Draws `scene` into `target`. False with `error` (a shader that does not compile, a
+  // material that does not fit its shader): never replaced by a silent fallback.
   bool render(Scene& scene, const RenderTarget& target, FrameStats& stats, std::string& error);
 
+  // Linear output: shaders write linear HDR values (into a float target) instead of sRGB.
+  void setLinearOutput(bool on) { linearOutput_ = on; }
+
   GpuMemory& memory() { return memory_; }
-  std::vector<std::string> programNames() const;
+  ShaderLibrary& shaders() { return shaders_; }
 
  private:
-  Shader* program(const Material& m, std::string& error);
+  Shader* programFor(const Material& m, std::string& error);
   const platform::Capabilities& caps_;
   GpuMemory memory_;
-  std::map<std::string, std::unique_ptr<Shader>> programs_;
-  Material defaultMaterial_;
+  ShaderLibrary shaders_;
+  std::unique_ptr<FrameUniforms> frameUniforms_;
+  std::shared_ptr<Material> defaultMaterial_;
+  // (material, its revision, program) pairs already validated.
+  std::map<std::tuple<const Material*, uint64_t, const Shader*>, bool> validated_;
+  uint64_t validatedGeneration_ = 0;
+  bool linearOutput_ = false;
 };
 
 }  // namespace td

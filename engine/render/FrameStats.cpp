@@ -27,6 +27,11 @@ std::string RunStats::toJson() const {
   j.endArray();
   j.field("draw_calls", f.drawCalls).field("triangles", f.triangles);
   j.field("objects_drawn", f.objectsDrawn);
+  j.key("lights").beginObject().field("in_block", f.lights).field("dropped", f.lightsDropped);
+  j.field("skipped", f.lightsSkipped).field("object_pairs_culled", f.lightObjectPairsCulled);
+  j.endObject();
+  j.key("uniform_uploads").beginObject().field("frame_block", f.frameBlockUploads);
+  j.field("per_draw_calls", f.uniformCalls).endObject();
   j.field("gpu_bytes", f.memory.total());
   j.key("gpu_bytes_by_kind").beginObject();
   j.field("buffers", f.memory.bufferBytes).field("textures", f.memory.textureBytes);
@@ -39,6 +44,9 @@ std::string RunStats::toJson() const {
   j.endArray();
   j.key("programs").beginArray();
   for (const auto& p : f.programs) j.value(p);
+  j.endArray();
+  j.key("shader_errors").beginArray();
+  for (const auto& e : f.shaderErrors) j.value(e);
   j.endArray();
   j.field("frame_ms", median(frameMs));
   j.key("frame_ms_all").beginArray();

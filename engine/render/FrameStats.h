@@ -20,9 +20,16 @@ struct FrameStats {
   int drawCalls = 0;
   int64_t triangles = 0;
   int objectsDrawn = 0;
+  int lights = 0;                  // in the frame's light block
+  int lightsDropped = 0;           // beyond the block's capacity
+  int lightsSkipped = 0;           // whose range reaches no drawn object
+  int lightObjectPairsCulled = 0;  // (light, object) pairs not evaluated: out of range
+  int frameBlockUploads = 0;       // per-frame uniform block uploads (1 when anything drew)
+  int uniformCalls = 0;            // per-draw glUniform* calls
   std::vector<RenderTargetStat> renderTargets;
   GpuMemory memory;
   std::vector<std::string> programs;  // shader variants compiled so far
+  std::vector<std::string> shaderErrors;  // hot-reload failures this frame (last good kept)
 };
 
 // Statistics of a run, as written by `teardrop render --stats`.

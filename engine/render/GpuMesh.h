@@ -8,7 +8,7 @@
 namespace td {
 
 // GPU copy of a MeshData: one VAO + vertex buffer + index buffer per shape (thesis: "GPU
-// buffers per shape"). Attribute locations: 0 position, 1 normal, 2 uv, for every shader.
+// buffers per shape"). Attribute locations: 0 position, 1 normal, 2 uv, 3 tangent, for every shader.
 class GpuMesh {
  public:
   struct Shape {

@@ -1,35 +1,165 @@
 #include "Material.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+
+#include <glm/gtc/type_ptr.hpp>
+
+#include "Shader.h"
+#include "platform/gl.h"
 
 namespace td {
 
-const char* shadingModelName(ShadingModel m) {
-  switch (m) {
-    case ShadingModel::Basic: return "basic";
-    case ShadingModel::Phong: return "phong";
+namespace {
+
+UniformType typeOf(const MaterialValue& v) {
+  switch (v.index()) {
+    case 0: return UniformType::Float;
+    case 1: return UniformType::Int;
+    case 2: return UniformType::Vec2;
+    case 3: return UniformType::Vec3;
+    case 4: return UniformType::Vec4;
+    default: return UniformType::Sampler2D;
   }
-  return "basic";
 }
 
-std::shared_ptr<Material> Material::basic(const glm::vec3& color, std::shared_ptr<Texture> tex) {
-  auto m = std::make_shared<Material>();
-  m->name = "basic";
-  m->model = ShadingModel::Basic;
-  m->color = color;
-  m->texture = std::move(tex);
+// diffuseMap -> TD_DIFFUSE_MAP
+std::string defineFor(const std::string& name) {
+  std::string d = "TD_";
+  for (size_t i = 0; i < name.size(); ++i) {
+    const char c = name[i];
+    if (std::isupper(static_cast<unsigned char>(c)) && i > 0) d += '_';
+    d += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  }
+  return d;
+}
+
+bool isEngineUniform(const std::string& name) { return name.rfind("td_", 0) == 0; }
+
+}  // namespace
+
+const char* materialValueTypeName(const MaterialValue& v) { return uniformTypeName(typeOf(v)); }
+
+Material::Material(std::string shader, std::string name)
+    : shader_(std::move(shader)), name_(name.empty() ? shader_ : std::move(name)) {}
+
+Material& Material::set(const std::string& uniform, MaterialValue value) {
+  params_[uniform] = std::move(value);
+  ++revision_;
+  return *this;
+}
+
+const MaterialValue* Material::get(const std::string& uniform) const {
+  auto it = params_.find(uniform);
+  return it == params_.end() ? nullptr : &it->second;
+}
+
+std::vector<std::string> Material::defines() const {
+  std::vector<std::string> out;
+  for (const auto& [name, value] : params_)
+    if (std::holds_alternative<std::shared_ptr<Texture>>(value) &&
+        std::get<std::shared_ptr<Texture>>(value))
+      out.push_back(defineFor(name));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool Material::validate(const Shader& program, std::string& error) const {
+  const std::string who = "material '" + name_ + "' (shader '" + program.name() + "')";
+  for (const auto& [name, value] : params_) {
+    const UniformInfo* u = program.find(name);
+    if (!u) {
+      error = who + ": the shader has no active uniform '" + name + "'";
+      return false;
+    }
+    if (u->type != typeOf(value)) {
+      error = who + ": uniform '" + name + "' is " + uniformTypeName(u->type) + ", the material gives " +
+              materialValueTypeName(value);
+      return false;
+    }
+    if (typeOf(value) == UniformType::Sampler2D && !std::get<std::shared_ptr<Texture>>(value)) {
+      error = who + ": texture '" + name + "' is null";
+      return false;
+    }
+  }
+  for (const UniformInfo& u : program.uniforms()) {
+    if (isEngineUniform(u.name) || params_.count(u.name)) continue;
+    error = who + ": uniform '" + u.name + "' (" + uniformTypeName(u.type) + ") is not set";
+    return false;
+  }
+  return true;
+}
+
+int Material::apply(const Shader& program, unsigned firstUnit, GpuMemory& memory) const {
+  int calls = 0;
+  unsigned unit = firstUnit;
+  for (const auto& [name, value] : params_) {
+    const int loc = program.uniform(name);
+    if (loc < 0) continue;
+    ++calls;
+    switch (value.index()) {
+      case 0: glUniform1f(loc, std::get<float>(value)); break;
+      case 1: glUniform1i(loc, std::get<int>(value)); break;
+      case 2: glUniform2fv(loc, 1, glm::value_ptr(std::get<glm::vec2>(value))); break;
+      case 3: glUniform3fv(loc, 1, glm::value_ptr(std::get<glm::vec3>(value))); break;
+      case 4: glUniform4fv(loc, 1, glm::value_ptr(std::get<glm::vec4>(value))); break;
+      default:
+        std::get<std::shared_ptr<Texture>>(value)->bind(unit, memory);
+        glUniform1i(loc, int(unit++));
+    }
+  }
+  return calls;
+}
+
+std::shared_ptr<Material> Material::basic(const glm::vec3& color,
+                                          std::shared_ptr<Texture> diffuseMap) {
+  auto m = std::make_shared<Material>("basic");
+  m->set("color", color);
+  if (diffuseMap) m->set("diffuseMap", std::move(diffuseMap));
   return m;
 }
 
+static void setPhong(Material& m, const glm::vec3& diffuse, const glm::vec3& specular,
+                     float shininess) {
+  m.set("diffuse", diffuse);
+  m.set("ambient", glm::vec3(1.0f));
+  m.set("specular", specular);
+  m.set("shininess", shininess);
+}
+
 std::shared_ptr<Material> Material::phong(const glm::vec3& diffuse, const glm::vec3& specular,
-                                          float power, std::shared_ptr<Texture> tex) {
-  auto m = std::make_shared<Material>();
-  m->name = "phong";
-  m->model = ShadingModel::Phong;
-  m->color = diffuse;
-  m->specular = specular;
-  m->specularPower = power;
-  m->texture = std::move(tex);
+                                          float shininess, std::shared_ptr<Texture> diffuseMap) {
+  auto m = std::make_shared<Material>("phong");
+  setPhong(*m, diffuse, specular, shininess);
+  if (diffuseMap) m->set("diffuseMap", std::move(diffuseMap));
+  return m;
+}
+
+std::shared_ptr<Material> Material::rim(const glm::vec3& diffuse, const glm::vec3& rimColor,
+                                        float rimPower) {
+  auto m = std::make_shared<Material>("rim");
+  setPhong(*m, diffuse, glm::vec3(0.3f), 24.0f);
+  m->set("rimColor", rimColor);
+  m->set("rimPower", rimPower);
+  return m;
+}
+
+std::shared_ptr<Material> Material::matcap(std::shared_ptr<Texture> matcap) {
+  auto m = std::make_shared<Material>("matcap");
+  m->set("matcap", std::move(matcap));
+  return m;
+}
+
+std::shared_ptr<Material> Material::normalMapped(const glm::vec3& diffuse,
+                                                 std::shared_ptr<Texture> normalMap,
+                                                 float normalScale,
+                                                 std::shared_ptr<Texture> diffuseMap) {
+  auto m = std::make_shared<Material>("phong", "normal-mapped");
+  setPhong(*m, diffuse, glm::vec3(0.4f), 48.0f);
+  m->set("normalMap", std::move(normalMap));
+  m->set("normalScale", normalScale);
+  if (diffuseMap) m->set("diffuseMap", std::move(diffuseMap));
   return m;
 }
 

@@ -1,6 +1,9 @@
 #pragma once
+#include <map>
 #include <memory>
 #include <string>
+#include <variant>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -8,27 +11,64 @@
 
 namespace td {
 
-// How a surface is shaded (thesis 4.2). Each model is one shaders_es/ program; a texture turns
-// on its TD_TEXTURED variant.
-enum class ShadingModel { Basic, Phong };
-const char* shadingModelName(ShadingModel m);  // "basic", "phong": also the shader's file name
+class Shader;
+struct GpuMemory;
 
-// Colours are linear RGB. Use srgb() to enter colours picked in an sRGB colour picker.
-struct Material {
-  std::string name = "material";
-  ShadingModel model = ShadingModel::Phong;
-  glm::vec3 color{0.8f};           // basic: flat colour; phong: diffuse albedo
-  glm::vec3 ambient{1.0f};         // phong: multiplies the lights' ambient terms
-  glm::vec3 specular{0.5f};        // phong: specular albedo
-  float specularPower = 32.0f;     // phong: Blinn-Phong exponent
-  std::shared_ptr<Texture> texture;  // modulates `color` when set
+using MaterialValue = std::variant<float, int, glm::vec2, glm::vec3, glm::vec4,
+                                   std::shared_ptr<Texture>>;
+const char* materialValueTypeName(const MaterialValue& v);  // "float", "vec3", "sampler2D"...
 
+// How a surface looks: a shader (a shaders_es/ program name) and its parameters, set by the
+// uniform's name. Parameters are checked against the compiled program's reflection when the
+// material is first drawn: an unknown name, a wrong type or a uniform left unset is an error
+// naming the material, the uniform and both types, never a silently black surface.
+// Texture parameters also select the shader variant: setting "normalMap" compiles the program
+// with TD_NORMAL_MAP defined, so only the variants a scene uses exist.
+// Colours are linear RGB (td::srgb() converts picker values).
+class Material {
+ public:
+  explicit Material(std::string shader, std::string name = "");
+
+  Material& set(const std::string& uniform, MaterialValue value);
+  const MaterialValue* get(const std::string& uniform) const;
+  const std::string& shader() const { return shader_; }
+  const std::string& name() const { return name_; }
+  void setName(std::string n) { name_ = std::move(n); }
+  const std::map<std::string, MaterialValue>& params() const { return params_; }
+  uint64_t revision() const { return revision_; }  // bumps on every set()
+
+  // TD_<NAME> for each texture parameter (diffuseMap -> TD_DIFFUSE_MAP), sorted.
+  std::vector<std::string> defines() const;
+
+  // Checks every parameter against `program` and that every material uniform of the program
+  // (all but the engine's td_* ones) is set. False with `error` explaining the first problem.
+  bool validate(const Shader& program, std::string& error) const;
+  // Uploads the parameters (textures from unit `firstUnit` on). Returns the number of
+  // glUniform calls made. Call validate() first.
+  int apply(const Shader& program, unsigned firstUnit, GpuMemory& memory) const;
+
+  // The thesis' materials, with every parameter set to a sensible default.
   static std::shared_ptr<Material> basic(const glm::vec3& color,
-                                         std::shared_ptr<Texture> texture = nullptr);
+                                         std::shared_ptr<Texture> diffuseMap = nullptr);
   static std::shared_ptr<Material> phong(const glm::vec3& diffuse,
                                          const glm::vec3& specular = glm::vec3(0.5f),
-                                         float specularPower = 32.0f,
-                                         std::shared_ptr<Texture> texture = nullptr);
+                                         float shininess = 32.0f,
+                                         std::shared_ptr<Texture> diffuseMap = nullptr);
+  // Phong plus a rim term: rimColor * (1 - N.V)^rimPower (thesis 2.3.2).
+  static std::shared_ptr<Material> rim(const glm::vec3& diffuse, const glm::vec3& rimColor,
+                                       float rimPower = 3.0f);
+  // Spherical environment mapping with a matcap texture (thesis 4.2).
+  static std::shared_ptr<Material> matcap(std::shared_ptr<Texture> matcap);
+  // Phong with a tangent-space normal map (thesis 2.4.3); the map must be Linear.
+  static std::shared_ptr<Material> normalMapped(const glm::vec3& diffuse,
+                                                std::shared_ptr<Texture> normalMap,
+                                                float normalScale = 1.0f,
+                                                std::shared_ptr<Texture> diffuseMap = nullptr);
+
+ private:
+  std::string shader_, name_;
+  std::map<std::string, MaterialValue> params_;
+  uint64_t revision_ = 0;
 };
 
 glm::vec3 srgb(float r, float g, float b);  // sRGB-encoded 0..1 -> linear

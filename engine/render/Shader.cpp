@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
 #include <memory>
@@ -59,6 +60,12 @@ bool expandIncludes(const std::string& dir, const std::string& fileName, const s
     std::smatch m;
     if (!std::regex_match(line, m, includeRe)) {
       out += line + "\n";
+      continue;
+    }
+    // Include-once: a file pulled in twice in one stage (frame.glsl by two includes) would
+    // redeclare its uniforms.
+    if (std::find(files.begin(), files.end(), m[1].str()) != files.end()) {
+      out += "\n";
       continue;
     }
     std::string included;
@@ -126,22 +133,25 @@ Shader::~Shader() {
   if (program_) glDeleteProgram(program_);
 }
 
-std::unique_ptr<Shader> Shader::load(platform::Api api, const std::string& name,
-                                     const std::vector<std::string>& defines, std::string& error) {
-  const std::string dir = platform::shaderDirectory();
+std::unique_ptr<Shader> Shader::load(platform::Api api, const std::string& dir,
+                                     const std::string& name,
+                                     const std::vector<std::string>& defines, std::string& error,
+                                     std::vector<std::string>* filesRead) {
   std::string vs, fs;
   if (!readFile(dir + "/" + name + ".vert", vs, error)) return nullptr;
   if (!readFile(dir + "/" + name + ".frag", fs, error)) return nullptr;
-  return fromSources(api, name, vs, fs, defines, error);
+  return fromSources(api, name, vs, fs, defines, error, dir, filesRead);
 }
 
 std::unique_ptr<Shader> Shader::fromSources(platform::Api api, const std::string& name,
                                             const std::string& vertexBody,
                                             const std::string& fragmentBody,
                                             const std::vector<std::string>& defines,
-                                            std::string& error) {
+                                            std::string& error, const std::string& includeDir,
+                                            std::vector<std::string>* filesRead) {
   using platform::ShaderStage;
-  const std::string dir = platform::shaderDirectory();
+  const std::string dir = includeDir.empty() ? platform::shaderDirectory() : includeDir;
+  if (filesRead) filesRead->clear();
   std::string label = name;
   for (const auto& d : defines) label += "+" + d;
 
@@ -160,6 +170,10 @@ std::unique_ptr<Shader> Shader::fromSources(platform::Api api, const std::string
     if (!expandIncludes(dir, name + ext, *sources[i].second, expanded, files, error)) {
       cleanup();
       return nullptr;
+    }
+    if (filesRead) {
+      filesRead->push_back(dir + "/" + name + ext);
+      for (size_t f = 1; f < files.size(); ++f) filesRead->push_back(dir + "/" + files[f]);
     }
     const std::string full = platform::assembleShader(api, stage, defines, expanded);
     stages[i] = glCreateShader(stage == ShaderStage::Vertex ? GL_VERTEX_SHADER : GL_FRAGMENT_SHADER);
@@ -184,6 +198,7 @@ std::unique_ptr<Shader> Shader::fromSources(platform::Api api, const std::string
   glBindAttribLocation(shader->program_, 0, "a_position");
   glBindAttribLocation(shader->program_, 1, "a_normal");
   glBindAttribLocation(shader->program_, 2, "a_uv");
+  glBindAttribLocation(shader->program_, 3, "a_tangent");
   glLinkProgram(shader->program_);
   cleanup();
   GLint linked = GL_FALSE;
@@ -192,15 +207,80 @@ std::unique_ptr<Shader> Shader::fromSources(platform::Api api, const std::string
     error = "shader '" + label + "': link failed\n" + infoLog(shader->program_, true);
     return nullptr;
   }
+  shader->reflect();
   return shader;
 }
 
-int Shader::uniform(const char* name) const {
-  auto it = locations_.find(name);
-  if (it != locations_.end()) return it->second;
-  const int loc = glGetUniformLocation(program_, name);
-  locations_.emplace(name, loc);
-  return loc;
+const char* uniformTypeName(UniformType t) {
+  switch (t) {
+    case UniformType::Float: return "float";
+    case UniformType::Vec2: return "vec2";
+    case UniformType::Vec3: return "vec3";
+    case UniformType::Vec4: return "vec4";
+    case UniformType::Int: return "int";
+    case UniformType::IVec4: return "ivec4";
+    case UniformType::Mat3: return "mat3";
+    case UniformType::Mat4: return "mat4";
+    case UniformType::Sampler2D: return "sampler2D";
+    case UniformType::Other: return "other";
+  }
+  return "other";
+}
+
+static UniformType fromGlType(GLenum t) {
+  switch (t) {
+    case GL_FLOAT: return UniformType::Float;
+    case GL_FLOAT_VEC2: return UniformType::Vec2;
+    case GL_FLOAT_VEC3: return UniformType::Vec3;
+    case GL_FLOAT_VEC4: return UniformType::Vec4;
+    case GL_INT: return UniformType::Int;
+    case GL_INT_VEC4: return UniformType::IVec4;
+    case GL_FLOAT_MAT3: return UniformType::Mat3;
+    case GL_FLOAT_MAT4: return UniformType::Mat4;
+    case GL_SAMPLER_2D: return UniformType::Sampler2D;
+    default: return UniformType::Other;
+  }
+}
+
+void Shader::reflect() {
+  GLint count = 0, maxLength = 0;
+  glGetProgramiv(program_, GL_ACTIVE_UNIFORMS, &count);
+  glGetProgramiv(program_, GL_ACTIVE_UNIFORM_MAX_LENGTH, &maxLength);
+  std::string buffer(static_cast<size_t>(std::max(maxLength, 1)), '\0');
+  for (GLuint i = 0; i < GLuint(count); ++i) {
+    GLint blockIndex = -1;
+    glGetActiveUniformsiv(program_, 1, &i, GL_UNIFORM_BLOCK_INDEX, &blockIndex);
+    if (blockIndex != -1) continue;  // block members are set through their buffer
+    GLsizei length = 0;
+    GLint size = 0;
+    GLenum type = 0;
+    glGetActiveUniform(program_, i, GLsizei(buffer.size()), &length, &size, &type, buffer.data());
+    std::string name(buffer.data(), size_t(length));
+    if (name.size() > 3 && name.compare(name.size() - 3, 3, "[0]") == 0) name.resize(name.size() - 3);
+    UniformInfo info{name, glGetUniformLocation(program_, name.c_str()), fromGlType(type), size};
+    byName_[name] = uniforms_.size();
+    uniforms_.push_back(std::move(info));
+  }
+  GLint blocks = 0;
+  glGetProgramiv(program_, GL_ACTIVE_UNIFORM_BLOCKS, &blocks);
+  for (GLuint b = 0; b < GLuint(blocks); ++b) {
+    char name[128] = {};
+    GLsizei length = 0;
+    glGetActiveUniformBlockName(program_, b, sizeof name, &length, name);
+    blocks_.emplace_back(name, size_t(length));
+    // GLSL ES 3.00 has no layout(binding = N): blocks are attached here, by name.
+    if (blocks_.back() == kFrameBlockName) glUniformBlockBinding(program_, b, kFrameBlockBinding);
+  }
+}
+
+const UniformInfo* Shader::find(std::string_view name) const {
+  auto it = byName_.find(name);
+  return it == byName_.end() ? nullptr : &uniforms_[it->second];
+}
+
+int Shader::uniform(std::string_view name) const {
+  const UniformInfo* u = find(name);
+  return u ? u->location : -1;
 }
 
 }  // namespace td

@@ -8,9 +8,26 @@
 
 namespace td {
 
+// What reflection found out about one active uniform of a linked program.
+enum class UniformType { Float, Vec2, Vec3, Vec4, Int, IVec4, Mat3, Mat4, Sampler2D, Other };
+const char* uniformTypeName(UniformType t);  // GLSL spelling: "float", "vec3", "sampler2D"...
+
+struct UniformInfo {
+  std::string name;  // without "[0]" for arrays
+  int location = -1;
+  UniformType type = UniformType::Other;
+  int arraySize = 1;
+};
+
+// Uniform blocks shared by every program, with the binding point each is attached to.
+constexpr unsigned kFrameBlockBinding = 0;
+constexpr const char* kFrameBlockName = "TdFrame";
+
 // A linked program built from one shaders_es/ source pair (NAME.vert, NAME.frag) plus feature
 // defines. The GLSL body is the same on every platform; the platform adds the prologue.
 // Sources may `#include "file.glsl"` (from the same folder); logs name the file and line.
+// After linking the program is reflected: its active uniforms (outside blocks) and uniform
+// blocks are listed, and the shared blocks are attached to their binding points.
 class Shader {
  public:
   ~Shader();
@@ -19,23 +36,36 @@ class Shader {
 
   // Compiles and links. On failure returns null and sets `error` to the full report: stage,
   // program name, the driver's log and the numbered source lines around the fault.
-  static std::unique_ptr<Shader> load(platform::Api api, const std::string& name,
-                                      const std::vector<std::string>& defines, std::string& error);
+  // `filesRead` (optional) receives every file the program was built from, includes too.
+  static std::unique_ptr<Shader> load(platform::Api api, const std::string& directory,
+                                      const std::string& name,
+                                      const std::vector<std::string>& defines, std::string& error,
+                                      std::vector<std::string>* filesRead = nullptr);
   static std::unique_ptr<Shader> fromSources(platform::Api api, const std::string& name,
                                              const std::string& vertexBody,
                                              const std::string& fragmentBody,
                                              const std::vector<std::string>& defines,
-                                             std::string& error);
+                                             std::string& error,
+                                             const std::string& includeDirectory = "",
+                                             std::vector<std::string>* filesRead = nullptr);
 
   unsigned program() const { return program_; }
   const std::string& name() const { return name_; }
-  int uniform(const char* name) const;  // cached location; -1 when the program has none
+  // Active uniforms outside blocks, by name; null when the program has none of that name
+  // (declared but unused uniforms are optimised away by the driver and are absent too).
+  const UniformInfo* find(std::string_view name) const;
+  int uniform(std::string_view name) const;  // its location, or -1
+  const std::vector<UniformInfo>& uniforms() const { return uniforms_; }
+  const std::vector<std::string>& blocks() const { return blocks_; }
 
  private:
   Shader() = default;
+  void reflect();
   std::string name_;
   unsigned program_ = 0;
-  mutable std::map<std::string, int, std::less<>> locations_;
+  std::vector<UniformInfo> uniforms_;
+  std::map<std::string, size_t, std::less<>> byName_;
+  std::vector<std::string> blocks_;
 };
 
 // Expands `#include "x"` lines in `body` from `directory`, recording which file each source

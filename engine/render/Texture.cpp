@@ -6,7 +6,8 @@
 
 namespace td {
 
-Texture::Texture(Image image, std::string name) : image_(std::move(image)), name_(std::move(name)) {}
+Texture::Texture(Image image, std::string name, ColorSpace space)
+    : image_(std::move(image)), name_(std::move(name)), space_(space) {}
 
 Texture::~Texture() { release(); }
 
@@ -18,10 +19,11 @@ void Texture::release() {
   memory_ = nullptr;
 }
 
-std::shared_ptr<Texture> Texture::fromFile(const std::string& path, std::string& error) {
+std::shared_ptr<Texture> Texture::fromFile(const std::string& path, std::string& error,
+                                           ColorSpace space) {
   Image img;
   if (!loadImage(path, img, error)) return nullptr;
-  return std::make_shared<Texture>(std::move(img), path);
+  return std::make_shared<Texture>(std::move(img), path, space);
 }
 
 std::shared_ptr<Texture> Texture::checker(int size, int cells, glm::u8vec4 a, glm::u8vec4 b) {
@@ -44,8 +46,10 @@ unsigned Texture::bind(unsigned unit, GpuMemory& memory) {
     glGenTextures(1, &id_);
     glBindTexture(GL_TEXTURE_2D, id_);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    // Colour images are sRGB-encoded; sampling decodes them to linear for lighting.
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, image_.width, image_.height, 0, GL_RGBA,
+    // Colour images are sRGB-encoded; sampling decodes them to linear for lighting. Data
+    // (normals) must not be decoded.
+    const GLenum internal = space_ == ColorSpace::Srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8;
+    glTexImage2D(GL_TEXTURE_2D, 0, internal, image_.width, image_.height, 0, GL_RGBA,
                  GL_UNSIGNED_BYTE, image_.pixels.data());
     glGenerateMipmap(GL_TEXTURE_2D);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);

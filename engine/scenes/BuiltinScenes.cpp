@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "assets/Primitives.h"
+#include "assets/ProceduralTextures.h"
 #include "render/Material.h"
 #include "render/Renderer.h"
 #include "scene/Camera.h"
@@ -95,13 +96,75 @@ void buildPrimitives(Scene& scene) {
   placeCamera(scene, {0.0f, 3.6f, 8.5f}, {0.0f, 0.7f, 0.0f});
 }
 
+GameObject& addPointLight(Scene& scene, const char* name, const glm::vec3& color,
+                          const glm::vec3& position, float intensity, float range) {
+  GameObject& o = scene.createObject(name);
+  Light* l = o.addComponent<Light>();
+  l->type = Light::Type::Point;
+  l->diffuse = color;
+  l->specular = color;
+  l->ambient = glm::vec3(0.0f);
+  l->intensity = intensity;
+  l->range = range;
+  o.transform().setPosition(position);
+  return o;
+}
+
+// Every shading technique side by side (thesis 2.3-2.4, 4.2). Front row, left to right:
+// basic, basic textured, Phong, Phong textured, normal mapped. Back row: rim, and the four
+// generated matcaps. Two coloured point lights show several lights with bounded ranges.
+void buildMaterials(Scene& scene) {
+  scene.background = srgb(0.1f, 0.11f, 0.14f);
+  auto checker = Texture::checker(128, 8, {235, 235, 225, 255}, {60, 110, 170, 255});
+  auto floorTex = Texture::checker(256, 16, {120, 120, 125, 255}, {85, 85, 92, 255});
+  addShape(scene, "floor", primitives::plane(14, 8, 2),
+           Material::phong(glm::vec3(1.0f), glm::vec3(0.05f), 8.0f, floorTex), {0, 0, 0});
+
+  const float front = 1.3f, back = -1.1f, y = 0.7f;
+  auto sphere = [] { return primitives::uvSphere(0.62f, 48, 24); };
+  addShape(scene, "basic", sphere(), Material::basic(srgb(0.95f, 0.6f, 0.2f)), {-4.0f, y, front});
+  addShape(scene, "basic-textured", sphere(), Material::basic(glm::vec3(1.0f), checker),
+           {-2.0f, y, front});
+  addShape(scene, "phong", sphere(), Material::phong(srgb(0.8f, 0.15f, 0.2f), glm::vec3(0.7f), 64.0f),
+           {0.0f, y, front});
+  addShape(scene, "phong-textured", sphere(),
+           Material::phong(glm::vec3(1.0f), glm::vec3(0.4f), 32.0f, checker), {2.0f, y, front});
+  addShape(scene, "normal-mapped", primitives::cube(1.05f),
+           Material::normalMapped(srgb(0.75f, 0.75f, 0.7f), procedural::studNormalMap(256, 3)),
+           {4.0f, y, front})
+      .transform()
+      .rotate(0, 30, 0);
+
+  addShape(scene, "rim", sphere(), Material::rim(srgb(0.1f, 0.12f, 0.2f), srgb(0.4f, 0.8f, 1.0f), 2.5f),
+           {-4.0f, y, back});
+  const auto names = procedural::matcapNames();
+  for (size_t i = 0; i < names.size(); ++i) {
+    const std::string n = "matcap-" + names[i];
+    MeshShape shape = i == 2 ? primitives::torus(0.5f, 0.2f, 48, 24) : sphere();
+    GameObject& o = addShape(scene, n.c_str(), std::move(shape),
+                             Material::matcap(procedural::matcap(names[i])),
+                             {-2.0f + 2.0f * float(i), y, back});
+    if (i == 2) o.transform().rotate(60, 0, 0);
+  }
+
+  addKeyAndFill(scene);
+  addPointLight(scene, "warm-lamp", srgb(1.0f, 0.55f, 0.25f), {-2.5f, 1.8f, 2.6f}, 4.0f, 5.0f);
+  addPointLight(scene, "cool-lamp", srgb(0.3f, 0.6f, 1.0f), {3.0f, 1.6f, 2.6f}, 4.0f, 5.0f);
+  addCamera(scene);
+  placeCamera(scene, {0.0f, 3.4f, 9.0f}, {0.0f, 0.55f, 0.0f});
+}
+
 }  // namespace
 
-std::vector<std::string> builtinSceneNames() { return {"primitives", "empty"}; }
+std::vector<std::string> builtinSceneNames() { return {"primitives", "materials", "empty"}; }
 
 bool buildBuiltinScene(const std::string& name, Scene& scene, std::string& error) {
   if (name == "primitives") {
     buildPrimitives(scene);
+    return true;
+  }
+  if (name == "materials") {
+    buildMaterials(scene);
     return true;
   }
   if (name == "empty") {

@@ -160,8 +160,8 @@ TEST(EngineLoop, StatisticsCountGpuMemoryAndTargets) {
   EXPECT_EQ(f.renderTargets[0].format, "RGBA8");
   EXPECT_EQ(f.renderTargets[0].width, 64);
   // Only the variants the scene uses were compiled.
-  EXPECT_EQ(f.programs, (std::vector<std::string>{"basic", "basic+TD_TEXTURED", "phong",
-                                                   "phong+TD_TEXTURED"}));
+  EXPECT_EQ(f.programs, (std::vector<std::string>{"basic", "basic+TD_DIFFUSE_MAP", "phong",
+                                                   "phong+TD_DIFFUSE_MAP"}));
 }
 
 // An engine app that resizes its headless output between frames.

@@ -1,0 +1,52 @@
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "Shader.h"
+#include "platform/Api.h"
+
+namespace td {
+
+// Every program the engine uses, compiled on first request (only the variants a scene asks
+// for exist), and reloaded when their source files change (hot reload). A reload that fails
+// keeps the last good program and reports the error in full; the first compile failing is
+// fatal to the caller instead, since there is no good program to keep.
+class ShaderLibrary {
+ public:
+  ShaderLibrary(platform::Api api, std::string directory);
+
+  // The program NAME (NAME.vert + NAME.frag) with `defines`; null with `error` on failure.
+  Shader* get(const std::string& name, const std::vector<std::string>& defines,
+              std::string& error);
+
+  // Recompiles programs whose files (includes too) changed on disk since they were built.
+  // Returns how many were replaced; failures append their report to `errors`.
+  int reloadChanged(std::vector<std::string>& errors);
+  // Recompiles every program (the browser's reload call, after new sources were written).
+  int reloadAll(std::vector<std::string>& errors);
+
+  std::vector<std::string> programNames() const;  // "phong+TD_DIFFUSE_MAP", ...
+  uint64_t generation() const { return generation_; }  // bumps whenever a program is replaced
+  const std::string& directory() const { return directory_; }
+
+ private:
+  struct Entry {
+    std::string name;
+    std::vector<std::string> defines;
+    std::unique_ptr<Shader> program;
+    std::vector<std::pair<std::string, std::filesystem::file_time_type>> files;
+  };
+  bool rebuild(Entry& e, std::vector<std::string>& errors);
+  static std::string keyOf(const std::string& name, const std::vector<std::string>& defines);
+
+  platform::Api api_;
+  std::string directory_;
+  std::map<std::string, Entry> entries_;
+  uint64_t generation_ = 0;
+};
+
+}  // namespace td

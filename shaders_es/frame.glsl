@@ -1,0 +1,22 @@
+// Engine uniforms (the td_ prefix): one block per frame, shared by every program, plus the
+// few values that change per draw. Materials never set these.
+#define TD_MAX_LIGHTS 64
+
+struct TdLight {
+  vec4 position;  // w = 0: xyz = direction towards the light; w = 1: position
+  vec4 diffuse;   // rgb = colour x intensity, a = range
+  vec4 specular;
+  vec4 ambient;
+};
+
+layout(std140) uniform TdFrame {
+  mat4 td_view;
+  mat4 td_projection;
+  mat4 td_viewProjection;
+  vec4 td_cameraPosition;
+  ivec4 td_lightCount;
+  TdLight td_lights[TD_MAX_LIGHTS];
+};
+
+uniform mat4 td_model;
+uniform mat3 td_normalMatrix;

@@ -1,0 +1,39 @@
+// Blinn-Phong over the lights that reach this object (thesis 2.3.1): per light an ambient,
+// a diffuse and a specular term. Point lights fade smoothly to exactly 0 at their range.
+#include "frame.glsl"
+
+uniform int td_objectLightCount;
+uniform ivec4 td_objectLights[TD_MAX_LIGHTS / 4];  // indices into td_lights
+
+struct TdSurface {
+  vec3 position, normal, toEye;  // world space, unit vectors
+  vec3 albedo, ambient, specular;
+  float shininess;
+};
+
+// Bounded at distance 0 (1 / (1 + d^2) <= 1) and exactly 0 at `range`.
+float td_attenuation(float d, float range) {
+  float x = clamp(d / range, 0.0, 1.0);
+  float window = 1.0 - x * x * x * x;
+  return window * window / (1.0 + d * d);
+}
+
+vec3 td_shade(TdSurface s) {
+  vec3 color = vec3(0.0);
+  for (int k = 0; k < TD_MAX_LIGHTS; ++k) {
+    if (k >= td_objectLightCount) break;
+    TdLight light = td_lights[td_objectLights[k / 4][k % 4]];
+    vec3 toLight = light.position.xyz - s.position * light.position.w;
+    float attenuation = light.position.w > 0.5 ? td_attenuation(length(toLight), light.diffuse.a) : 1.0;
+    vec3 L = td_safeNormalize(toLight, s.normal);
+    vec3 H = td_safeNormalize(L + s.toEye, s.normal);
+    float nl = max(dot(s.normal, L), 0.0);
+    float nh = max(dot(s.normal, H), 0.0);
+    // pow(0, 0) is undefined in GLSL (and -0 gives NaN through log2): guard both, and treat a
+    // zero exponent as "no falloff".
+    float spec = (nl > 0.0 && nh > 0.0) ? pow(nh, max(s.shininess, 1e-4)) : 0.0;
+    color += light.ambient.rgb * s.ambient * s.albedo;
+    color += attenuation * (light.diffuse.rgb * s.albedo * nl + light.specular.rgb * s.specular * spec);
+  }
+  return color;
+}

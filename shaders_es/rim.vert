@@ -1,0 +1,2 @@
+// Rim lighting shares Phong's vertex stage.
+#include "phong.vert"
