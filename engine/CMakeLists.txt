@@ -15,6 +15,7 @@ add_library(teardrop_engine STATIC
   scene/Transform.cpp
   assets/ObjLoader.cpp
   assets/Dds.cpp
+  assets/DdsFlip.cpp
   assets/Primitives.cpp
   assets/ProceduralTextures.cpp
   assets/Tangents.cpp

@@ -26,6 +26,7 @@ Engine::~Engine() {
 
 void Engine::fail(const std::string& message) {
   log::error() << message;
+  lastError_ = message;
   failed_ = true;
   quitRequested_ = true;
 }
@@ -73,7 +74,7 @@ bool Engine::frame() {
   if (quitRequested_) return false;
 
   std::vector<std::string> reloadErrors;
-  if (options_.hotReloadShaders && start - lastShaderPollNs_ >= 250'000'000) {
+  if (options_.hotReloadShaders && double(start - lastShaderPollNs_) >= options_.shaderPollSeconds * 1e9) {
     lastShaderPollNs_ = start;
     renderer_->shaders().reloadChanged(reloadErrors);
   }

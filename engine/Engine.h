@@ -18,6 +18,7 @@ struct EngineOptions {
   // Shader hot reload: poll the sources' modification times (every 250 ms) and rebuild what
   // changed; a failing edit keeps the last good program and is reported.
   bool hotReloadShaders = true;
+  double shaderPollSeconds = 0.25;
   std::string shaderDirectory;   // empty = the platform's (source tree natively, embedded on web)
 };
 
@@ -62,6 +63,7 @@ class Engine {
   // Ends the run with exit code 1 after logging `message` (fatal errors in setup or update).
   void fail(const std::string& message);
   bool failed() const { return failed_; }
+  const std::string& lastError() const { return lastError_; }
 
   // For runApp(): the engine deletes itself when its loop ends (needed in the browser, where
   // run() returns before the last frame).
@@ -91,6 +93,7 @@ class Engine {
   uint64_t frameCount_ = 0;
   int64_t lastFrameStartNs_ = -1;
   int64_t lastShaderPollNs_ = 0;
+  std::string lastError_;
   std::vector<std::string> shaderErrors_;
   bool quitRequested_ = false, failed_ = false, deleteWhenFinished_ = false;
 };

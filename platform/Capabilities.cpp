@@ -64,6 +64,24 @@ void deriveFeatures(Capabilities& caps) {
     caps.textureFilterAnisotropic = {false, "EXT_texture_filter_anisotropic missing"};
   }
 
+  // S3TC: an extension everywhere (patents kept it out of core); WebGL names it its own way.
+  if (caps.has("EXT_texture_compression_s3tc")) {
+    caps.textureS3tc = {true, "EXT_texture_compression_s3tc"};
+  } else if (caps.has("WEBGL_compressed_texture_s3tc")) {
+    caps.textureS3tc = {true, "WEBGL_compressed_texture_s3tc"};
+  } else {
+    caps.textureS3tc = {false, "EXT_texture_compression_s3tc missing"};
+  }
+  if (!caps.textureS3tc.available) {
+    caps.textureS3tcSrgb = {false, "no S3TC"};
+  } else if (core ? caps.has("EXT_texture_sRGB") : caps.has("EXT_texture_compression_s3tc_srgb")) {
+    caps.textureS3tcSrgb = {true, core ? "EXT_texture_sRGB" : "EXT_texture_compression_s3tc_srgb"};
+  } else if (caps.has("WEBGL_compressed_texture_s3tc_srgb")) {
+    caps.textureS3tcSrgb = {true, "WEBGL_compressed_texture_s3tc_srgb"};
+  } else {
+    caps.textureS3tcSrgb = {false, "no sRGB S3TC extension"};
+  }
+
   // RGBA32UI is colour-renderable in every GLES 3.0 context, so packed G-buffer data always
   // has a home; positions need float targets, else the 16-bit fallback.
   caps.formats.gbufferPosition = caps.colorBufferFloat.available ? "RGBA32F" : "RGBA16F";
@@ -184,6 +202,10 @@ std::string Capabilities::toJson() const {
   feature("gpu_timer_query", gpuTimerQuery);
   o << ",";
   feature("texture_filter_anisotropic", textureFilterAnisotropic);
+  o << ",";
+  feature("texture_s3tc", textureS3tc);
+  o << ",";
+  feature("texture_s3tc_srgb", textureS3tcSrgb);
   o << "},\"formats\":{\"output_color\":\"" << formats.outputColor << "\",\"depth\":\""
     << formats.depth << "\",\"gbuffer_packed\":\"" << formats.gbufferPacked
     << "\",\"gbuffer_position\":\"" << formats.gbufferPosition << "\"},\"extensions\":[";

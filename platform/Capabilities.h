@@ -41,6 +41,8 @@ struct Capabilities {
   Feature colorBufferHalfFloat;
   Feature gpuTimerQuery;      // GL_TIME_ELAPSED queries
   Feature textureFilterAnisotropic;
+  Feature textureS3tc;      // BC1-3 (DXT1/3/5) compressed textures
+  Feature textureS3tcSrgb;  // their sRGB variants
 
   // Formats chosen for render targets, by spec name (see chooseFormats()).
   struct Formats {

@@ -23,6 +23,7 @@ gtest_discover_tests(teardrop_unit_tests DISCOVERY_TIMEOUT 60)
 add_executable(teardrop_gl_tests
   gl/GlTestSupport.cpp
   gl/GoldenTest.cpp
+  gl/MaterialsTest.cpp
   gl/RenderHardCasesTest.cpp
 )
 target_link_libraries(teardrop_gl_tests PRIVATE teardrop_engine GTest::gtest_main)

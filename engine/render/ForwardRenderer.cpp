@@ -168,7 +168,8 @@ bool ForwardRenderer::render(Scene& scene, const RenderTarget& target, FrameStat
         if (!program) return false;
         auto key = std::make_tuple(m, m->revision(), static_cast<const Shader*>(program));
         if (!validated_.count(key)) {
-          if (!m->validate(*program, error)) return false;
+          if (!m->validate(*program, error) || !m->uploadTextures(caps_, memory_, error))
+            return false;
           validated_[key] = true;
         }
         glUseProgram(program->program());
@@ -177,7 +178,7 @@ bool ForwardRenderer::render(Scene& scene, const RenderTarget& target, FrameStat
                            glm::value_ptr(normalMatrix));
         glUniform1i(program->uniform("td_objectLightCount"), objectLights);
         glUniform4iv(program->uniform("td_objectLights"), kMaxLights / 4, &lightIndex[0].x);
-        stats.uniformCalls += 4 + m->apply(*program, 0, memory_);
+        stats.uniformCalls += 4 + m->apply(*program, 0);
         glBindVertexArray(shape.vao);
         glDrawElements(GL_TRIANGLES, shape.indexCount, GL_UNSIGNED_INT, nullptr);
         ++stats.drawCalls;

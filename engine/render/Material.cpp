@@ -69,12 +69,14 @@ bool Material::validate(const Shader& program, std::string& error) const {
   const std::string who = "material '" + name_ + "' (shader '" + program.name() + "')";
   for (const auto& [name, value] : params_) {
     const UniformInfo* u = program.find(name);
-    if (!u) {
-      error = who + ": the shader has no active uniform '" + name + "'";
+    // Inactive (declared, optimised away) uniforms are checked against their declaration.
+    const std::string type = u ? uniformTypeName(u->type) : program.declaredType(name);
+    if (type.empty()) {
+      error = who + ": the shader has no uniform '" + name + "'";
       return false;
     }
-    if (u->type != typeOf(value)) {
-      error = who + ": uniform '" + name + "' is " + uniformTypeName(u->type) + ", the material gives " +
+    if (type != materialValueTypeName(value)) {
+      error = who + ": uniform '" + name + "' is " + type + ", the material gives " +
               materialValueTypeName(value);
       return false;
     }
@@ -91,7 +93,20 @@ bool Material::validate(const Shader& program, std::string& error) const {
   return true;
 }
 
-int Material::apply(const Shader& program, unsigned firstUnit, GpuMemory& memory) const {
+bool Material::uploadTextures(const platform::Capabilities& caps, GpuMemory& memory,
+                              std::string& error) const {
+  for (const auto& [name, value] : params_) {
+    if (const auto* t = std::get_if<std::shared_ptr<Texture>>(&value); t && *t) {
+      if (!(*t)->upload(caps, memory, error)) {
+        error = "material '" + name_ + "', texture '" + name + "': " + error;
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+int Material::apply(const Shader& program, unsigned firstUnit) const {
   int calls = 0;
   unsigned unit = firstUnit;
   for (const auto& [name, value] : params_) {
@@ -105,7 +120,7 @@ int Material::apply(const Shader& program, unsigned firstUnit, GpuMemory& memory
       case 3: glUniform3fv(loc, 1, glm::value_ptr(std::get<glm::vec3>(value))); break;
       case 4: glUniform4fv(loc, 1, glm::value_ptr(std::get<glm::vec4>(value))); break;
       default:
-        std::get<std::shared_ptr<Texture>>(value)->bind(unit, memory);
+        std::get<std::shared_ptr<Texture>>(value)->bind(unit);
         glUniform1i(loc, int(unit++));
     }
   }

@@ -43,9 +43,12 @@ class Material {
   // Checks every parameter against `program` and that every material uniform of the program
   // (all but the engine's td_* ones) is set. False with `error` explaining the first problem.
   bool validate(const Shader& program, std::string& error) const;
-  // Uploads the parameters (textures from unit `firstUnit` on). Returns the number of
-  // glUniform calls made. Call validate() first.
-  int apply(const Shader& program, unsigned firstUnit, GpuMemory& memory) const;
+  // Uploads the material's textures to the GPU (once). False with `error` naming the texture.
+  bool uploadTextures(const platform::Capabilities& caps, GpuMemory& memory,
+                      std::string& error) const;
+  // Sets the parameters (textures on units from `firstUnit` on). Returns the number of
+  // glUniform calls made. Call validate() and uploadTextures() first.
+  int apply(const Shader& program, unsigned firstUnit) const;
 
   // The thesis' materials, with every parameter set to a sensible default.
   static std::shared_ptr<Material> basic(const glm::vec3& color,

@@ -156,6 +156,7 @@ std::unique_ptr<Shader> Shader::fromSources(platform::Api api, const std::string
   for (const auto& d : defines) label += "+" + d;
 
   unsigned stages[2] = {0, 0};
+  std::vector<std::string> declarations;
   auto cleanup = [&] {
     for (unsigned s : stages)
       if (s) glDeleteShader(s);
@@ -176,6 +177,7 @@ std::unique_ptr<Shader> Shader::fromSources(platform::Api api, const std::string
       for (size_t f = 1; f < files.size(); ++f) filesRead->push_back(dir + "/" + files[f]);
     }
     const std::string full = platform::assembleShader(api, stage, defines, expanded);
+    declarations.push_back(expanded);
     stages[i] = glCreateShader(stage == ShaderStage::Vertex ? GL_VERTEX_SHADER : GL_FRAGMENT_SHADER);
     const char* text = full.c_str();
     glShaderSource(stages[i], 1, &text, nullptr);
@@ -208,7 +210,19 @@ std::unique_ptr<Shader> Shader::fromSources(platform::Api api, const std::string
     return nullptr;
   }
   shader->reflect();
+  // `uniform TYPE NAME;` or `uniform TYPE NAME[N];` (block members have no `uniform`).
+  static const std::regex declRe(
+      R"(\buniform\s+(?:(?:lowp|mediump|highp)\s+)?([A-Za-z_]\w*)\s+([A-Za-z_]\w*)\s*[;\[])");
+  for (const std::string& text : declarations)
+    for (auto it = std::sregex_iterator(text.begin(), text.end(), declRe);
+         it != std::sregex_iterator(); ++it)
+      shader->declared_[(*it)[2].str()] = (*it)[1].str();
   return shader;
+}
+
+std::string Shader::declaredType(std::string_view name) const {
+  auto it = declared_.find(name);
+  return it == declared_.end() ? std::string() : it->second;
 }
 
 const char* uniformTypeName(UniformType t) {

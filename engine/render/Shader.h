@@ -56,6 +56,10 @@ class Shader {
   const UniformInfo* find(std::string_view name) const;
   int uniform(std::string_view name) const;  // its location, or -1
   const std::vector<UniformInfo>& uniforms() const { return uniforms_; }
+  // The GLSL type a uniform is declared with in the source (outside blocks), active or not;
+  // empty when the source declares no such uniform. Lets a material tell a typo from a
+  // uniform the driver optimised away (e.g. while a shader is being edited).
+  std::string declaredType(std::string_view name) const;
   const std::vector<std::string>& blocks() const { return blocks_; }
 
  private:
@@ -66,6 +70,7 @@ class Shader {
   std::vector<UniformInfo> uniforms_;
   std::map<std::string, size_t, std::less<>> byName_;
   std::vector<std::string> blocks_;
+  std::map<std::string, std::string, std::less<>> declared_;  // name -> GLSL type
 };
 
 // Expands `#include "x"` lines in `body` from `directory`, recording which file each source

@@ -4,44 +4,60 @@
 
 #include <glm/glm.hpp>
 
-#include "core/Image.h"
 #include "GpuMemory.h"
+#include "assets/Dds.h"
+#include "core/Image.h"
+#include "platform/Capabilities.h"
 
 namespace td {
 
-// An RGBA8 texture with a full mip chain and trilinear filtering (thesis 4.1). The pixels are
-// kept on the CPU until the renderer first needs the texture, so scenes can be built (and
-// tested) without a GL context.
 enum class ColorSpace {
   Srgb,    // colours (albedo, matcaps): decoded to linear when sampled
   Linear,  // data (normal maps, masks): sampled as stored
 };
 
+// A 2D texture with mipmaps and trilinear filtering (thesis 4.1): from PNG/JPG/BMP/TGA (a mip
+// chain is generated) or DDS (its own mips; BC1-3 stay compressed on the GPU). The pixels stay
+// on the CPU until the renderer first uploads the texture, so scenes can be built (and
+// tested) without a GL context. Images are stored top row first, as files are; the upload
+// flips them so UV (0,0) is the image's bottom-left, as OBJ and GL expect.
 class Texture {
  public:
-  explicit Texture(Image image, std::string name = "texture",
-                   ColorSpace space = ColorSpace::Srgb);
+  Texture(Image image, std::string name, ColorSpace space = ColorSpace::Srgb);
+  Texture(DdsImage image, std::string name, ColorSpace space = ColorSpace::Srgb);
   ~Texture();
   Texture(const Texture&) = delete;
   Texture& operator=(const Texture&) = delete;
 
-  // Loads PNG/JPG/BMP/TGA; null with `error` naming the file and the cause.
+  // By extension: .dds through the DDS reader, anything else through stb_image. Null with
+  // `error` naming the file and the cause.
   static std::shared_ptr<Texture> fromFile(const std::string& path, std::string& error,
                                            ColorSpace space = ColorSpace::Srgb);
+  // For interactive use: the file, or (logging the error) the placeholder.
+  static std::shared_ptr<Texture> fromFileOrPlaceholder(const std::string& path,
+                                                        ColorSpace space = ColorSpace::Srgb);
+  // Magenta/black checks that no real material uses: a missing texture is visible at once.
+  static std::shared_ptr<Texture> placeholder();
   // A generated two-colour checkerboard (`cells` per side), handy for UV checks.
-  static std::shared_ptr<Texture> checker(int size, int cells, glm::u8vec4 a,
-                                          glm::u8vec4 b);
+  static std::shared_ptr<Texture> checker(int size, int cells, glm::u8vec4 a, glm::u8vec4 b);
 
   const std::string& name() const { return name_; }
   ColorSpace colorSpace() const { return space_; }
-  int width() const { return image_.width; }
-  int height() const { return image_.height; }
-  // Uploads on first use; returns the GL name.
-  unsigned bind(unsigned unit, GpuMemory& memory);
+  int width() const;
+  int height() const;
+  // Creates the GL texture on first call. False with `error` when the context cannot take it
+  // (BC data without S3TC support: names the file, the format and the missing extension).
+  bool upload(const platform::Capabilities& caps, GpuMemory& memory, std::string& error);
+  bool uploaded() const { return id_ != 0; }
+  void bind(unsigned unit) const;  // after upload()
 
  private:
+  bool uploadImage();
+  bool uploadDds(const platform::Capabilities& caps, std::string& error);
   void release();
   Image image_;
+  DdsImage dds_;
+  bool isDds_ = false;
   std::string name_;
   ColorSpace space_;
   unsigned id_ = 0;

@@ -23,35 +23,54 @@ std::string apiUnderTest() { return platform::apiName(contextUnderTest(1, 1).api
 namespace {
 class CaptureApp final : public Engine {
  public:
-  CaptureApp(EngineOptions o, const std::function<void(Scene&)>& build, Capture& out)
-      : Engine(std::move(o)), build_(build), out_(out) {}
+  CaptureApp(EngineOptions o, const std::function<void(Scene&)>& build,
+             const std::function<void(Engine&, int)>& afterFrame, Capture& out)
+      : Engine(std::move(o)), build_(build), afterFrame_(afterFrame), out_(out) {}
 
  protected:
   void setup() override { build_(scene()); }
+  void frameRendered() override {
+    if (afterFrame_) afterFrame_(*this, int(frameCount()));
+  }
   void clean() override {
     out_.image.width = context()->width();
     out_.image.height = context()->height();
     EXPECT_TRUE(context()->readOutput(out_.image.pixels));
+    if (context()->hasFloatOutput()) EXPECT_TRUE(context()->readOutputFloat(out_.floatPixels));
     out_.stats = stats();
     out_.capabilitiesJson = context()->capabilities().toJson();
   }
 
  private:
   const std::function<void(Scene&)>& build_;
+  const std::function<void(Engine&, int)>& afterFrame_;
   Capture& out_;
 };
 }  // namespace
 
-Capture renderHeadless(const std::function<void(Scene&)>& build, int width, int height,
-                       int frames, platform::ContextOptions* options) {
-  Capture capture;
+EngineOptions optionsUnderTest(int width, int height, int frames) {
   EngineOptions o;
-  o.context = options ? *options : contextUnderTest(width, height);
+  o.context = contextUnderTest(width, height);
   o.maxFrames = frames;
   o.fixedDeltaTime = 1.0 / 60.0;
-  CaptureApp app(o, build, capture);
+  return o;
+}
+
+Capture runHeadless(EngineOptions options, const std::function<void(Scene&)>& build,
+                    const std::function<void(Engine&, int)>& afterFrame) {
+  Capture capture;
+  CaptureApp app(std::move(options), build, afterFrame, capture);
   capture.exitCode = app.run();
+  capture.error = app.lastError();
+  capture.shaderErrors = app.shaderErrors();
   return capture;
+}
+
+Capture renderHeadless(const std::function<void(Scene&)>& build, int width, int height,
+                       int frames, platform::ContextOptions* options) {
+  EngineOptions o = optionsUnderTest(width, height, frames);
+  if (options) o.context = *options;
+  return runHeadless(o, build);
 }
 
 ::testing::AssertionResult matchesGolden(const Image& actual, const std::string& name,

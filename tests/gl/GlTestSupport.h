@@ -18,9 +18,18 @@ std::string apiUnderTest();  // "gl" or "gles"
 struct Capture {
   int exitCode = -1;
   Image image;
+  std::vector<float> floatPixels;  // RGBA, when the output is a float target
   RunStats stats;
   std::string capabilitiesJson;
+  std::string error;                      // Engine::lastError()
+  std::vector<std::string> shaderErrors;  // hot-reload reports
 };
+
+// The general form: any engine options, a scene builder, and a hook after each rendered frame
+// (frame index from 0) that may inspect or change the engine.
+Capture runHeadless(EngineOptions options, const std::function<void(Scene&)>& build,
+                    const std::function<void(Engine&, int)>& afterFrame = {});
+EngineOptions optionsUnderTest(int width, int height, int frames);
 
 // Runs an engine headless for `frames` frames with a fixed 1/60 s step, the scene built by
 // `build`, and captures the last frame and its statistics.
