@@ -8,6 +8,7 @@ add_library(teardrop_engine STATIC
   core/Log.cpp
   core/StbImplementation.cpp
   scene/Camera.cpp
+  scene/FrameTimeOverlay.cpp
   scene/GameObject.cpp
   scene/Mesh.cpp
   scene/Scene.cpp
@@ -27,6 +28,7 @@ add_library(teardrop_engine STATIC
   render/Material.cpp
   render/Shader.cpp
   render/ShaderLibrary.cpp
+  render/TextRenderer.cpp
   render/Texture.cpp
   text/FontAtlas.cpp
   text/StbTruetypeImplementation.cpp
@@ -34,6 +36,15 @@ add_library(teardrop_engine STATIC
 )
 target_include_directories(teardrop_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(teardrop_engine PUBLIC teardrop_platform)
+
+# The default GuiText font: DejaVu Sans from Debian's fonts-dejavu-core (free licence, not
+# copied into the repository). The web build embeds it at the same path.
+set(TEARDROP_DEFAULT_FONT "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
+    "Default TrueType font for GuiText")
+if(NOT EXISTS ${TEARDROP_DEFAULT_FONT})
+  message(FATAL_ERROR "Missing ${TEARDROP_DEFAULT_FONT} (run ./teardrop setup: fonts-dejavu-core)")
+endif()
+target_compile_definitions(teardrop_engine PRIVATE TEARDROP_DEFAULT_FONT="${TEARDROP_DEFAULT_FONT}")
 # Third-party implementation units are not ours to lint.
 set_source_files_properties(core/StbImplementation.cpp assets/TinyObjImplementation.cpp
   text/StbTruetypeImplementation.cpp

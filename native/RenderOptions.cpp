@@ -41,7 +41,9 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
       value = args[++i];
       return true;
     };
-    if (flag == "--scene") {
+    if (flag == "--overlay") {
+      o.overlay = true;
+    } else if (flag == "--scene") {
       if (!next()) return false;
       o.scene = value;
     } else if (flag == "--model") {
@@ -115,6 +117,7 @@ bool buildRequestedScene(const RenderOptions& o, Scene& scene, std::string& load
     return false;
   }
   if (o.camera) placeCamera(scene, o.camera->first, o.camera->second);
+  if (o.overlay) addFrameTimeOverlay(scene);
   return true;
 }
 

@@ -19,6 +19,7 @@ struct RenderOptions {
   int frames = 1;
   std::string out = "out/render.png";
   std::string stats;  // JSON path; empty = none
+  bool overlay = false;  // GuiText frame-time overlay
   EngineOptions engine;
 };
 

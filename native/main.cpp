@@ -95,7 +95,7 @@ int usage(FILE* to) {
       "  compare  A.png B.png [--max-channel N] [--max-fraction F]: exit 0 when they match\n"
       "options: --scene NAME|FILE.obj  --model FILE.obj  --camera ex,ey,ez,tx,ty,tz\n"
       "         --api gl|gles  --disable-extensions A,B  --renderer forward\n"
-      "         --size WxH  --frames N  --out FILE.png  --stats FILE.json\n",
+      "         --size WxH  --frames N  --out FILE.png  --stats FILE.json  --overlay\n",
       to);
   return to == stdout ? 0 : 2;
 }

@@ -6,6 +6,7 @@ add_executable(teardrop_unit_tests
   unit/CameraTest.cpp
   unit/FontAtlasTest.cpp
   unit/DdsTest.cpp
+  unit/MaterialTest.cpp
   unit/ObjLoaderTest.cpp
   unit/PlatformOptionsTest.cpp
   unit/SceneTest.cpp
@@ -23,6 +24,7 @@ gtest_discover_tests(teardrop_unit_tests DISCOVERY_TIMEOUT 60)
 add_executable(teardrop_gl_tests
   gl/GlTestSupport.cpp
   gl/GoldenTest.cpp
+  gl/GuiTextTest.cpp
   gl/MaterialsTest.cpp
   gl/RenderHardCasesTest.cpp
 )

@@ -65,7 +65,9 @@ GpuLight toGpu(const Light& l) {
 }  // namespace
 
 ForwardRenderer::ForwardRenderer(const platform::Capabilities& caps, std::string shaderDirectory)
-    : caps_(caps), shaders_(caps.api, std::move(shaderDirectory)) {
+    : caps_(caps),
+      shaders_(caps.api, std::move(shaderDirectory)),
+      text_(shaders_, memory_, TEARDROP_DEFAULT_FONT) {
   defaultMaterial_ = Material::phong(glm::vec3(0.7f));
   defaultMaterial_->setName("default");
 }
@@ -189,6 +191,7 @@ bool ForwardRenderer::render(Scene& scene, const RenderTarget& target, FrameStat
     glBindVertexArray(0);
     glUseProgram(0);
   }
+  if (!text_.render(scene, target, stats, error)) return false;
   stats.memory = memory_;
   stats.programs = shaders_.programNames();
   const GLenum glError = glGetError();

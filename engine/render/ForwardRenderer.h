@@ -9,6 +9,7 @@
 #include "GpuMemory.h"
 #include "Material.h"
 #include "ShaderLibrary.h"
+#include "TextRenderer.h"
 #include "platform/Capabilities.h"
 
 namespace td {
@@ -24,6 +25,7 @@ struct RenderTarget {
 // The thesis' MainRenderer: one pass that draws every enabled Renderer with its material's
 // program. Camera matrices and lights live in one uniform block uploaded once per frame; each
 // draw sends only its model matrices and the indices of the lights that reach its bounds.
+// A "gui" pass follows when the scene has GuiText.
 class ForwardRenderer {
  public:
   ForwardRenderer(const platform::Capabilities& caps, std::string shaderDirectory);
@@ -45,6 +47,7 @@ class ForwardRenderer {
   GpuMemory memory_;
   ShaderLibrary shaders_;
   std::unique_ptr<FrameUniforms> frameUniforms_;
+  TextRenderer text_;
   std::shared_ptr<Material> defaultMaterial_;
   // (material, its revision, program) pairs already validated.
   std::map<std::tuple<const Material*, uint64_t, const Shader*>, bool> validated_;

@@ -8,6 +8,8 @@
 #include "render/Material.h"
 #include "render/Renderer.h"
 #include "scene/Camera.h"
+#include "scene/FrameTimeOverlay.h"
+#include "scene/GuiText.h"
 #include "scene/Light.h"
 #include "scene/Mesh.h"
 #include "scene/Script.h"
@@ -192,6 +194,15 @@ bool buildModelScene(const std::string& objPath, Scene& scene, std::string& erro
   addCamera(scene);
   frameCamera(scene, bounds);
   return true;
+}
+
+void addFrameTimeOverlay(Scene& scene) {
+  GameObject& o = scene.createObject("frame-time-overlay");
+  GuiText* text = o.addComponent<GuiText>();
+  text->position = {10.0f, 8.0f};
+  text->size = 18.0f;
+  text->color = glm::vec4(srgb(0.95f, 0.95f, 0.9f), 1.0f);
+  o.addComponent<FrameTimeOverlay>();
 }
 
 void placeCamera(Scene& scene, const glm::vec3& eye, const glm::vec3& target) {

@@ -24,6 +24,9 @@ bool buildModelScene(const std::string& objPath, Scene& scene, std::string& erro
 // slightly above) and sets near/far to enclose it.
 void frameCamera(Scene& scene, const Bounds& bounds);
 
+// Adds a GuiText in the top-left corner showing the frame time and rate.
+void addFrameTimeOverlay(Scene& scene);
+
 // Puts the current camera at `eye`, looking at `target`.
 void placeCamera(Scene& scene, const glm::vec3& eye, const glm::vec3& target);
 

@@ -1,3 +1,5 @@
+#include <filesystem>
+
 #include <gtest/gtest.h>
 
 #include "platform/ShaderSource.h"
@@ -31,10 +33,12 @@ TEST(ShaderSource, EsPrologueIsVersion300EsWithHighPrecision) {
 
 TEST(ShaderSource, EveryShaderBodyHasNoVersionLine) {
   // One source per shader: the prologue is the platform's, never the file's.
-  for (const char* name : {"basic.vert", "basic.frag", "phong.vert", "phong.frag", "common.glsl"}) {
-    std::string body, out, error;
-    std::vector<std::string> files;
-    FILE* f = std::fopen((platform::shaderDirectory() + "/" + name).c_str(), "rb");
+  int count = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(platform::shaderDirectory())) {
+    const std::string name = entry.path().filename().string();
+    ++count;
+    std::string body;
+    FILE* f = std::fopen(entry.path().c_str(), "rb");
     ASSERT_NE(f, nullptr) << name;
     char buf[4096];
     size_t n;
@@ -42,6 +46,7 @@ TEST(ShaderSource, EveryShaderBodyHasNoVersionLine) {
     std::fclose(f);
     EXPECT_EQ(body.find("#version"), std::string::npos) << name;
   }
+  EXPECT_GE(count, 12);
 }
 
 TEST(ShaderSource, IncludesExpandWithLineDirectives) {
