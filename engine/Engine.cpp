@@ -86,8 +86,10 @@ bool Engine::frame() {
     fail(error);
     return false;
   }
-  frameStats.shaderErrors = reloadErrors;
-  shaderErrors_.insert(shaderErrors_.end(), reloadErrors.begin(), reloadErrors.end());
+  frameStats.shaderErrors.insert(frameStats.shaderErrors.begin(), reloadErrors.begin(),
+                                 reloadErrors.end());
+  shaderErrors_.insert(shaderErrors_.end(), frameStats.shaderErrors.begin(),
+                       frameStats.shaderErrors.end());
   for (const auto& t : context_->ownedTargets()) {
     frameStats.renderTargets.push_back({t.name, t.format, t.width, t.height, int64_t(t.bytes)});
     frameStats.memory.renderTargetBytes += int64_t(t.bytes);

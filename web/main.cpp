@@ -4,6 +4,10 @@
 //   --scene NAME    built-in scene (default primitives)
 //   --capture N     test mode: fixed 1/60 s steps; after frame N time stops and frame N's
 //                   pixels are kept for teardrop_capture_*() (the browser test reads them)
+//   --overlay 0|1   the frame-time GuiText overlay (default on, off in test mode)
+// Shader hot reload in the browser: write new sources into the module's file system under
+// /shaders_es (Module.FS.writeFile), then call teardrop_reload_shaders(); failures keep the
+// last good program and are listed by teardrop_shader_errors() (JSON).
 #include <emscripten.h>
 
 #include <cstdio>
@@ -11,26 +15,32 @@
 #include <vector>
 
 #include "Engine.h"
+#include "core/Json.h"
 #include "core/Log.h"
 #include "scenes/BuiltinScenes.h"
 
 namespace {
 
 struct WebState {
+  bool captureRequested = false;
   std::vector<uint8_t> capture;
   int captureWidth = 0, captureHeight = 0;
   std::string statsJson;
   uint64_t frames = 0;
   std::string error;
+  std::string shaderErrorsJson = "[]";
 };
 WebState state;
+td::Engine* app = nullptr;
 
 class WebApp final : public td::Engine {
  public:
-  WebApp(td::EngineOptions o, std::string sceneName, int captureAt)
-      : Engine(std::move(o)), sceneName_(std::move(sceneName)), captureAt_(captureAt) {
+  WebApp(td::EngineOptions o, std::string sceneName, int captureAt, bool overlay)
+      : Engine(std::move(o)), sceneName_(std::move(sceneName)), captureAt_(captureAt),
+        overlay_(overlay) {
     if (captureAt_ > 0) options().fixedDeltaTime = 1.0 / 60.0;
   }
+  ~WebApp() override { app = nullptr; }
 
  protected:
   void setup() override {
@@ -38,22 +48,30 @@ class WebApp final : public td::Engine {
     if (!td::buildBuiltinScene(sceneName_, scene(), error)) {
       state.error = error;
       fail(error);
+      return;
     }
+    if (overlay_) td::addFrameTimeOverlay(scene());
+  }
+  void clean() override {
+    if (failed() && state.error.empty()) state.error = lastError();  // shown by the page
   }
   void frameRendered() override {
     state.frames = frameCount() + 1;
     state.statsJson = stats().toJson();
-    if (captureAt_ > 0 && state.frames == uint64_t(captureAt_)) {
+    const bool scheduled = captureAt_ > 0 && state.frames == uint64_t(captureAt_);
+    if (scheduled || state.captureRequested) {
+      state.captureRequested = false;
       context()->readOutput(state.capture);
       state.captureWidth = context()->width();
       state.captureHeight = context()->height();
-      setTimeScale(0.0);  // later frames repeat this one, so a screenshot sees it too
+      if (scheduled) setTimeScale(0.0);  // later frames repeat this one, as a screenshot sees
     }
   }
 
  private:
   std::string sceneName_;
   int captureAt_;
+  bool overlay_;
 };
 
 }  // namespace
@@ -65,6 +83,20 @@ EMSCRIPTEN_KEEPALIVE const char* teardrop_error() { return state.error.c_str(); 
 EMSCRIPTEN_KEEPALIVE const uint8_t* teardrop_capture_pixels() { return state.capture.data(); }
 EMSCRIPTEN_KEEPALIVE int teardrop_capture_width() { return state.captureWidth; }
 EMSCRIPTEN_KEEPALIVE int teardrop_capture_height() { return state.captureHeight; }
+// Captures the next rendered frame (teardrop_frames() tells when it was drawn).
+EMSCRIPTEN_KEEPALIVE void teardrop_capture_next() { state.captureRequested = true; }
+// Rebuilds every shader from /shaders_es; returns how many programs were replaced.
+EMSCRIPTEN_KEEPALIVE int teardrop_reload_shaders() {
+  if (!app) return 0;
+  const int replaced = app->reloadShaders();
+  td::JsonWriter j;
+  j.beginArray();
+  for (const auto& e : app->shaderErrors()) j.value(e);
+  j.endArray();
+  state.shaderErrorsJson = j.str();
+  return replaced;
+}
+EMSCRIPTEN_KEEPALIVE const char* teardrop_shader_errors() { return state.shaderErrorsJson.c_str(); }
 }
 
 int main(int argc, char** argv) {
@@ -74,6 +106,7 @@ int main(int argc, char** argv) {
   o.context.height = 540;
   std::string scene = "primitives";
   int captureAt = 0;
+  int overlay = -1;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
     if (flag == "--size") {
@@ -82,14 +115,17 @@ int main(int argc, char** argv) {
       scene = value;
     } else if (flag == "--capture") {
       captureAt = std::atoi(value.c_str());
+    } else if (flag == "--overlay") {
+      overlay = std::atoi(value.c_str());
     } else {
       td::log::warning() << "ignoring unknown option " << flag;
     }
   }
   // The engine outlives main(): frames are requestAnimationFrame callbacks.
-  auto* app = new WebApp(o, scene, captureAt);
-  app->deleteWhenFinished();
-  const int code = app->run();
+  auto* web = new WebApp(o, scene, captureAt, overlay < 0 ? captureAt == 0 : overlay != 0);
+  web->deleteWhenFinished();
+  app = web;
+  const int code = web->run();
   if (code != 0) state.error = state.error.empty() ? "the engine failed to start" : state.error;
   return code;
 }

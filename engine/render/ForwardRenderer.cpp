@@ -170,8 +170,20 @@ bool ForwardRenderer::render(Scene& scene, const RenderTarget& target, FrameStat
         if (!program) return false;
         auto key = std::make_tuple(m, m->revision(), static_cast<const Shader*>(program));
         if (!validated_.count(key)) {
-          if (!m->validate(*program, error) || !m->uploadTextures(caps_, memory_, error))
-            return false;
+          if (!m->validate(*program, error)) {
+            // A hot-reloaded program that compiles but no longer fits its material is a
+            // failing edit too: report it and go back to the last good program.
+            const std::string rejected = program->name();
+            if (!shaders_.revert(program)) return false;  // `program` is gone from here on
+            stats.shaderErrors.push_back(error + "\n(hot reload: keeping the last good program '" +
+                                         rejected + "')");
+            log::error() << stats.shaderErrors.back();
+            error.clear();
+            program = programFor(*m, error);
+            if (!program || !m->validate(*program, error)) return false;
+            key = std::make_tuple(m, m->revision(), static_cast<const Shader*>(program));
+          }
+          if (!m->uploadTextures(caps_, memory_, error)) return false;
           validated_[key] = true;
         }
         glUseProgram(program->program());

@@ -47,6 +47,7 @@ bool ShaderLibrary::rebuild(Entry& e, std::vector<std::string>& errors) {
     log::error() << errors.back();
     return false;
   }
+  e.previous = std::move(e.program);
   e.program = std::move(fresh);
   e.files.clear();
   for (const auto& f : files) e.files.push_back({f, modified(f)});
@@ -70,6 +71,16 @@ int ShaderLibrary::reloadAll(std::vector<std::string>& errors) {
   for (auto& [key, e] : entries_)
     if (rebuild(e, errors)) ++replaced;
   return replaced;
+}
+
+bool ShaderLibrary::revert(const Shader* program) {
+  for (auto& [key, e] : entries_) {
+    if (e.program.get() != program || !e.previous) continue;
+    e.program = std::move(e.previous);
+    ++generation_;
+    return true;
+  }
+  return false;
 }
 
 std::vector<std::string> ShaderLibrary::programNames() const {

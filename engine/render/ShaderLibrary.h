@@ -29,6 +29,10 @@ class ShaderLibrary {
   // Recompiles every program (the browser's reload call, after new sources were written).
   int reloadAll(std::vector<std::string>& errors);
 
+  // Undoes the last reload of `program` (it compiled but does not fit a material that uses
+  // it): the program it replaced comes back. False when there is nothing to go back to.
+  bool revert(const Shader* program);
+
   std::vector<std::string> programNames() const;  // "phong+TD_DIFFUSE_MAP", ...
   uint64_t generation() const { return generation_; }  // bumps whenever a program is replaced
   const std::string& directory() const { return directory_; }
@@ -38,6 +42,7 @@ class ShaderLibrary {
     std::string name;
     std::vector<std::string> defines;
     std::unique_ptr<Shader> program;
+    std::unique_ptr<Shader> previous;  // the program the last reload replaced
     std::vector<std::pair<std::string, std::filesystem::file_time_type>> files;
   };
   bool rebuild(Entry& e, std::vector<std::string>& errors);

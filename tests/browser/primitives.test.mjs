@@ -96,3 +96,51 @@ test("an unknown scene shows a readable error in the page", async () => {
     await page.close();
   }
 });
+
+// Reads the frame the engine captures next (after `teardrop_capture_next`).
+async function captureNext(page) {
+  return page.evaluate(async () => {
+    const m = window.teardropModule;
+    const start = m._teardrop_frames();
+    m._teardrop_capture_next();
+    while (m._teardrop_frames() < start + 2) await new Promise((r) => requestAnimationFrame(r));
+    const w = m._teardrop_capture_width(), h = m._teardrop_capture_height();
+    const ptr = m._teardrop_capture_pixels();
+    return { width: w, height: h, pixels: Array.from(m.HEAPU8.subarray(ptr, ptr + w * h * 4)) };
+  });
+}
+
+function countPureGreen(image) {
+  let n = 0;
+  for (let i = 0; i < image.pixels.length; i += 4)
+    if (image.pixels[i] === 0 && image.pixels[i + 1] === 255 && image.pixels[i + 2] === 0) ++n;
+  return n;
+}
+
+test("shader hot reload in the page: an edit is used, a broken edit keeps the last good program", { timeout: 90000 }, async () => {
+  const { page, logs } = await openPage("?size=160x90&capture=2");
+  try {
+    await page.waitForFunction(() => window.teardropError || window.teardropFrames >= 3, null, { timeout: 60000 });
+    assert.equal(await page.evaluate(() => window.teardropError), undefined, logs.join("\n"));
+    assert.equal(countPureGreen(await captureNext(page)), 0);
+
+    // Declares what the materials set (color, and diffuseMap for the textured variant).
+    const green = "layout(location = 0) out vec4 o_color;\nuniform vec3 color;\n" +
+                  "#ifdef TD_DIFFUSE_MAP\nuniform sampler2D diffuseMap;\n#endif\n" +
+                  "void main() { o_color = vec4(0.0, 1.0, 0.0, 1.0); }\n";
+    const ok = await page.evaluate((src) => window.teardropReloadShaders({ "basic.frag": src }), green);
+    assert.ok(ok.replaced >= 2, `reloaded ${ok.replaced} programs`);  // basic and basic+TD_DIFFUSE_MAP
+    assert.deepEqual(ok.errors, []);
+    const afterEdit = countPureGreen(await captureNext(page));
+    assert.ok(afterEdit > 200, `the cube and cylinder (basic material) turn green: ${afterEdit} pixels`);
+
+    const broken = "layout(location = 0) out vec4 o_color;\nvoid main() {\n  o_color = vec4(colour, 1.0);\n}\n";
+    const bad = await page.evaluate((src) => window.teardropReloadShaders({ "basic.frag": src }), broken);
+    assert.ok(bad.errors.length >= 1);
+    assert.match(bad.errors[0], /shader 'basic[^']*': fragment stage failed/);
+    assert.match(bad.errors[0], /colour/);
+    assert.equal(countPureGreen(await captureNext(page)), afterEdit, "the last good program stays");
+  } finally {
+    await page.close();
+  }
+});

@@ -257,6 +257,37 @@ TEST(HotReload, EditedShaderIsUsedAndABrokenEditKeepsTheLastGoodProgram) {
   EXPECT_NE(report.find("keeping the last good program"), std::string::npos) << report;
 }
 
+TEST(HotReload, AnEditThatNoLongerFitsTheMaterialIsRevertedAndReported) {
+  const std::string dir = copyShadersToTemp((test::apiUnderTest() + "-fit").c_str());
+  EngineOptions o = test::optionsUnderTest(16, 16, 3);
+  o.shaderDirectory = dir;
+  o.shaderPollSeconds = 0.0;
+  std::vector<glm::u8vec3> seen;
+  const test::Capture c = test::runHeadless(
+      o,
+      [](Scene& s) {
+        addObject(s, "ball", primitives::uvSphere(1, 16, 8), Material::basic({1, 0, 0}));
+        addCameraAt(s, {0, 0, 3});
+      },
+      [&](Engine& e, int frame) {
+        std::vector<uint8_t> px;
+        const uint8_t* p = centre(e, px);
+        seen.push_back({p[0], p[1], p[2]});
+        if (frame == 0)  // compiles, but the material's `color` is no longer declared
+          writeShader(dir + "/basic.frag",
+                      "layout(location = 0) out vec4 o_color;\n"
+                      "void main() { o_color = vec4(0.0, 0.0, 1.0, 1.0); }\n");
+      });
+  ASSERT_EQ(c.exitCode, 0) << c.error;  // not fatal: the edit is rejected, the run goes on
+  ASSERT_EQ(seen.size(), 3u);
+  EXPECT_EQ(seen[1], glm::u8vec3(255, 0, 0));  // still the last good program
+  EXPECT_EQ(seen[2], glm::u8vec3(255, 0, 0));
+  ASSERT_EQ(c.shaderErrors.size(), 1u);
+  EXPECT_NE(c.shaderErrors[0].find("the shader has no uniform 'color'"), std::string::npos)
+      << c.shaderErrors[0];
+  EXPECT_NE(c.shaderErrors[0].find("keeping the last good program"), std::string::npos);
+}
+
 // ---- hard cases: the lighting stays finite (float readback, no output guard) ----
 
 size_t countNonFinite(const std::vector<float>& px) {
