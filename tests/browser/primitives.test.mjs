@@ -86,6 +86,32 @@ test("the page renders the primitives scene and its pixels match the GLES golden
   }
 });
 
+// The shading set (uniform block, 64-light loop, matcap, rim, normal map, sRGB textures) in
+// WebGL2 against the native GLES golden, same tolerance as above.
+test("the materials scene matches the GLES golden in WebGL2", async () => {
+  const { page, logs } = await openPage("?scene=materials&size=480x270&capture=1");
+  try {
+    await page.waitForFunction(() => window.teardropError || window.teardropFrames >= 2, null, { timeout: 60000 });
+    assert.equal(await page.evaluate(() => window.teardropError), undefined, logs.join("\n"));
+    const captured = await page.evaluate(() => {
+      const m = window.teardropModule;
+      const w = m._teardrop_capture_width(), h = m._teardrop_capture_height();
+      const ptr = m._teardrop_capture_pixels();
+      return { width: w, height: h, pixels: Array.from(m.HEAPU8.subarray(ptr, ptr + w * h * 4)) };
+    });
+    mkdirSync(outDir, { recursive: true });
+    writeFileSync(join(outDir, "materials_webgl2.png"), writePng(join(outDir, "m"), captured));
+    const golden = readPng(join(root, "tests", "goldens", "materials_gles.png"));
+    const cmp = compare(captured, golden, kMaxChannel);
+    assert.ok(cmp.sameSize, "capture size differs from the golden");
+    assert.ok(cmp.fraction <= kMaxFraction,
+              `WebGL2 materials vs GLES golden: ${(cmp.fraction * 100).toFixed(2)}% of pixels differ ` +
+              `by more than ${kMaxChannel} (max ${cmp.max}); see ${outDir}`);
+  } finally {
+    await page.close();
+  }
+});
+
 test("an unknown scene shows a readable error in the page", async () => {
   const { page } = await openPage("?scene=no-such-scene");
   try {
