@@ -26,6 +26,7 @@ add_library(teardrop_engine STATIC
   render/FrameUniforms.cpp
   render/GpuMesh.cpp
   render/Material.cpp
+  render/graph/RenderGraph.cpp
   render/Shader.cpp
   render/ShaderLibrary.cpp
   render/TextRenderer.cpp

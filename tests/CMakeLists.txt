@@ -9,6 +9,7 @@ add_executable(teardrop_unit_tests
   unit/MaterialTest.cpp
   unit/ObjLoaderTest.cpp
   unit/PlatformOptionsTest.cpp
+  unit/RenderGraphTest.cpp
   unit/SceneTest.cpp
   unit/ShaderSourceTest.cpp
   unit/SupportTest.cpp

@@ -7,6 +7,7 @@
 
 #include "GpuMesh.h"
 #include "Renderer.h"
+#include "graph/RenderGraph.h"
 #include "core/Log.h"
 #include "platform/gl.h"
 #include "scene/Camera.h"
@@ -83,18 +84,53 @@ Shader* ForwardRenderer::programFor(const Material& m, std::string& error) {
 bool ForwardRenderer::render(Scene& scene, const RenderTarget& target, FrameStats& stats,
                              std::string& error) {
   stats = FrameStats{};
+  // The frame as a graph: "forward" draws the scene into the output; "gui" blends text over
+  // it and is only set up when the scene has text.
+  RenderGraph graph;
+  const RenderGraph::Resource output = graph.importOutput();
+  bool ok = true;
+  graph.addPass("forward", [&](RenderGraph::PassBuilder& b) { b.write(output); },
+                [&] { ok = ok && drawScene(scene, target, stats, error); });
+  if (text_.hasText(scene)) {
+    graph.addPass("gui",
+                  [&](RenderGraph::PassBuilder& b) {
+                    b.read(output);
+                    b.write(output);
+                  },
+                  [&] { ok = ok && text_.render(scene, target, stats, error); });
+  }
+  const RenderGraph::Plan plan = graph.compile();
+  if (!plan.ok) {
+    error = "render graph: " + plan.error;
+    return false;
+  }
   if (target.width <= 0 || target.height <= 0) {
-    // Nothing to draw into (a minimised window, a 0x0 target): not an error.
-    stats.culledPasses.push_back("forward");
+    // Nothing to draw into (a minimised window, a 0x0 target): not an error, nothing runs.
+    stats.culledPasses = plan.passNames;
     stats.memory = memory_;
     return true;
   }
+  stats.passes = plan.passNames;
+  stats.culledPasses = plan.culledNames;
+  graph.execute(plan);
+  stats.memory = memory_;
+  stats.programs = shaders_.programNames();
+  if (!ok) return false;
+  const GLenum glError = glGetError();
+  if (glError != GL_NO_ERROR) {
+    error = "frame: GL error 0x" + std::to_string(glError);
+    return false;
+  }
+  return true;
+}
+
+bool ForwardRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameStats& stats,
+                                std::string& error) {
   if (!frameUniforms_) frameUniforms_ = std::make_unique<FrameUniforms>(memory_);
   if (validatedGeneration_ != shaders_.generation()) {
     validated_.clear();  // hot-reloaded programs must be checked again
     validatedGeneration_ = shaders_.generation();
   }
-  stats.passes.push_back("forward");
   glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
   glViewport(0, 0, target.width, target.height);
   glEnable(GL_DEPTH_TEST);
@@ -202,14 +238,6 @@ bool ForwardRenderer::render(Scene& scene, const RenderTarget& target, FrameStat
     for (bool used : lightUsed) stats.lightsSkipped += used ? 0 : 1;
     glBindVertexArray(0);
     glUseProgram(0);
-  }
-  if (!text_.render(scene, target, stats, error)) return false;
-  stats.memory = memory_;
-  stats.programs = shaders_.programNames();
-  const GLenum glError = glGetError();
-  if (glError != GL_NO_ERROR) {
-    error = "forward pass: GL error 0x" + std::to_string(glError);
-    return false;
   }
   return true;
 }

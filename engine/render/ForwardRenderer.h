@@ -43,6 +43,7 @@ class ForwardRenderer {
 
  private:
   Shader* programFor(const Material& m, std::string& error);
+  bool drawScene(Scene& scene, const RenderTarget& target, FrameStats& stats, std::string& error);
   const platform::Capabilities& caps_;
   GpuMemory memory_;
   ShaderLibrary shaders_;

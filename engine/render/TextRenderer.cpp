@@ -40,6 +40,15 @@ TextRenderer::Font* TextRenderer::font(const std::string& requested, std::string
   return &(fonts_[path] = std::move(f));
 }
 
+bool TextRenderer::hasText(const Scene& scene) {
+  for (const auto& object : scene.objects()) {
+    if (!object->active()) continue;
+    const GuiText* t = object->getComponent<GuiText>();
+    if (t && t->enabled() && !t->text.empty()) return true;
+  }
+  return false;
+}
+
 bool TextRenderer::render(Scene& scene, const RenderTarget& target, FrameStats& stats,
                           std::string& error) {
   std::map<Font*, std::vector<TextVertex>> batches;
@@ -60,10 +69,9 @@ bool TextRenderer::render(Scene& scene, const RenderTarget& target, FrameStats& 
       for (int i : {0, 2, 1, 0, 3, 2}) vertices.push_back(c[i]);
     }
   }
-  if (batches.empty()) return true;  // no text: the pass does not run
+  if (batches.empty()) return true;
   Shader* program = shaders_.get("text", {}, error);
   if (!program) return false;
-  stats.passes.push_back("gui");
   if (!vao_) {
     glGenVertexArrays(1, &vao_);
     glGenBuffers(1, &vbo_);

@@ -21,6 +21,7 @@ class TextRenderer {
   TextRenderer(ShaderLibrary& shaders, GpuMemory& memory, std::string defaultFont);
   ~TextRenderer();
   bool render(Scene& scene, const RenderTarget& target, FrameStats& stats, std::string& error);
+  static bool hasText(const Scene& scene);  // any enabled, non-empty GuiText on an active object
 
  private:
   struct Font {

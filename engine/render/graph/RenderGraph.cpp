@@ -1,0 +1,71 @@
+#include "RenderGraph.h"
+
+#include <algorithm>
+
+namespace td {
+
+RenderGraph::Resource RenderGraph::importOutput(const std::string& name) {
+  resources_.push_back({name, {"output", 1.0f}, true});
+  return Resource(resources_.size() - 1);
+}
+
+RenderGraph::Resource RenderGraph::createTexture(const std::string& name, TextureDesc desc) {
+  resources_.push_back({name, std::move(desc), false});
+  return Resource(resources_.size() - 1);
+}
+
+void RenderGraph::addPass(const std::string& name, const std::function<void(PassBuilder&)>& declare,
+                          std::function<void()> run) {
+  PassBuilder b;
+  if (declare) declare(b);
+  passes_.push_back({name, std::move(b.reads), std::move(b.writes), std::move(run)});
+}
+
+RenderGraph::Plan RenderGraph::compile() const {
+  Plan plan;
+  // Walk backwards from the imported outputs: a pass is needed when it writes something a
+  // needed pass (or the output) reads. A pass that reads and writes the same resource (a
+  // blend onto the output) keeps the earlier writers of that resource needed too.
+  std::vector<bool> needed(resources_.size(), false), live(passes_.size(), false);
+  for (size_t r = 0; r < resources_.size(); ++r) needed[r] = resources_[r].imported;
+  for (size_t i = passes_.size(); i-- > 0;) {
+    const Pass& p = passes_[i];
+    const bool writesNeeded = std::any_of(p.writes.begin(), p.writes.end(),
+                                          [&](Resource r) { return needed[size_t(r)]; });
+    if (!writesNeeded) continue;
+    live[i] = true;
+    for (Resource r : p.reads) needed[size_t(r)] = true;
+  }
+  std::vector<bool> written(resources_.size(), false), touched(resources_.size(), false);
+  for (size_t i = 0; i < passes_.size(); ++i) {
+    const Pass& p = passes_[i];
+    if (!live[i]) {
+      plan.culledNames.push_back(p.name);
+      continue;
+    }
+    for (Resource r : p.reads) {
+      if (!written[size_t(r)] && !resources_[size_t(r)].imported && plan.ok) {
+        plan.ok = false;
+        plan.error = "pass '" + p.name + "' reads '" + resources_[size_t(r)].name +
+                     "', which no earlier pass writes";
+      }
+      touched[size_t(r)] = true;
+    }
+    for (Resource r : p.writes) {
+      written[size_t(r)] = true;
+      touched[size_t(r)] = true;
+    }
+    plan.passes.push_back(int(i));
+    plan.passNames.push_back(p.name);
+  }
+  for (size_t r = 0; r < resources_.size(); ++r)
+    if (touched[r] && !resources_[r].imported) plan.textures.push_back(Resource(r));
+  return plan;
+}
+
+void RenderGraph::execute(const Plan& plan) const {
+  for (int i : plan.passes)
+    if (passes_[size_t(i)].run) passes_[size_t(i)].run();
+}
+
+}  // namespace td

@@ -1,0 +1,72 @@
+#pragma once
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace td {
+
+// A frame as a graph of passes over named resources (STYLE: "a render graph"). Passes declare
+// what they read and write; compile() keeps only the passes whose writes are read, directly or
+// through other passes, by the graph's output, and lists the resources those passes touch.
+// So work a scene does not need is never run, and its targets are never allocated: a
+// deferred frame shown in a G-buffer view culls the lighting inputs it does not read.
+// This part is pure bookkeeping (no GL), tested on the CPU; the renderer allocates the
+// surviving resources and runs the surviving passes in declaration order.
+class RenderGraph {
+ public:
+  using Resource = int;
+
+  // A target the graph may allocate: its format by spec name ("RGBA8", "RGBA32UI", ...),
+  // and its size relative to the output (1 = full resolution, 0.5 = half).
+  struct TextureDesc {
+    std::string format;
+    float scale = 1.0f;
+  };
+
+  // The frame's destination, owned by the platform: never allocated, always read.
+  Resource importOutput(const std::string& name = "output");
+  Resource createTexture(const std::string& name, TextureDesc desc);
+
+  class PassBuilder {
+   public:
+    void read(Resource r) { reads.push_back(r); }
+    void write(Resource r) { writes.push_back(r); }
+    std::vector<Resource> reads, writes;
+  };
+  // `declare` states the pass's reads and writes; `run` is the work, kept for execute().
+  void addPass(const std::string& name, const std::function<void(PassBuilder&)>& declare,
+               std::function<void()> run = {});
+
+  struct Plan {
+    std::vector<int> passes;              // indices of the passes that run, in order
+    std::vector<std::string> passNames;   // the same, by name
+    std::vector<std::string> culledNames; // passes declared but not needed
+    std::vector<Resource> textures;       // created textures that must be allocated
+    bool ok = true;
+    std::string error;                    // e.g. a pass reading what no pass writes
+  };
+  Plan compile() const;
+  // Runs the `run` callbacks of the planned passes, in order.
+  void execute(const Plan& plan) const;
+
+  const std::string& name(Resource r) const { return resources_[size_t(r)].name; }
+  const TextureDesc& desc(Resource r) const { return resources_[size_t(r)].desc; }
+  bool imported(Resource r) const { return resources_[size_t(r)].imported; }
+  size_t resourceCount() const { return resources_.size(); }
+
+ private:
+  struct ResourceEntry {
+    std::string name;
+    TextureDesc desc;
+    bool imported = false;
+  };
+  struct Pass {
+    std::string name;
+    std::vector<Resource> reads, writes;
+    std::function<void()> run;
+  };
+  std::vector<ResourceEntry> resources_;
+  std::vector<Pass> passes_;
+};
+
+}  // namespace td
