@@ -21,11 +21,12 @@ add_library(teardrop_engine STATIC
   assets/ProceduralTextures.cpp
   assets/Tangents.cpp
   assets/TinyObjImplementation.cpp
-  render/ForwardRenderer.cpp
+  render/SceneRenderer.cpp
   render/FrameStats.cpp
   render/FrameUniforms.cpp
   render/GpuMesh.cpp
   render/Material.cpp
+  render/graph/GraphTargets.cpp
   render/graph/RenderGraph.cpp
   render/Shader.cpp
   render/ShaderLibrary.cpp

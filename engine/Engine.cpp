@@ -40,11 +40,14 @@ int Engine::run() {
   }
   const platform::Capabilities& caps = context_->capabilities();
   log::info() << caps.describe();
-  renderer_ = std::make_unique<ForwardRenderer>(
+  renderer_ = std::make_unique<SceneRenderer>(
       caps, options_.shaderDirectory.empty() ? platform::shaderDirectory() : options_.shaderDirectory);
   renderer_->setLinearOutput(context_->hasFloatOutput());
+  renderer_->setPath(options_.renderPath);
+  renderer_->setVisMode(options_.visMode);
   stats_.api = platform::apiName(caps.api);
-  stats_.renderer = "forward";
+  stats_.renderer = renderPathName(options_.renderPath);
+  if (options_.renderPath == RenderPath::Deferred) stats_.visMode = visModeName(options_.visMode);
   stats_.capabilitiesJson = caps.toJson();
 
   setup();

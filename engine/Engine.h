@@ -4,7 +4,7 @@
 #include <string>
 
 #include "platform/Context.h"
-#include "render/ForwardRenderer.h"
+#include "render/SceneRenderer.h"
 #include "render/FrameStats.h"
 #include "scene/Scene.h"
 
@@ -17,6 +17,8 @@ struct EngineOptions {
   bool finishEachFrame = false;  // wait for the GPU each frame, so frame times include it
   // Shader hot reload: poll the sources' modification times (every 250 ms) and rebuild what
   // changed; a failing edit keeps the last good program and is reported.
+  RenderPath renderPath = RenderPath::Forward;
+  VisMode visMode = VisMode::Lit;  // deferred only
   bool hotReloadShaders = true;
   double shaderPollSeconds = 0.25;
   std::string shaderDirectory;   // empty = the platform's (source tree natively, embedded on web)
@@ -85,7 +87,7 @@ class Engine {
   // Declaration order is destruction order reversed: the scene (GPU meshes) goes first, then
   // the renderer, then the context they were created in.
   std::unique_ptr<platform::Context> context_;
-  std::unique_ptr<ForwardRenderer> renderer_;
+  std::unique_ptr<SceneRenderer> renderer_;
   std::unique_ptr<Scene> scene_ = std::make_unique<Scene>();
   RunStats stats_;
   double deltaTime_ = 0.0;

@@ -23,6 +23,7 @@ bool parseInt(const std::string& s, int& out) {
 
 bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::string& error) {
   if (!platform::applyPlatformOptions(o.engine.context, args, error)) return false;
+  bool visGiven = false;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     std::string value;
@@ -51,13 +52,22 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
       o.model = value;
     } else if (flag == "--renderer") {
       if (!next()) return false;
-      if (value != "forward") {
-        error = "--renderer " + value +
-                ": not available yet (forward only; deferred and ssao arrive with the deferred "
-                "renderer)";
+      if (value == "forward") {
+        o.engine.renderPath = RenderPath::Forward;
+      } else if (value == "deferred") {
+        o.engine.renderPath = RenderPath::Deferred;
+      } else {
+        error = "--renderer " + value + ": expected forward or deferred (ssao is not built yet)";
         return false;
       }
       o.renderer = value;
+    } else if (flag == "--vis") {
+      if (!next()) return false;
+      if (!parseVisMode(value, o.engine.visMode)) {
+        error = "--vis " + value + ": expected lit, normals, positions, albedo or material";
+        return false;
+      }
+      visGiven = true;
     } else if (flag == "--size") {
       if (!next()) return false;
       const auto x = value.find('x');
@@ -92,6 +102,10 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
       error = "unknown option '" + a + "'";
       return false;
     }
+  }
+  if (visGiven && o.engine.renderPath != RenderPath::Deferred) {
+    error = "--vis shows G-buffer channels: it needs --renderer deferred";
+    return false;
   }
   o.engine.context.width = o.width;
   o.engine.context.height = o.height;

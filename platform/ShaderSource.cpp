@@ -17,7 +17,7 @@ std::string assembleShader(Api api, ShaderStage stage, const std::vector<std::st
     // highp everywhere: positions and depth-derived values break at mediump, and every GLES 3.0
     // fragment stage must support highp.
     s = "#version 300 es\nprecision highp float;\nprecision highp int;\n"
-        "precision highp sampler2D;\n#define TD_GLES 1\n";
+        "precision highp sampler2D;\nprecision highp usampler2D;\n#define TD_GLES 1\n";
   }
   s += stage == ShaderStage::Vertex ? "#define TD_VERTEX 1\n" : "#define TD_FRAGMENT 1\n";
   for (const auto& d : defines) s += "#define " + d + " 1\n";

@@ -18,22 +18,40 @@ float td_attenuation(float d, float range) {
   return window * window / (1.0 + d * d);
 }
 
+vec3 td_shadeLight(TdSurface s, TdLight light) {
+  vec3 color = vec3(0.0);
+  vec3 toLight = light.position.xyz - s.position * light.position.w;
+  float attenuation = light.position.w > 0.5 ? td_attenuation(length(toLight), light.diffuse.a) : 1.0;
+  vec3 L = td_safeNormalize(toLight, s.normal);
+  vec3 H = td_safeNormalize(L + s.toEye, s.normal);
+  float nl = max(dot(s.normal, L), 0.0);
+  float nh = max(dot(s.normal, H), 0.0);
+  // pow(0, 0) is undefined in GLSL (and -0 gives NaN through log2): guard both, and treat a
+  // zero exponent as "no falloff".
+  float spec = (nl > 0.0 && nh > 0.0) ? pow(nh, max(s.shininess, 1e-4)) : 0.0;
+  color += light.ambient.rgb * s.ambient * s.albedo;
+  color += attenuation * (light.diffuse.rgb * s.albedo * nl + light.specular.rgb * s.specular * spec);
+  return color;
+}
+
+// Forward: the lights the renderer found in range of this object.
 vec3 td_shade(TdSurface s) {
   vec3 color = vec3(0.0);
   for (int k = 0; k < TD_MAX_LIGHTS; ++k) {
     if (k >= td_objectLightCount) break;
-    TdLight light = td_lights[td_objectLights[k / 4][k % 4]];
-    vec3 toLight = light.position.xyz - s.position * light.position.w;
-    float attenuation = light.position.w > 0.5 ? td_attenuation(length(toLight), light.diffuse.a) : 1.0;
-    vec3 L = td_safeNormalize(toLight, s.normal);
-    vec3 H = td_safeNormalize(L + s.toEye, s.normal);
-    float nl = max(dot(s.normal, L), 0.0);
-    float nh = max(dot(s.normal, H), 0.0);
-    // pow(0, 0) is undefined in GLSL (and -0 gives NaN through log2): guard both, and treat a
-    // zero exponent as "no falloff".
-    float spec = (nl > 0.0 && nh > 0.0) ? pow(nh, max(s.shininess, 1e-4)) : 0.0;
-    color += light.ambient.rgb * s.ambient * s.albedo;
-    color += attenuation * (light.diffuse.rgb * s.albedo * nl + light.specular.rgb * s.specular * spec);
+    color += td_shadeLight(s, td_lights[td_objectLights[k / 4][k % 4]]);
+  }
+  return color;
+}
+
+// Deferred: every light of the frame, skipping per pixel the point lights out of range.
+vec3 td_shadeAll(TdSurface s) {
+  vec3 color = vec3(0.0);
+  for (int k = 0; k < TD_MAX_LIGHTS; ++k) {
+    if (k >= td_lightCount.x) break;
+    TdLight light = td_lights[k];
+    if (light.position.w > 0.5 && distance(light.position.xyz, s.position) > light.diffuse.a) continue;
+    color += td_shadeLight(s, light);
   }
   return color;
 }

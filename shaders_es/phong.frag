@@ -3,6 +3,7 @@
 //   TD_NORMAL_MAP   a tangent-space normal map perturbs the normal (thesis 2.4.3);
 //   TD_RIM          adds rim lighting (thesis 2.3.2); the rim shader defines it.
 #include "common.glsl"
+#include "gbuffer.glsl"
 #include "lighting.glsl"
 
 in vec3 v_worldPos;
@@ -25,8 +26,6 @@ uniform sampler2D diffuseMap;
 uniform vec3 rimColor;
 uniform float rimPower;
 #endif
-
-layout(location = 0) out vec4 o_color;
 
 void main() {
   TdSurface s;
@@ -51,10 +50,17 @@ void main() {
   s.ambient = ambient;
   s.specular = specular;
   s.shininess = shininess;
-  vec3 c = td_shade(s);
+  vec3 emissive = vec3(0.0);
 #ifdef TD_RIM
   float edge = 1.0 - max(dot(s.normal, s.toEye), 0.0);
-  c += edge > 0.0 ? rimColor * pow(edge, max(rimPower, 1e-4)) : vec3(0.0);
+  emissive = edge > 0.0 ? rimColor * pow(edge, max(rimPower, 1e-4)) : vec3(0.0);
 #endif
-  o_color = vec4(td_outputColor(c), 1.0);
+#ifdef TD_GBUFFER
+  // Deferred keeps one specular level (the colour's brightest channel) and an ambient factor
+  // of 1: the packed layout has no room for more.
+  td_writeGBuffer(s.albedo, s.normal, s.position, max(s.specular.r, max(s.specular.g, s.specular.b)),
+                  s.shininess, emissive, TD_MODEL_LIT);
+#else
+  o_color = vec4(td_outputColor(td_shade(s) + emissive), 1.0);
+#endif
 }

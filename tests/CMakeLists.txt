@@ -24,6 +24,7 @@ gtest_discover_tests(teardrop_unit_tests DISCOVERY_TIMEOUT 60)
 # GL tests: headless EGL contexts, run once per API (the GLES run proves the web shaders).
 add_executable(teardrop_gl_tests
   gl/GlTestSupport.cpp
+  gl/DeferredTest.cpp
   gl/GoldenTest.cpp
   gl/GuiTextTest.cpp
   gl/MaterialsTest.cpp

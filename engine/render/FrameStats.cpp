@@ -42,6 +42,8 @@ std::string RunStats::toJson() const {
     j.field("height", t.height).field("bytes", t.bytes).endObject();
   }
   j.endArray();
+  j.field("gbuffer_bytes_per_pixel", f.gbufferBytesPerPixel);
+  if (!visMode.empty()) j.field("vis", visMode);
   j.key("programs").beginArray();
   for (const auto& p : f.programs) j.value(p);
   j.endArray();

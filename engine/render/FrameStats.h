@@ -27,6 +27,7 @@ struct FrameStats {
   int frameBlockUploads = 0;       // per-frame uniform block uploads (1 when anything drew)
   int uniformCalls = 0;            // per-draw glUniform* calls
   std::vector<RenderTargetStat> renderTargets;
+  int gbufferBytesPerPixel = 0;  // 0 when the frame has no G-buffer
   GpuMemory memory;
   std::vector<std::string> programs;  // shader variants compiled so far
   std::vector<std::string> shaderErrors;  // hot-reload failures this frame (last good kept)
@@ -34,7 +35,7 @@ struct FrameStats {
 
 // Statistics of a run, as written by `teardrop render --stats`.
 struct RunStats {
-  std::string api, renderer, scene;
+  std::string api, renderer, scene, visMode;
   int width = 0, height = 0, frames = 0;
   FrameStats lastFrame;
   std::vector<double> frameMs;  // CPU time of each frame, including GPU completion when headless

@@ -3,7 +3,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "ForwardRenderer.h"
+#include "SceneRenderer.h"
 #include "platform/gl.h"
 #include "scene/GuiText.h"
 #include "scene/Scene.h"

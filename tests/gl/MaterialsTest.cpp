@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "GlTestSupport.h"
@@ -197,7 +199,9 @@ TEST(FrameUniforms, LightsOutOfRangeAreSkipped) {
 // ---- hot reload ----
 
 std::string copyShadersToTemp(const char* tag) {
-  const fs::path dir = fs::temp_directory_path() / (std::string("teardrop-shaders-") + tag);
+  // The pid keeps parallel CTest runs (gles and gles-nofloat share a tag) apart.
+  const fs::path dir = fs::temp_directory_path() /
+                       (std::string("teardrop-shaders-") + tag + "-" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   for (const auto& e : fs::directory_iterator(platform::shaderDirectory()))
@@ -343,7 +347,7 @@ TEST(LightingHardCases, ExtremeSpecularAndZeroDistanceLightsGiveNoNaNOrInf) {
 // ---- textures from DDS files ----
 
 std::string writeDds(const std::string& name, const DdsImage& img) {
-  const fs::path p = fs::temp_directory_path() / name;
+  const fs::path p = fs::temp_directory_path() / (std::to_string(::getpid()) + "-" + name);
   const std::vector<uint8_t> bytes = encodeDds(img);
   std::ofstream(p, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
   return p.string();

@@ -10,11 +10,22 @@
 #include "Material.h"
 #include "ShaderLibrary.h"
 #include "TextRenderer.h"
+#include "graph/GraphTargets.h"
 #include "platform/Capabilities.h"
 
 namespace td {
 
 class Scene;
+
+// How the scene becomes a picture. Forward shades each object as it is drawn; deferred
+// (thesis 2.4.1) writes a G-buffer first and lights every pixel once in a full-screen pass.
+enum class RenderPath { Forward, Deferred };
+const char* renderPathName(RenderPath p);  // "forward", "deferred"
+
+// What the deferred lighting pass shows: the lit image, or one G-buffer channel.
+enum class VisMode { Lit = 0, Normals = 1, Positions = 2, Albedo = 3, Material = 4 };
+const char* visModeName(VisMode v);
+bool parseVisMode(const std::string& name, VisMode& out);
 
 // Where a frame goes: a framebuffer and its size.
 struct RenderTarget {
@@ -26,10 +37,10 @@ struct RenderTarget {
 // program. Camera matrices and lights live in one uniform block uploaded once per frame; each
 // draw sends only its model matrices and the indices of the lights that reach its bounds.
 // A "gui" pass follows when the scene has GuiText.
-class ForwardRenderer {
+class SceneRenderer {
  public:
-  ForwardRenderer(const platform::Capabilities& caps, std::string shaderDirectory);
-  ~ForwardRenderer();
+  SceneRenderer(const platform::Capabilities& caps, std::string shaderDirectory);
+  ~SceneRenderer();
 
   // Draws `scene` into `target`. False with `error` (a shader that does not compile, a
   // material that does not fit its shader): never replaced by a silent fallback.
@@ -37,18 +48,28 @@ class ForwardRenderer {
 
   // Linear output: shaders write linear HDR values (into a float target) instead of sRGB.
   void setLinearOutput(bool on) { linearOutput_ = on; }
+  void setPath(RenderPath p) { path_ = p; }
+  RenderPath path() const { return path_; }
+  void setVisMode(VisMode v) { vis_ = v; }
 
   GpuMemory& memory() { return memory_; }
   ShaderLibrary& shaders() { return shaders_; }
 
  private:
-  Shader* programFor(const Material& m, std::string& error);
-  bool drawScene(Scene& scene, const RenderTarget& target, FrameStats& stats, std::string& error);
+  Shader* programFor(const Material& m, bool gbuffer, std::string& error);
+  bool drawScene(Scene& scene, const RenderTarget& target, FrameStats& stats, std::string& error,
+                 bool gbuffer);
+  bool drawGBuffer(Scene& scene, const RenderTarget& target, FrameStats& stats, std::string& error);
+  bool drawLighting(Scene& scene, const RenderTarget& target, std::string& error);
   const platform::Capabilities& caps_;
   GpuMemory memory_;
   ShaderLibrary shaders_;
   std::unique_ptr<FrameUniforms> frameUniforms_;
   TextRenderer text_;
+  GraphTargets targets_;
+  unsigned emptyVao_ = 0;  // full-screen passes draw without vertex buffers
+  RenderPath path_ = RenderPath::Forward;
+  VisMode vis_ = VisMode::Lit;
   std::shared_ptr<Material> defaultMaterial_;
   // (material, its revision, program) pairs already validated.
   std::map<std::tuple<const Material*, uint64_t, const Shader*>, bool> validated_;

@@ -1,4 +1,4 @@
-#include "ForwardRenderer.h"
+#include "SceneRenderer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -65,23 +65,53 @@ GpuLight toGpu(const Light& l) {
 
 }  // namespace
 
-ForwardRenderer::ForwardRenderer(const platform::Capabilities& caps, std::string shaderDirectory)
+SceneRenderer::SceneRenderer(const platform::Capabilities& caps, std::string shaderDirectory)
     : caps_(caps),
       shaders_(caps.api, std::move(shaderDirectory)),
-      text_(shaders_, memory_, TEARDROP_DEFAULT_FONT) {
+      text_(shaders_, memory_, TEARDROP_DEFAULT_FONT),
+      targets_(memory_) {
   defaultMaterial_ = Material::phong(glm::vec3(0.7f));
   defaultMaterial_->setName("default");
 }
 
-ForwardRenderer::~ForwardRenderer() = default;
+SceneRenderer::~SceneRenderer() {
+  if (emptyVao_) glDeleteVertexArrays(1, &emptyVao_);
+}
 
-Shader* ForwardRenderer::programFor(const Material& m, std::string& error) {
+const char* renderPathName(RenderPath p) { return p == RenderPath::Forward ? "forward" : "deferred"; }
+
+const char* visModeName(VisMode v) {
+  switch (v) {
+    case VisMode::Lit: return "lit";
+    case VisMode::Normals: return "normals";
+    case VisMode::Positions: return "positions";
+    case VisMode::Albedo: return "albedo";
+    case VisMode::Material: return "material";
+  }
+  return "lit";
+}
+
+bool parseVisMode(const std::string& name, VisMode& out) {
+  for (VisMode v : {VisMode::Lit, VisMode::Normals, VisMode::Positions, VisMode::Albedo, VisMode::Material})
+    if (name == visModeName(v)) {
+      out = v;
+      return true;
+    }
+  return false;
+}
+
+Shader* SceneRenderer::programFor(const Material& m, bool gbuffer, std::string& error) {
   std::vector<std::string> defines = m.defines();
-  if (linearOutput_) defines.push_back("TD_LINEAR_OUTPUT");
+  if (gbuffer) {
+    defines.push_back("TD_GBUFFER");
+    if (caps_.formats.gbufferPosition == "RGBA32UI") defines.push_back("TD_GBUFFER_POSITION_BITS");
+  } else if (linearOutput_) {
+    defines.push_back("TD_LINEAR_OUTPUT");
+  }
   return shaders_.get(m.shader(), defines, error);
 }
 
-bool ForwardRenderer::render(Scene& scene, const RenderTarget& target, FrameStats& stats,
+bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats& stats,
                              std::string& error) {
   stats = FrameStats{};
   // The frame as a graph: "forward" draws the scene into the output; "gui" blends text over
@@ -89,8 +119,29 @@ bool ForwardRenderer::render(Scene& scene, const RenderTarget& target, FrameStat
   RenderGraph graph;
   const RenderGraph::Resource output = graph.importOutput();
   bool ok = true;
-  graph.addPass("forward", [&](RenderGraph::PassBuilder& b) { b.write(output); },
-                [&] { ok = ok && drawScene(scene, target, stats, error); });
+  if (path_ == RenderPath::Forward) {
+    graph.addPass("forward", [&](RenderGraph::PassBuilder& b) { b.write(output); },
+                  [&] { ok = ok && drawScene(scene, target, stats, error, false); });
+  } else {
+    // G-buffer formats come from the capabilities (RGBA32F positions, or the fallbacks).
+    const auto packed = graph.createTexture("gbuffer.packed", {caps_.formats.gbufferPacked});
+    const auto position = graph.createTexture("gbuffer.position", {caps_.formats.gbufferPosition});
+    const auto depth = graph.createTexture("gbuffer.depth", {caps_.formats.depth});
+    graph.addPass("gbuffer",
+                  [&](RenderGraph::PassBuilder& b) {
+                    b.write(packed);
+                    b.write(position);
+                    b.write(depth);
+                  },
+                  [&] { ok = ok && drawGBuffer(scene, target, stats, error); });
+    graph.addPass("lighting",
+                  [&](RenderGraph::PassBuilder& b) {
+                    b.read(packed);
+                    b.read(position);
+                    b.write(output);
+                  },
+                  [&] { ok = ok && drawLighting(scene, target, error); });
+  }
   if (text_.hasText(scene)) {
     graph.addPass("gui",
                   [&](RenderGraph::PassBuilder& b) {
@@ -112,6 +163,10 @@ bool ForwardRenderer::render(Scene& scene, const RenderTarget& target, FrameStat
   }
   stats.passes = plan.passNames;
   stats.culledPasses = plan.culledNames;
+  if (!targets_.realize(graph, plan, target.width, target.height, error)) return false;
+  stats.renderTargets = targets_.stats();
+  for (const auto& t : stats.renderTargets)
+    if (t.name.rfind("gbuffer.", 0) == 0) stats.gbufferBytesPerPixel += GraphTargets::bytesPerPixel(t.format);
   graph.execute(plan);
   stats.memory = memory_;
   stats.programs = shaders_.programNames();
@@ -124,8 +179,44 @@ bool ForwardRenderer::render(Scene& scene, const RenderTarget& target, FrameStat
   return true;
 }
 
-bool ForwardRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameStats& stats,
+bool SceneRenderer::drawGBuffer(Scene& scene, const RenderTarget& target, FrameStats& stats,
                                 std::string& error) {
+  const unsigned fbo = targets_.framebuffer({"gbuffer.packed", "gbuffer.position"}, "gbuffer.depth", error);
+  if (!fbo) return false;
+  return drawScene(scene, {fbo, target.width, target.height}, stats, error, true);
+}
+
+bool SceneRenderer::drawLighting(Scene& scene, const RenderTarget& target, std::string& error) {
+  std::vector<std::string> defines;
+  if (caps_.formats.gbufferPosition == "RGBA32UI") defines.push_back("TD_GBUFFER_POSITION_BITS");
+  if (linearOutput_) defines.push_back("TD_LINEAR_OUTPUT");
+  Shader* program = shaders_.get("deferred", defines, error);
+  if (!program) return false;
+  if (!emptyVao_) glGenVertexArrays(1, &emptyVao_);
+  glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+  glViewport(0, 0, target.width, target.height);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glUseProgram(program->program());
+  glActiveTexture(GL_TEXTURE0);
+  glBindTexture(GL_TEXTURE_2D, targets_.texture("gbuffer.packed"));
+  glUniform1i(program->uniform("td_gbufferPacked"), 0);
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, targets_.texture("gbuffer.position"));
+  glUniform1i(program->uniform("td_gbufferPosition"), 1);
+  glUniform1i(program->uniform("td_visMode"), int(vis_));
+  glUniform3fv(program->uniform("td_background"), 1, glm::value_ptr(scene.background));
+  glBindVertexArray(emptyVao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+  glEnable(GL_DEPTH_TEST);
+  glUseProgram(0);
+  return true;
+}
+
+bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameStats& stats,
+                                std::string& error, bool gbuffer) {
   if (!frameUniforms_) frameUniforms_ = std::make_unique<FrameUniforms>(memory_);
   if (validatedGeneration_ != shaders_.generation()) {
     validated_.clear();  // hot-reloaded programs must be checked again
@@ -143,10 +234,20 @@ bool ForwardRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameS
   // Shaders write sRGB-encoded colour (portable: default framebuffers differ in sRGB support
   // between GL, GLES and WebGL), so the clear colour is encoded the same way.
   const glm::vec3 bg = scene.background;
-  if (linearOutput_) glClearColor(bg.r, bg.g, bg.b, 1.0f);
-  else glClearColor(linearToSrgb(bg.r), linearToSrgb(bg.g), linearToSrgb(bg.b), 1.0f);
-  glClearDepthf(1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (gbuffer) {
+    // Model 0 marks background pixels for the lighting pass.
+    const GLuint zeros[4] = {0, 0, 0, 0};
+    const GLfloat zerosF[4] = {0, 0, 0, 0}, far = 1.0f;
+    glClearBufferuiv(GL_COLOR, 0, zeros);
+    if (caps_.formats.gbufferPosition == "RGBA32UI") glClearBufferuiv(GL_COLOR, 1, zeros);
+    else glClearBufferfv(GL_COLOR, 1, zerosF);
+    glClearBufferfv(GL_DEPTH, 0, &far);
+  } else {
+    if (linearOutput_) glClearColor(bg.r, bg.g, bg.b, 1.0f);
+    else glClearColor(linearToSrgb(bg.r), linearToSrgb(bg.g), linearToSrgb(bg.b), 1.0f);
+    glClearDepthf(1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  }
 
   Camera* camera = scene.currentCamera();
   if (camera) {
@@ -202,7 +303,7 @@ bool ForwardRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameS
         if (shape.indexCount == 0) continue;
         const Material* m = renderer->materialFor(s);
         if (!m) m = defaultMaterial_.get();
-        Shader* program = programFor(*m, error);
+        Shader* program = programFor(*m, gbuffer, error);
         if (!program) return false;
         auto key = std::make_tuple(m, m->revision(), static_cast<const Shader*>(program));
         if (!validated_.count(key)) {
@@ -215,7 +316,7 @@ bool ForwardRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameS
                                          rejected + "')");
             log::error() << stats.shaderErrors.back();
             error.clear();
-            program = programFor(*m, error);
+            program = programFor(*m, gbuffer, error);
             if (!program || !m->validate(*program, error)) return false;
             key = std::make_tuple(m, m->revision(), static_cast<const Shader*>(program));
           }

@@ -1,0 +1,136 @@
+#include "GraphTargets.h"
+
+#include <cmath>
+
+#include "platform/gl.h"
+
+namespace td {
+
+namespace {
+struct FormatInfo {
+  GLenum internal, format, type;
+  int bytes;
+  bool depth;
+};
+
+bool formatInfo(const std::string& f, FormatInfo& out) {
+  if (f == "RGBA8") out = {GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, false};
+  else if (f == "RGBA32UI") out = {GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT, 16, false};
+  else if (f == "RGBA32F") out = {GL_RGBA32F, GL_RGBA, GL_FLOAT, 16, false};
+  else if (f == "RGBA16F") out = {GL_RGBA16F, GL_RGBA, GL_HALF_FLOAT, 8, false};
+  else if (f == "R8") out = {GL_R8, GL_RED, GL_UNSIGNED_BYTE, 1, false};
+  else if (f == "DEPTH_COMPONENT24") out = {GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, 4, true};
+  else return false;
+  return true;
+}
+}  // namespace
+
+int GraphTargets::bytesPerPixel(const std::string& format) {
+  FormatInfo f{};
+  return formatInfo(format, f) ? f.bytes : 0;
+}
+
+GraphTargets::~GraphTargets() {
+  dropFramebuffers();
+  for (auto& [name, t] : targets_) release(t);
+}
+
+void GraphTargets::release(Target& t) {
+  if (t.texture) glDeleteTextures(1, &t.texture);
+  memory_.renderTargetBytes -= t.bytes;
+  t = Target{};
+}
+
+void GraphTargets::dropFramebuffers() {
+  for (auto& [key, fbo] : framebuffers_) glDeleteFramebuffers(1, &fbo);
+  framebuffers_.clear();
+}
+
+bool GraphTargets::realize(const RenderGraph& graph, const RenderGraph::Plan& plan, int width,
+                           int height, std::string& error) {
+  std::map<std::string, bool> wanted;
+  bool changed = false;
+  for (RenderGraph::Resource r : plan.textures) {
+    const std::string& name = graph.name(r);
+    const RenderGraph::TextureDesc& d = graph.desc(r);
+    FormatInfo f{};
+    if (!formatInfo(d.format, f)) {
+      error = "render target '" + name + "': unknown format " + d.format;
+      return false;
+    }
+    // Sizes follow the output: never a hard-coded resolution.
+    const int w = std::max(1, int(std::lround(width * d.scale)));
+    const int h = std::max(1, int(std::lround(height * d.scale)));
+    wanted[name] = true;
+    Target& t = targets_[name];
+    if (t.texture && t.format == d.format && t.width == w && t.height == h) continue;
+    release(t);
+    changed = true;
+    t.format = d.format;
+    t.width = w;
+    t.height = h;
+    glGenTextures(1, &t.texture);
+    glBindTexture(GL_TEXTURE_2D, t.texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(f.internal), w, h, 0, f.format, f.type, nullptr);
+    // Read with texelFetch or as exact texels: no filtering (integer and 32-bit float targets
+    // are not filterable on GLES anyway).
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    t.bytes = int64_t(w) * h * f.bytes;
+    memory_.renderTargetBytes += t.bytes;
+  }
+  for (auto it = targets_.begin(); it != targets_.end();) {
+    if (wanted.count(it->first)) {
+      ++it;
+      continue;
+    }
+    release(it->second);
+    it = targets_.erase(it);
+    changed = true;
+  }
+  if (changed) dropFramebuffers();
+  glBindTexture(GL_TEXTURE_2D, 0);
+  return glGetError() == GL_NO_ERROR || (error = "allocating render targets failed", false);
+}
+
+unsigned GraphTargets::texture(const std::string& name) const {
+  auto it = targets_.find(name);
+  return it == targets_.end() ? 0 : it->second.texture;
+}
+
+unsigned GraphTargets::framebuffer(const std::vector<std::string>& colors, const std::string& depth,
+                                   std::string& error) {
+  std::string key = depth;
+  for (const auto& c : colors) key += "|" + c;
+  if (auto it = framebuffers_.find(key); it != framebuffers_.end()) return it->second;
+  unsigned fbo = 0;
+  glGenFramebuffers(1, &fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  std::vector<GLenum> buffers;
+  for (size_t i = 0; i < colors.size(); ++i) {
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GLenum(GL_COLOR_ATTACHMENT0 + i), GL_TEXTURE_2D,
+                           texture(colors[i]), 0);
+    buffers.push_back(GLenum(GL_COLOR_ATTACHMENT0 + i));
+  }
+  if (!depth.empty())
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, texture(depth), 0);
+  glDrawBuffers(GLsizei(buffers.size()), buffers.data());
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    error = "framebuffer (" + key + ") is incomplete (status " + std::to_string(status) + ")";
+    glDeleteFramebuffers(1, &fbo);
+    return 0;
+  }
+  framebuffers_[key] = fbo;
+  return fbo;
+}
+
+std::vector<RenderTargetStat> GraphTargets::stats() const {
+  std::vector<RenderTargetStat> out;
+  for (const auto& [name, t] : targets_) out.push_back({name, t.format, t.width, t.height, t.bytes});
+  return out;
+}
+
+}  // namespace td

@@ -1,0 +1,48 @@
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include "RenderGraph.h"
+#include "render/FrameStats.h"
+#include "render/GpuMemory.h"
+
+namespace td {
+
+// GPU textures for the resources a compiled graph needs, kept across frames and reallocated
+// only when a resource's format or size changes (a resize). Resources the plan does not need
+// are released, so a culled pass's targets stop costing memory.
+class GraphTargets {
+ public:
+  explicit GraphTargets(GpuMemory& memory) : memory_(memory) {}
+  ~GraphTargets();
+  GraphTargets(const GraphTargets&) = delete;
+  GraphTargets& operator=(const GraphTargets&) = delete;
+
+  // Allocates what `plan` uses for an output of width x height. False with `error` for a
+  // format the engine does not know.
+  bool realize(const RenderGraph& graph, const RenderGraph::Plan& plan, int width, int height,
+               std::string& error);
+  unsigned texture(const std::string& name) const;  // 0 when not allocated
+  // A framebuffer with these colour targets (in order) and optional depth target, cached.
+  unsigned framebuffer(const std::vector<std::string>& colors, const std::string& depth,
+                       std::string& error);
+  std::vector<RenderTargetStat> stats() const;
+
+  static int bytesPerPixel(const std::string& format);
+
+ private:
+  struct Target {
+    std::string format;
+    int width = 0, height = 0;
+    unsigned texture = 0;
+    int64_t bytes = 0;
+  };
+  void release(Target& t);
+  void dropFramebuffers();
+  GpuMemory& memory_;
+  std::map<std::string, Target> targets_;
+  std::map<std::string, unsigned> framebuffers_;
+};
+
+}  // namespace td

@@ -1,0 +1,38 @@
+// Fragment outputs of every material shader. Forward: one sRGB (or linear) colour. Deferred
+// (TD_GBUFFER): the surface goes to the G-buffer instead, in the thesis' packed layout:
+//   packed.x = half(albedo.r, albedo.g)     packed.y = half(albedo.b, normal.x)
+//   packed.z = half(normal.y, normal.z)     packed.w = model | specular << 8 | emissive565 << 16
+//   position = (world xyz, shininess), RGBA32F or RGBA16F; RGBA32UI as raw float bits
+//   (TD_GBUFFER_POSITION_BITS) where no float target is colour-renderable.
+#define TD_MODEL_BACKGROUND 0u
+#define TD_MODEL_UNLIT 1u
+#define TD_MODEL_LIT 2u
+
+#ifdef TD_GBUFFER
+layout(location = 0) out uvec4 o_packed;
+#ifdef TD_GBUFFER_POSITION_BITS
+layout(location = 1) out uvec4 o_position;
+#else
+layout(location = 1) out vec4 o_position;
+#endif
+
+// Emissive (unlit colour added to the light, e.g. a rim glow) in 5-6-5 bits: enough for a
+// glow, and it keeps the packed target at four words.
+void td_writeGBuffer(vec3 albedo, vec3 normal, vec3 worldPos, float specularLevel,
+                     float shininess, vec3 emissive, uint model) {
+  vec3 a = clamp(albedo, vec3(0.0), vec3(65504.0));
+  o_packed.x = packHalf2x16(a.rg);
+  o_packed.y = packHalf2x16(vec2(a.b, normal.x));
+  o_packed.z = packHalf2x16(normal.yz);
+  uint spec = uint(clamp(specularLevel, 0.0, 1.0) * 255.0 + 0.5);
+  uvec3 e = uvec3(clamp(emissive, vec3(0.0), vec3(1.0)) * vec3(31.0, 63.0, 31.0) + 0.5);
+  o_packed.w = model | (spec << 8) | (e.b << 16) | (e.g << 21) | (e.r << 27);
+#ifdef TD_GBUFFER_POSITION_BITS
+  o_position = uvec4(floatBitsToUint(worldPos), floatBitsToUint(shininess));
+#else
+  o_position = vec4(worldPos, shininess);
+#endif
+}
+#else
+layout(location = 0) out vec4 o_color;
+#endif
