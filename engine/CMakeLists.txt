@@ -29,6 +29,7 @@ add_library(teardrop_engine STATIC
   render/graph/GraphTargets.cpp
   render/graph/RenderGraph.cpp
   render/Shader.cpp
+  render/SsaoKernel.cpp
   render/ShaderLibrary.cpp
   render/TextRenderer.cpp
   render/Texture.cpp

@@ -45,9 +45,10 @@ int Engine::run() {
   renderer_->setLinearOutput(context_->hasFloatOutput());
   renderer_->setPath(options_.renderPath);
   renderer_->setVisMode(options_.visMode);
+  renderer_->setSsao(options_.ssao);
   stats_.api = platform::apiName(caps.api);
   stats_.renderer = renderPathName(options_.renderPath);
-  if (options_.renderPath == RenderPath::Deferred) stats_.visMode = visModeName(options_.visMode);
+  if (options_.renderPath != RenderPath::Forward) stats_.visMode = visModeName(options_.visMode);
   stats_.capabilitiesJson = caps.toJson();
 
   setup();

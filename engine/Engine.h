@@ -19,6 +19,7 @@ struct EngineOptions {
   // changed; a failing edit keeps the last good program and is reported.
   RenderPath renderPath = RenderPath::Forward;
   VisMode visMode = VisMode::Lit;  // deferred only
+  SsaoSettings ssao;               // ssao only
   bool hotReloadShaders = true;
   double shaderPollSeconds = 0.25;
   std::string shaderDirectory;   // empty = the platform's (source tree natively, embedded on web)

@@ -52,22 +52,33 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
       o.model = value;
     } else if (flag == "--renderer") {
       if (!next()) return false;
-      if (value == "forward") {
-        o.engine.renderPath = RenderPath::Forward;
-      } else if (value == "deferred") {
-        o.engine.renderPath = RenderPath::Deferred;
-      } else {
-        error = "--renderer " + value + ": expected forward or deferred (ssao is not built yet)";
+      if (!parseRenderPath(value, o.engine.renderPath)) {
+        error = "--renderer " + value + ": expected forward, deferred or ssao";
         return false;
       }
       o.renderer = value;
     } else if (flag == "--vis") {
       if (!next()) return false;
       if (!parseVisMode(value, o.engine.visMode)) {
-        error = "--vis " + value + ": expected lit, normals, positions, albedo or material";
+        error = "--vis " + value + ": expected lit, normals, positions, albedo, material or ao";
         return false;
       }
       visGiven = true;
+    } else if (flag == "--ao-samples") {
+      if (!next()) return false;
+      if (!parseInt(value, o.engine.ssao.samples) || o.engine.ssao.samples < 1 ||
+          o.engine.ssao.samples > kMaxSsaoSamples) {
+        error = "--ao-samples " + value + ": expected 1 to " + std::to_string(kMaxSsaoSamples);
+        return false;
+      }
+    } else if (flag == "--ao-radius") {
+      if (!next()) return false;
+      char* end = nullptr;
+      o.engine.ssao.radius = std::strtof(value.c_str(), &end);
+      if (value.empty() || *end || !(o.engine.ssao.radius > 0)) {
+        error = "--ao-radius " + value + ": expected a positive distance in world units";
+        return false;
+      }
     } else if (flag == "--size") {
       if (!next()) return false;
       const auto x = value.find('x');
@@ -103,8 +114,12 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
       return false;
     }
   }
-  if (visGiven && o.engine.renderPath != RenderPath::Deferred) {
-    error = "--vis shows G-buffer channels: it needs --renderer deferred";
+  if (visGiven && o.engine.renderPath == RenderPath::Forward) {
+    error = "--vis shows G-buffer channels: it needs --renderer deferred or ssao";
+    return false;
+  }
+  if (o.engine.visMode == VisMode::Ao && o.engine.renderPath != RenderPath::DeferredSsao) {
+    error = "--vis ao needs --renderer ssao";
     return false;
   }
   o.engine.context.width = o.width;

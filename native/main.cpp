@@ -94,8 +94,8 @@ int usage(FILE* to) {
       "  info     print the context's capabilities as JSON\n"
       "  compare  A.png B.png [--max-channel N] [--max-fraction F]: exit 0 when they match\n"
       "options: --scene NAME|FILE.obj  --model FILE.obj  --camera ex,ey,ez,tx,ty,tz\n"
-      "         --api gl|gles  --disable-extensions A,B  --renderer forward|deferred\n"
-      "         --vis lit|normals|positions|albedo|material (deferred)\n"
+      "         --api gl|gles  --disable-extensions A,B  --renderer forward|deferred|ssao\n"
+      "         --vis lit|normals|positions|albedo|material|ao  --ao-samples N  --ao-radius R\n"
       "         --size WxH  --frames N  --out FILE.png  --stats FILE.json  --overlay\n",
       to);
   return to == stdout ? 0 : 2;

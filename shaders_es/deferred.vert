@@ -1,5 +1,1 @@
-// Full-screen pass: one triangle covering the target, made from gl_VertexID (no buffers).
-void main() {
-  vec2 p = vec2(float((gl_VertexID << 1) & 2), float(gl_VertexID & 2));
-  gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
-}
+#include "fullscreen.vert"

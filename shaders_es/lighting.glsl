@@ -18,8 +18,7 @@ float td_attenuation(float d, float range) {
   return window * window / (1.0 + d * d);
 }
 
-vec3 td_shadeLight(TdSurface s, TdLight light) {
-  vec3 color = vec3(0.0);
+void td_accumulateLight(TdSurface s, TdLight light, inout vec3 ambient, inout vec3 direct) {
   vec3 toLight = light.position.xyz - s.position * light.position.w;
   float attenuation = light.position.w > 0.5 ? td_attenuation(length(toLight), light.diffuse.a) : 1.0;
   vec3 L = td_safeNormalize(toLight, s.normal);
@@ -29,29 +28,29 @@ vec3 td_shadeLight(TdSurface s, TdLight light) {
   // pow(0, 0) is undefined in GLSL (and -0 gives NaN through log2): guard both, and treat a
   // zero exponent as "no falloff".
   float spec = (nl > 0.0 && nh > 0.0) ? pow(nh, max(s.shininess, 1e-4)) : 0.0;
-  color += light.ambient.rgb * s.ambient * s.albedo;
-  color += attenuation * (light.diffuse.rgb * s.albedo * nl + light.specular.rgb * s.specular * spec);
-  return color;
+  ambient += light.ambient.rgb * s.ambient * s.albedo;
+  direct += attenuation * (light.diffuse.rgb * s.albedo * nl + light.specular.rgb * s.specular * spec);
 }
 
 // Forward: the lights the renderer found in range of this object.
 vec3 td_shade(TdSurface s) {
-  vec3 color = vec3(0.0);
+  vec3 ambient = vec3(0.0), direct = vec3(0.0);
   for (int k = 0; k < TD_MAX_LIGHTS; ++k) {
     if (k >= td_objectLightCount) break;
-    color += td_shadeLight(s, td_lights[td_objectLights[k / 4][k % 4]]);
+    td_accumulateLight(s, td_lights[td_objectLights[k / 4][k % 4]], ambient, direct);
   }
-  return color;
+  return ambient + direct;
 }
 
-// Deferred: every light of the frame, skipping per pixel the point lights out of range.
-vec3 td_shadeAll(TdSurface s) {
-  vec3 color = vec3(0.0);
+// Deferred: every light of the frame, skipping per pixel the point lights out of range; the
+// ambient part apart, for ambient occlusion.
+void td_shadeAllSplit(TdSurface s, out vec3 ambient, out vec3 direct) {
+  ambient = vec3(0.0);
+  direct = vec3(0.0);
   for (int k = 0; k < TD_MAX_LIGHTS; ++k) {
     if (k >= td_lightCount.x) break;
     TdLight light = td_lights[k];
     if (light.position.w > 0.5 && distance(light.position.xyz, s.position) > light.diffuse.a) continue;
-    color += td_shadeLight(s, light);
+    td_accumulateLight(s, light, ambient, direct);
   }
-  return color;
 }

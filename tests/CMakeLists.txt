@@ -29,6 +29,7 @@ add_executable(teardrop_gl_tests
   gl/GuiTextTest.cpp
   gl/MaterialsTest.cpp
   gl/RenderHardCasesTest.cpp
+  gl/SsaoTest.cpp
 )
 target_link_libraries(teardrop_gl_tests PRIVATE teardrop_engine GTest::gtest_main)
 target_compile_definitions(teardrop_gl_tests PRIVATE

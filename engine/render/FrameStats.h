@@ -28,6 +28,8 @@ struct FrameStats {
   int uniformCalls = 0;            // per-draw glUniform* calls
   std::vector<RenderTargetStat> renderTargets;
   int gbufferBytesPerPixel = 0;  // 0 when the frame has no G-buffer
+  int ssaoSamples = 0;           // 0 when no AO ran
+  float ssaoRadius = 0.0f;
   GpuMemory memory;
   std::vector<std::string> programs;  // shader variants compiled so far
   std::vector<std::string> shaderErrors;  // hot-reload failures this frame (last good kept)

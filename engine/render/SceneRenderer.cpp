@@ -78,7 +78,23 @@ SceneRenderer::~SceneRenderer() {
   if (emptyVao_) glDeleteVertexArrays(1, &emptyVao_);
 }
 
-const char* renderPathName(RenderPath p) { return p == RenderPath::Forward ? "forward" : "deferred"; }
+const char* renderPathName(RenderPath p) {
+  switch (p) {
+    case RenderPath::Forward: return "forward";
+    case RenderPath::Deferred: return "deferred";
+    case RenderPath::DeferredSsao: return "ssao";
+  }
+  return "forward";
+}
+
+bool parseRenderPath(const std::string& name, RenderPath& out) {
+  for (RenderPath p : {RenderPath::Forward, RenderPath::Deferred, RenderPath::DeferredSsao})
+    if (name == renderPathName(p)) {
+      out = p;
+      return true;
+    }
+  return false;
+}
 
 const char* visModeName(VisMode v) {
   switch (v) {
@@ -87,12 +103,14 @@ const char* visModeName(VisMode v) {
     case VisMode::Positions: return "positions";
     case VisMode::Albedo: return "albedo";
     case VisMode::Material: return "material";
+    case VisMode::Ao: return "ao";
   }
   return "lit";
 }
 
 bool parseVisMode(const std::string& name, VisMode& out) {
-  for (VisMode v : {VisMode::Lit, VisMode::Normals, VisMode::Positions, VisMode::Albedo, VisMode::Material})
+  for (VisMode v : {VisMode::Lit, VisMode::Normals, VisMode::Positions, VisMode::Albedo,
+                    VisMode::Material, VisMode::Ao})
     if (name == visModeName(v)) {
       out = v;
       return true;
@@ -134,13 +152,60 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
                     b.write(depth);
                   },
                   [&] { ok = ok && drawGBuffer(scene, target, stats, error); });
-    graph.addPass("lighting",
-                  [&](RenderGraph::PassBuilder& b) {
-                    b.read(packed);
-                    b.read(position);
-                    b.write(output);
-                  },
-                  [&] { ok = ok && drawLighting(scene, target, error); });
+    // AO exists only on the ssao path; its passes run only when the view reads AO (lit or
+    // ao), so the other visualisations cull them and their targets.
+    const bool ssaoPath = path_ == RenderPath::DeferredSsao;
+    const bool readsAo = ssaoPath && (vis_ == VisMode::Lit || vis_ == VisMode::Ao);
+    if (ssaoPath) {
+      const auto aoRaw = graph.createTexture("ao.raw", {"R8"});
+      const auto aoBlurred = graph.createTexture("ao.blurred", {"R8"});
+      graph.addPass("ssao",
+                    [&](RenderGraph::PassBuilder& b) {
+                      b.read(packed);
+                      b.read(position);
+                      b.write(aoRaw);
+                    },
+                    [&] {
+                      if (!ssaoKernel_) ssaoKernel_ = std::make_unique<SsaoKernelBuffer>(memory_);
+                      ssaoKernel_->update(ssao_);
+                      ok = ok && drawFullScreen("ssao", "ao.raw",
+                                                {{"td_gbufferPacked", "gbuffer.packed"},
+                                                 {"td_gbufferPosition", "gbuffer.position"}},
+                                                target, error);
+                    });
+      graph.addPass("ssao-blur",
+                    [&](RenderGraph::PassBuilder& b) {
+                      b.read(aoRaw);
+                      b.read(packed);
+                      b.read(position);
+                      b.write(aoBlurred);
+                    },
+                    [&] {
+                      ok = ok && drawFullScreen("ssao_blur", "ao.blurred",
+                                                {{"td_aoRaw", "ao.raw"},
+                                                 {"td_gbufferPacked", "gbuffer.packed"},
+                                                 {"td_gbufferPosition", "gbuffer.position"}},
+                                                target, error);
+                    });
+      graph.addPass("lighting",
+                    [&, readsAo, aoBlurred](RenderGraph::PassBuilder& b) {
+                      b.read(packed);
+                      b.read(position);
+                      if (readsAo) b.read(aoBlurred);
+                      b.write(output);
+                    },
+                    [&, readsAo] { ok = ok && drawLighting(scene, target, readsAo, error); });
+    } else {
+      graph.addPass("lighting",
+                    [&](RenderGraph::PassBuilder& b) {
+                      b.read(packed);
+                      b.read(position);
+                      b.write(output);
+                    },
+                    [&] { ok = ok && drawLighting(scene, target, false, error); });
+    }
+    stats.ssaoSamples = readsAo ? std::clamp(ssao_.samples, 1, kMaxSsaoSamples) : 0;
+    stats.ssaoRadius = readsAo ? ssao_.radius : 0.0f;
   }
   if (text_.hasText(scene)) {
     graph.addPass("gui",
@@ -186,10 +251,44 @@ bool SceneRenderer::drawGBuffer(Scene& scene, const RenderTarget& target, FrameS
   return drawScene(scene, {fbo, target.width, target.height}, stats, error, true);
 }
 
-bool SceneRenderer::drawLighting(Scene& scene, const RenderTarget& target, std::string& error) {
+std::vector<std::string> SceneRenderer::gbufferDefines() const {
   std::vector<std::string> defines;
   if (caps_.formats.gbufferPosition == "RGBA32UI") defines.push_back("TD_GBUFFER_POSITION_BITS");
+  return defines;
+}
+
+bool SceneRenderer::drawFullScreen(const std::string& shader, const std::string& output,
+                                   const std::vector<std::pair<std::string, std::string>>& inputs,
+                                   const RenderTarget& target, std::string& error) {
+  Shader* program = shaders_.get(shader, gbufferDefines(), error);
+  if (!program) return false;
+  const unsigned fbo = targets_.framebuffer({output}, "", error);
+  if (!fbo) return false;
+  if (!emptyVao_) glGenVertexArrays(1, &emptyVao_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glViewport(0, 0, target.width, target.height);
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+  glUseProgram(program->program());
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    glActiveTexture(GLenum(GL_TEXTURE0 + i));
+    glBindTexture(GL_TEXTURE_2D, targets_.texture(inputs[i].second));
+    glUniform1i(program->uniform(inputs[i].first), int(i));
+  }
+  glBindVertexArray(emptyVao_);
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+  glEnable(GL_DEPTH_TEST);
+  glUseProgram(0);
+  return true;
+}
+
+bool SceneRenderer::drawLighting(Scene& scene, const RenderTarget& target, bool withAo,
+                                 std::string& error) {
+  std::vector<std::string> defines = gbufferDefines();
   if (linearOutput_) defines.push_back("TD_LINEAR_OUTPUT");
+  if (withAo) defines.push_back("TD_SSAO");
   Shader* program = shaders_.get("deferred", defines, error);
   if (!program) return false;
   if (!emptyVao_) glGenVertexArrays(1, &emptyVao_);
@@ -205,6 +304,11 @@ bool SceneRenderer::drawLighting(Scene& scene, const RenderTarget& target, std::
   glActiveTexture(GL_TEXTURE1);
   glBindTexture(GL_TEXTURE_2D, targets_.texture("gbuffer.position"));
   glUniform1i(program->uniform("td_gbufferPosition"), 1);
+  if (withAo) {
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, targets_.texture("ao.blurred"));
+    glUniform1i(program->uniform("td_ao"), 2);
+  }
   glUniform1i(program->uniform("td_visMode"), int(vis_));
   glUniform3fv(program->uniform("td_background"), 1, glm::value_ptr(scene.background));
   glBindVertexArray(emptyVao_);

@@ -9,6 +9,7 @@
 #include "GpuMemory.h"
 #include "Material.h"
 #include "ShaderLibrary.h"
+#include "SsaoKernel.h"
 #include "TextRenderer.h"
 #include "graph/GraphTargets.h"
 #include "platform/Capabilities.h"
@@ -19,11 +20,12 @@ class Scene;
 
 // How the scene becomes a picture. Forward shades each object as it is drawn; deferred
 // (thesis 2.4.1) writes a G-buffer first and lights every pixel once in a full-screen pass.
-enum class RenderPath { Forward, Deferred };
-const char* renderPathName(RenderPath p);  // "forward", "deferred"
+enum class RenderPath { Forward, Deferred, DeferredSsao };
+const char* renderPathName(RenderPath p);  // "forward", "deferred", "ssao"
+bool parseRenderPath(const std::string& name, RenderPath& out);
 
 // What the deferred lighting pass shows: the lit image, or one G-buffer channel.
-enum class VisMode { Lit = 0, Normals = 1, Positions = 2, Albedo = 3, Material = 4 };
+enum class VisMode { Lit = 0, Normals = 1, Positions = 2, Albedo = 3, Material = 4, Ao = 5 };
 const char* visModeName(VisMode v);
 bool parseVisMode(const std::string& name, VisMode& out);
 
@@ -51,6 +53,7 @@ class SceneRenderer {
   void setPath(RenderPath p) { path_ = p; }
   RenderPath path() const { return path_; }
   void setVisMode(VisMode v) { vis_ = v; }
+  void setSsao(const SsaoSettings& s) { ssao_ = s; }
 
   GpuMemory& memory() { return memory_; }
   ShaderLibrary& shaders() { return shaders_; }
@@ -60,7 +63,11 @@ class SceneRenderer {
   bool drawScene(Scene& scene, const RenderTarget& target, FrameStats& stats, std::string& error,
                  bool gbuffer);
   bool drawGBuffer(Scene& scene, const RenderTarget& target, FrameStats& stats, std::string& error);
-  bool drawLighting(Scene& scene, const RenderTarget& target, std::string& error);
+  bool drawLighting(Scene& scene, const RenderTarget& target, bool withAo, std::string& error);
+  bool drawFullScreen(const std::string& shader, const std::string& output,
+                      const std::vector<std::pair<std::string, std::string>>& inputs,
+                      const RenderTarget& target, std::string& error);
+  std::vector<std::string> gbufferDefines() const;
   const platform::Capabilities& caps_;
   GpuMemory memory_;
   ShaderLibrary shaders_;
@@ -70,6 +77,8 @@ class SceneRenderer {
   unsigned emptyVao_ = 0;  // full-screen passes draw without vertex buffers
   RenderPath path_ = RenderPath::Forward;
   VisMode vis_ = VisMode::Lit;
+  SsaoSettings ssao_;
+  std::unique_ptr<SsaoKernelBuffer> ssaoKernel_;
   std::shared_ptr<Material> defaultMaterial_;
   // (material, its revision, program) pairs already validated.
   std::map<std::tuple<const Material*, uint64_t, const Shader*>, bool> validated_;

@@ -284,6 +284,7 @@ void Shader::reflect() {
     blocks_.emplace_back(name, size_t(length));
     // GLSL ES 3.00 has no layout(binding = N): blocks are attached here, by name.
     if (blocks_.back() == kFrameBlockName) glUniformBlockBinding(program_, b, kFrameBlockBinding);
+    if (blocks_.back() == kSsaoBlockName) glUniformBlockBinding(program_, b, kSsaoBlockBinding);
   }
 }
 

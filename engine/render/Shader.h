@@ -22,6 +22,8 @@ struct UniformInfo {
 // Uniform blocks shared by every program, with the binding point each is attached to.
 constexpr unsigned kFrameBlockBinding = 0;
 constexpr const char* kFrameBlockName = "TdFrame";
+constexpr unsigned kSsaoBlockBinding = 1;
+constexpr const char* kSsaoBlockName = "TdSsao";
 
 // A linked program built from one shaders_es/ source pair (NAME.vert, NAME.frag) plus feature
 // defines. The GLSL body is the same on every platform; the platform adds the prologue.

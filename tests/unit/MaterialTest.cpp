@@ -95,3 +95,26 @@ TEST(FrameTimeOverlay, FormatsMillisecondsAndRate) {
 
 }  // namespace
 }  // namespace td
+
+#include "render/SsaoKernel.h"
+
+namespace td {
+namespace {
+
+TEST(SsaoKernel, DeterministicHemisphereDenserNearTheCentre) {
+  std::vector<glm::vec4> a(kMaxSsaoSamples), b(kMaxSsaoSamples);
+  buildSsaoKernel(kMaxSsaoSamples, a.data());
+  buildSsaoKernel(kMaxSsaoSamples, b.data());
+  EXPECT_EQ(a, b);
+  float previous = 0.0f;
+  for (int i = 0; i < kMaxSsaoSamples; ++i) {
+    const float len = glm::length(glm::vec3(a[size_t(i)]));
+    EXPECT_LE(len, 1.0f + 1e-6f);
+    EXPECT_GE(len, previous);  // lengths grow with i: near samples first
+    EXPECT_GE(a[size_t(i)].z / len, 0.15f - 1e-5f) << i;  // never in the tangent plane
+    previous = len;
+  }
+}
+
+}  // namespace
+}  // namespace td

@@ -1,0 +1,51 @@
+#pragma once
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "GpuMemory.h"
+
+namespace td {
+
+constexpr int kMaxSsaoSamples = 256;  // as in the thesis' points_buffer
+
+// The knobs of screen-space ambient occlusion: more samples cost time linearly and lower the
+// noise; the radius is in world units (how far occluders count).
+struct SsaoSettings {
+  int samples = 16;
+  float radius = 0.5f;
+  float bias = 0.02f;      // fraction of the radius: tolerance for depth precision
+  float intensity = 1.0f;  // 0 = no darkening
+};
+
+// std140 block TdSsao (shaders_es/ssao.frag): kernel then parameters, all vec4.
+struct GpuSsaoBlock {
+  glm::vec4 samples[kMaxSsaoSamples];
+  glm::vec4 params;  // radius, bias, intensity, count
+};
+static_assert(sizeof(GpuSsaoBlock) == (kMaxSsaoSamples + 1) * 16, "std140 layout");
+
+// Kernel points in the unit hemisphere around +z, deterministic (the same picture on every
+// run and machine), at least 0.15 above the tangent plane (no self-occlusion by samples lying
+// in it), denser near the centre: length lerp(0.1, 1, (i / n)^2).
+void buildSsaoKernel(int samples, glm::vec4* out);
+
+// The TdSsao uniform buffer, rebuilt when the settings change.
+class SsaoKernelBuffer {
+ public:
+  explicit SsaoKernelBuffer(GpuMemory& memory);
+  ~SsaoKernelBuffer();
+  SsaoKernelBuffer(const SsaoKernelBuffer&) = delete;
+  SsaoKernelBuffer& operator=(const SsaoKernelBuffer&) = delete;
+  void update(const SsaoSettings& s);  // uploads only on change; binds to its binding point
+  uint64_t uploads() const { return uploads_; }
+
+ private:
+  unsigned buffer_ = 0;
+  GpuMemory& memory_;
+  SsaoSettings current_{};
+  bool valid_ = false;
+  uint64_t uploads_ = 0;
+};
+
+}  // namespace td

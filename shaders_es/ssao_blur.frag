@@ -1,0 +1,31 @@
+// Depth-aware blur of the raw AO: a 5x5 box whose taps count only where the surface is the
+// same one (close in view depth, similar normal), so occlusion does not bleed across edges.
+#include "common.glsl"
+#include "gbuffer.glsl"
+#include "frame.glsl"
+#include "gbuffer_read.glsl"
+
+uniform sampler2D td_aoRaw;
+
+void main() {
+  ivec2 p = ivec2(gl_FragCoord.xy);
+  TdGSample c = td_readGBuffer(p);
+  if (c.model == TD_MODEL_BACKGROUND) {
+    o_color = vec4(1.0);
+    return;
+  }
+  float depth = -(td_view * vec4(c.position.xyz, 1.0)).z;
+  ivec2 size = textureSize(td_aoRaw, 0);
+  float sum = 0.0, weight = 0.0;
+  for (int y = -2; y <= 2; ++y)
+    for (int x = -2; x <= 2; ++x) {
+      ivec2 q = clamp(p + ivec2(x, y), ivec2(0), size - 1);
+      TdGSample s = td_readGBuffer(q);
+      if (s.model == TD_MODEL_BACKGROUND) continue;
+      float d = -(td_view * vec4(s.position.xyz, 1.0)).z;
+      float w = (abs(d - depth) < 0.02 * depth + 0.01 && dot(s.normal, c.normal) > 0.8) ? 1.0 : 0.0;
+      sum += w * texelFetch(td_aoRaw, q, 0).r;
+      weight += w;
+    }
+  o_color = vec4(weight > 0.0 ? sum / weight : texelFetch(td_aoRaw, p, 0).r, 0.0, 0.0, 1.0);
+}

@@ -1,0 +1,164 @@
+// SSAO through the API under test: goldens, culling, and the hard cases (no self-occlusion on
+// a flat floor at any angle, monotonic occlusion towards a crease, finite output).
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "GlTestSupport.h"
+#include "assets/Primitives.h"
+#include "render/Renderer.h"
+#include "scene/Camera.h"
+#include "scene/Light.h"
+#include "scene/Mesh.h"
+#include "scenes/BuiltinScenes.h"
+
+namespace td {
+namespace {
+
+// 4/255 as everywhere; 0.5% of pixels: besides silhouettes, the AO of a pixel depends on which
+// texel each kernel point lands in, which a rasterisation difference can move.
+const ImageTolerance kAoTolerance{4, 0.005};
+
+EngineOptions ssao(VisMode vis, int w, int h, int frames = 1) {
+  EngineOptions o = test::optionsUnderTest(w, h, frames);
+  o.renderPath = RenderPath::DeferredSsao;
+  o.visMode = vis;
+  return o;
+}
+
+void buildPrimitives(Scene& s) {
+  std::string error;
+  ASSERT_TRUE(buildBuiltinScene("primitives", s, error)) << error;
+}
+
+TEST(Ssao, LitAndAoViewsMatchTheirGoldens) {
+  for (VisMode vis : {VisMode::Lit, VisMode::Ao}) {
+    const test::Capture c = test::runHeadless(ssao(vis, 320, 180, 3), buildPrimitives);
+    ASSERT_EQ(c.exitCode, 0) << c.error;
+    EXPECT_EQ(c.stats.lastFrame.passes, (std::vector<std::string>{"gbuffer", "ssao", "ssao-blur", "lighting"}));
+    EXPECT_EQ(c.stats.lastFrame.ssaoSamples, 16);
+    EXPECT_TRUE(test::matchesGolden(c.image, std::string("ssao_") + visModeName(vis) + "_" + test::apiUnderTest(),
+                                    kAoTolerance));
+  }
+}
+
+bool hasTarget(const FrameStats& f, const std::string& name) {
+  for (const auto& t : f.renderTargets)
+    if (t.name == name) return true;
+  return false;
+}
+
+TEST(Ssao, DeferredWithoutAoRunsNoAoPassAndAllocatesNoAoTarget) {
+  const test::Capture plain = test::runHeadless(ssao(VisMode::Lit, 32, 32), buildPrimitives);
+  ASSERT_EQ(plain.exitCode, 0) << plain.error;
+  EXPECT_TRUE(hasTarget(plain.stats.lastFrame, "ao.raw"));
+  EngineOptions d = test::optionsUnderTest(32, 32, 1);
+  d.renderPath = RenderPath::Deferred;
+  const test::Capture deferred = test::runHeadless(d, buildPrimitives);
+  ASSERT_EQ(deferred.exitCode, 0) << deferred.error;
+  EXPECT_FALSE(hasTarget(deferred.stats.lastFrame, "ao.raw"));
+  EXPECT_FALSE(hasTarget(deferred.stats.lastFrame, "ao.blurred"));
+  // The ssao renderer showing normals: the AO passes are set up but nothing reads them.
+  const test::Capture normals = test::runHeadless(ssao(VisMode::Normals, 32, 32), buildPrimitives);
+  ASSERT_EQ(normals.exitCode, 0) << normals.error;
+  EXPECT_EQ(normals.stats.lastFrame.passes, (std::vector<std::string>{"gbuffer", "lighting"}));
+  EXPECT_EQ(normals.stats.lastFrame.culledPasses, (std::vector<std::string>{"ssao", "ssao-blur"}));
+  EXPECT_FALSE(hasTarget(normals.stats.lastFrame, "ao.raw"));
+}
+
+GameObject& addPlane(Scene& s, float size) {
+  GameObject& o = s.createObject("floor");
+  o.addComponent<Mesh>()->setData(primitives::single(primitives::plane(size, size)));
+  o.addComponent<Renderer>()->setMaterial(Material::phong({0.7f, 0.7f, 0.7f}));
+  return o;
+}
+
+// A flat floor seen from straight above to 85 degrees off its normal: nothing occludes it, so
+// every floor pixel keeps AO >= 0.98 (no self-occlusion from depth precision or the angle).
+TEST(Ssao, FlatFloorHasNoSelfOcclusionAtAnyAngle) {
+  for (float degrees : {0.0f, 30.0f, 60.0f, 75.0f, 85.0f}) {
+    const test::Capture c = test::runHeadless(ssao(VisMode::Ao, 96, 64), [&](Scene& s) {
+      addPlane(s, 400.0f);
+      s.createObject("camera").addComponent<Camera>();
+      const float a = glm::radians(std::max(degrees, 0.01f));
+      placeCamera(s, glm::vec3(0, std::cos(a), std::sin(a)) * 6.0f, {0, 0, 0});
+    });
+    ASSERT_EQ(c.exitCode, 0) << c.error;
+    int darkest = 255;
+    for (size_t i = 0; i < c.image.pixels.size(); i += 4) darkest = std::min<int>(darkest, c.image.pixels[i]);
+    EXPECT_GE(darkest, int(0.98 * 255)) << "at " << degrees << " degrees";
+  }
+}
+
+// The floor in front of a wall: AO falls monotonically towards the crease (no banding), and is
+// clearly below 1 there. Seen from above, so screen x is floor x.
+TEST(Ssao, OcclusionFallsMonotonicallyTowardsACrease) {
+  EngineOptions o = ssao(VisMode::Ao, 160, 80);
+  o.ssao.samples = 64;
+  o.ssao.radius = 1.0f;
+  const test::Capture c = test::runHeadless(o, [](Scene& s) {
+    addPlane(s, 40.0f);
+    GameObject& wall = s.createObject("wall");
+    wall.addComponent<Mesh>()->setData(primitives::single(primitives::cube(1.0f)));
+    wall.addComponent<Renderer>()->setMaterial(Material::phong({0.7f, 0.7f, 0.7f}));
+    wall.transform().setScale({4.0f, 1.0f, 20.0f});
+    wall.transform().setPosition(2.0f, 0.5f, 0.0f);  // its face at x = 0
+    s.createObject("camera").addComponent<Camera>();
+    placeCamera(s, {-1.0f, 8.0f, 0.001f}, {-1.0f, 0.0f, 0.0f});
+  });
+  ASSERT_EQ(c.exitCode, 0) << c.error;
+  // Mean AO per column over the middle rows, from 1.5 radii out to the crease.
+  const int w = c.image.width, h = c.image.height;
+  auto columnMean = [&](int x) {
+    double sum = 0;
+    for (int y = h / 4; y < 3 * h / 4; ++y) sum += c.image.at(x, y)[0];
+    return sum / double(h / 2);
+  };
+  // Find the crease: the first column, left to right, where the top face of the wall begins
+  // (the wall top is at height 1, nearer the camera: the AO view shows it unoccluded = 255).
+  int crease = -1;
+  for (int x = 0; x < w; ++x)
+    if (columnMean(x) < 230) {
+      crease = x;
+      break;
+    }
+  ASSERT_GT(crease, 10) << "no occlusion found near the wall";
+  // From well away to the darkest column near the crease: never brighter by more than noise.
+  int darkestX = crease;
+  for (int x = crease; x < std::min(w, crease + 12); ++x)
+    if (columnMean(x) < columnMean(darkestX)) darkestX = x;
+  const int from = std::max(0, crease - 30);
+  for (int x = from + 1; x <= darkestX; ++x)
+    EXPECT_LE(columnMean(x), columnMean(x - 1) + 1.5) << "column " << x;
+  EXPECT_LT(columnMean(darkestX), 0.9 * 255);
+  EXPECT_GT(columnMean(from), 0.97 * 255);
+}
+
+TEST(Ssao, NaNNormalsAndExtremeLightsGiveNoNaN) {
+  EngineOptions o = ssao(VisMode::Lit, 64, 48);
+  o.context.floatOutput = true;
+  const test::Capture c = test::runHeadless(o, [](Scene& s) {
+    MeshShape quad = primitives::plane(2, 2);
+    quad.vertices[0].normal = glm::vec3(NAN, 0.0f, 0.0f);
+    quad.vertices[1].normal = glm::vec3(0.0f);
+    GameObject& f = s.createObject("floor");
+    f.addComponent<Mesh>()->setData(primitives::single(quad));
+    f.addComponent<Renderer>()->setMaterial(Material::phong({0.8f, 0.8f, 0.8f}, glm::vec3(1), 1e4f));
+    for (int i = 0; i < 64; ++i) {
+      Light* l = s.createObject("spark").addComponent<Light>();
+      l->type = Light::Type::Point;
+      l->intensity = 1e6f;
+      l->range = 0.5f;
+      l->owner().transform().setPosition(float(i % 8) * 0.25f - 1.0f, 0.0f, float(i / 8) * 0.25f - 1.0f);
+    }
+    s.createObject("camera").addComponent<Camera>();
+    placeCamera(s, {0, 2, 2}, {0, 0, 0});
+  });
+  ASSERT_EQ(c.exitCode, 0) << c.error;
+  size_t bad = 0;
+  for (float v : c.floatPixels) bad += std::isfinite(v) ? 0 : 1;
+  EXPECT_EQ(bad, 0u);
+}
+
+}  // namespace
+}  // namespace td
