@@ -21,6 +21,7 @@ add_library(teardrop_engine STATIC
   assets/ProceduralTextures.cpp
   assets/Tangents.cpp
   assets/TinyObjImplementation.cpp
+  render/PassTimer.cpp
   render/SceneRenderer.cpp
   render/FrameStats.cpp
   render/FrameUniforms.cpp

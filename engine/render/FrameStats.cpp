@@ -25,6 +25,10 @@ std::string RunStats::toJson() const {
   j.key("culled_passes").beginArray();
   for (const auto& p : f.culledPasses) j.value(p);
   j.endArray();
+  j.key("pass_ms").beginArray();
+  for (const auto& t : f.passTimes)
+    j.beginObject().field("pass", t.pass).field("ms", t.ms).field("source", t.gpu ? "gpu" : "cpu").endObject();
+  j.endArray();
   j.field("draw_calls", f.drawCalls).field("triangles", f.triangles);
   j.field("objects_drawn", f.objectsDrawn);
   j.key("lights").beginObject().field("in_block", f.lights).field("dropped", f.lightsDropped);

@@ -7,6 +7,12 @@
 
 namespace td {
 
+struct PassTime {
+  std::string pass;
+  double ms = 0;
+  bool gpu = false;  // GL_TIME_ELAPSED; false: CPU submission time
+};
+
 struct RenderTargetStat {
   std::string name, format;
   int width = 0, height = 0;
@@ -17,6 +23,7 @@ struct RenderTargetStat {
 struct FrameStats {
   std::vector<std::string> passes;        // passes that ran, in order
   std::vector<std::string> culledPasses;  // passes set up but skipped (nothing reads them)
+  std::vector<PassTime> passTimes;        // the latest complete timings, per pass
   int drawCalls = 0;
   int64_t triangles = 0;
   int objectsDrawn = 0;

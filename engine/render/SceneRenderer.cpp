@@ -69,7 +69,8 @@ SceneRenderer::SceneRenderer(const platform::Capabilities& caps, std::string sha
     : caps_(caps),
       shaders_(caps.api, std::move(shaderDirectory)),
       text_(shaders_, memory_, TEARDROP_DEFAULT_FONT),
-      targets_(memory_) {
+      targets_(memory_),
+      timer_(caps) {
   defaultMaterial_ = Material::phong(glm::vec3(0.7f));
   defaultMaterial_->setName("default");
 }
@@ -232,7 +233,12 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
   stats.renderTargets = targets_.stats();
   for (const auto& t : stats.renderTargets)
     if (t.name.rfind("gbuffer.", 0) == 0) stats.gbufferBytesPerPixel += GraphTargets::bytesPerPixel(t.format);
-  graph.execute(plan);
+  timer_.beginFrame();
+  graph.execute(plan, [&](const std::string& pass, bool begin) {
+    if (begin) timer_.begin(pass);
+    else timer_.end();
+  });
+  stats.passTimes = timer_.latest();
   stats.memory = memory_;
   stats.programs = shaders_.programNames();
   if (!ok) return false;

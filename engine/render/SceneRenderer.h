@@ -9,6 +9,7 @@
 #include "GpuMemory.h"
 #include "Material.h"
 #include "ShaderLibrary.h"
+#include "PassTimer.h"
 #include "SsaoKernel.h"
 #include "TextRenderer.h"
 #include "graph/GraphTargets.h"
@@ -74,6 +75,7 @@ class SceneRenderer {
   std::unique_ptr<FrameUniforms> frameUniforms_;
   TextRenderer text_;
   GraphTargets targets_;
+  PassTimer timer_;
   unsigned emptyVao_ = 0;  // full-screen passes draw without vertex buffers
   RenderPath path_ = RenderPath::Forward;
   VisMode vis_ = VisMode::Lit;

@@ -134,6 +134,22 @@ TEST(Ssao, OcclusionFallsMonotonicallyTowardsACrease) {
   EXPECT_GT(columnMean(from), 0.97 * 255);
 }
 
+// Every pass that ran has a time: GPU queries where the context has them (here: GL core and
+// EXT_disjoint_timer_query), available from the second frame on.
+TEST(Ssao, EveryPassIsTimed) {
+  const test::Capture c = test::runHeadless(ssao(VisMode::Lit, 64, 36, 3), buildPrimitives);
+  ASSERT_EQ(c.exitCode, 0) << c.error;
+  const auto& times = c.stats.lastFrame.passTimes;
+  ASSERT_EQ(times.size(), 4u);
+  const std::vector<std::string> expected = {"gbuffer", "ssao", "ssao-blur", "lighting"};
+  const bool gpu = c.capabilitiesJson.find("\"gpu_timer_query\":{\"available\":true") != std::string::npos;
+  for (size_t i = 0; i < times.size(); ++i) {
+    EXPECT_EQ(times[i].pass, expected[i]);
+    EXPECT_GT(times[i].ms, 0.0);
+    EXPECT_EQ(times[i].gpu, gpu);
+  }
+}
+
 TEST(Ssao, NaNNormalsAndExtremeLightsGiveNoNaN) {
   EngineOptions o = ssao(VisMode::Lit, 64, 48);
   o.context.floatOutput = true;

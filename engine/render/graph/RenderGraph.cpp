@@ -63,9 +63,15 @@ RenderGraph::Plan RenderGraph::compile() const {
   return plan;
 }
 
-void RenderGraph::execute(const Plan& plan) const {
-  for (int i : plan.passes)
-    if (passes_[size_t(i)].run) passes_[size_t(i)].run();
+void RenderGraph::execute(const Plan& plan,
+                          const std::function<void(const std::string&, bool)>& around) const {
+  for (int i : plan.passes) {
+    const Pass& p = passes_[size_t(i)];
+    if (!p.run) continue;
+    if (around) around(p.name, true);
+    p.run();
+    if (around) around(p.name, false);
+  }
 }
 
 }  // namespace td

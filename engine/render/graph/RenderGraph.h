@@ -46,8 +46,10 @@ class RenderGraph {
     std::string error;                    // e.g. a pass reading what no pass writes
   };
   Plan compile() const;
-  // Runs the `run` callbacks of the planned passes, in order.
-  void execute(const Plan& plan) const;
+  // Runs the `run` callbacks of the planned passes, in order; `around` (optional) is told each
+  // pass's name before (begin = true) and after it runs, for timing.
+  void execute(const Plan& plan,
+               const std::function<void(const std::string&, bool begin)>& around = {}) const;
 
   const std::string& name(Resource r) const { return resources_[size_t(r)].name; }
   const TextureDesc& desc(Resource r) const { return resources_[size_t(r)].desc; }

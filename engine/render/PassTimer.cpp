@@ -1,0 +1,103 @@
+#include "PassTimer.h"
+
+#include <chrono>
+
+#include "core/Log.h"
+#include "platform/gl.h"
+
+#ifndef GL_TIME_ELAPSED
+#define GL_TIME_ELAPSED 0x88BF
+#endif
+#ifndef GL_GPU_DISJOINT_EXT
+#define GL_GPU_DISJOINT_EXT 0x8FBB
+#endif
+
+namespace td {
+
+namespace {
+int64_t nowNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+}  // namespace
+
+PassTimer::PassTimer(const platform::Capabilities& caps) : gpu_(caps.gpuTimerQuery.available) {}
+
+PassTimer::~PassTimer() {
+  for (const Query& q : pending_) glDeleteQueries(1, &q.id);
+  if (!free_.empty()) glDeleteQueries(GLsizei(free_.size()), free_.data());
+}
+
+void PassTimer::beginFrame() {
+  ++frame_;
+  cpu_.clear();
+}
+
+void PassTimer::begin(const std::string& pass) {
+  current_ = pass;
+  startNs_ = nowNs();
+  if (!gpu_) return;
+  unsigned id = 0;
+  if (free_.empty()) {
+    glGenQueries(1, &id);
+  } else {
+    id = free_.back();
+    free_.pop_back();
+  }
+  while (glGetError() != GL_NO_ERROR) {
+  }
+  glBeginQuery(GL_TIME_ELAPSED, id);
+  if (glGetError() != GL_NO_ERROR) {
+    // Advertised but refused (a browser that did not enable the extension): CPU from now on.
+    log::warning() << "GPU timer queries refused; timing passes on the CPU";
+    glDeleteQueries(1, &id);
+    gpu_ = false;
+    return;
+  }
+  active_ = id;
+}
+
+void PassTimer::end() {
+  cpu_.push_back({current_, double(nowNs() - startNs_) * 1e-6, false});
+  if (!active_) return;
+  glEndQuery(GL_TIME_ELAPSED);
+  pending_.push_back({current_, active_, frame_});
+  active_ = 0;
+}
+
+std::vector<PassTime> PassTimer::latest() {
+  if (!gpu_) return cpu_;
+  // Collect every frame whose queries have all completed, oldest first.
+  GLint disjoint = 0;
+  if (glGetError() == GL_NO_ERROR) glGetIntegerv(GL_GPU_DISJOINT_EXT, &disjoint);
+  while (glGetError() != GL_NO_ERROR) {
+  }  // desktop GL has no disjoint flag
+  while (!pending_.empty()) {
+    const uint64_t frame = pending_.front().frame;
+    size_t n = 0;
+    bool ready = true;
+    while (n < pending_.size() && pending_[n].frame == frame) {
+      GLuint available = 0;
+      glGetQueryObjectuiv(pending_[n].id, GL_QUERY_RESULT_AVAILABLE, &available);
+      ready = ready && available;
+      ++n;
+    }
+    if (!ready) break;
+    std::vector<PassTime> times;
+    for (size_t i = 0; i < n; ++i) {
+      GLuint ns = 0;  // 32 bits of nanoseconds: 4.2 s, far beyond any pass
+      glGetQueryObjectuiv(pending_[i].id, GL_QUERY_RESULT, &ns);
+      times.push_back({pending_[i].pass, double(ns) * 1e-6, true});
+      free_.push_back(pending_[i].id);
+    }
+    pending_.erase(pending_.begin(), pending_.begin() + long(n));
+    if (!disjoint) {
+      gpuLatest_ = std::move(times);
+      gpuLatestFrame_ = frame;
+    }
+  }
+  return gpuLatest_.empty() ? cpu_ : gpuLatest_;
+}
+
+}  // namespace td
