@@ -46,6 +46,7 @@ int Engine::run() {
   renderer_->setPath(options_.renderPath);
   renderer_->setVisMode(options_.visMode);
   renderer_->setSsao(options_.ssao);
+  renderer_->setGBufferLayout(options_.gbufferLayout);
   stats_.api = platform::apiName(caps.api);
   stats_.renderer = renderPathName(options_.renderPath);
   if (options_.renderPath != RenderPath::Forward) stats_.visMode = visModeName(options_.visMode);

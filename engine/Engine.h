@@ -20,6 +20,7 @@ struct EngineOptions {
   RenderPath renderPath = RenderPath::Forward;
   VisMode visMode = VisMode::Lit;  // deferred only
   SsaoSettings ssao;               // ssao only
+  GBufferLayout gbufferLayout = GBufferLayout::Thesis;
   bool hotReloadShaders = true;
   double shaderPollSeconds = 0.25;
   std::string shaderDirectory;   // empty = the platform's (source tree natively, embedded on web)

@@ -64,6 +64,12 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
         return false;
       }
       visGiven = true;
+    } else if (flag == "--gbuffer") {
+      if (!next()) return false;
+      if (!parseGBufferLayout(value, o.engine.gbufferLayout)) {
+        error = "--gbuffer " + value + ": expected thesis or compact";
+        return false;
+      }
     } else if (flag == "--ao-samples") {
       if (!next()) return false;
       if (!parseInt(value, o.engine.ssao.samples) || o.engine.ssao.samples < 1 ||

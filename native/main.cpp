@@ -96,6 +96,7 @@ int usage(FILE* to) {
       "options: --scene NAME|FILE.obj  --model FILE.obj  --camera ex,ey,ez,tx,ty,tz\n"
       "         --api gl|gles  --disable-extensions A,B  --renderer forward|deferred|ssao\n"
       "         --vis lit|normals|positions|albedo|material|ao  --ao-samples N  --ao-radius R\n"
+      "         --gbuffer thesis|compact\n"
       "         --size WxH  --frames N  --out FILE.png  --stats FILE.json  --overlay\n",
       to);
   return to == stdout ? 0 : 2;

@@ -13,6 +13,7 @@ layout(std140) uniform TdFrame {
   mat4 td_view;
   mat4 td_projection;
   mat4 td_viewProjection;
+  mat4 td_inverseViewProjection;  // clip to world: positions from depth (compact G-buffer)
   vec4 td_cameraPosition;
   ivec4 td_lightCount;
   TdLight td_lights[TD_MAX_LIGHTS];

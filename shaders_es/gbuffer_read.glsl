@@ -1,6 +1,9 @@
 // Reading the G-buffer written through gbuffer.glsl, at a pixel.
+#include "frame.glsl"
 uniform highp usampler2D td_gbufferPacked;
-#ifdef TD_GBUFFER_POSITION_BITS
+#ifdef TD_GBUFFER_COMPACT
+uniform highp sampler2D td_gbufferDepth;  // positions are reconstructed from depth
+#elif defined(TD_GBUFFER_POSITION_BITS)
 uniform highp usampler2D td_gbufferPosition;
 #else
 uniform highp sampler2D td_gbufferPosition;
@@ -19,11 +22,22 @@ TdGSample td_readGBuffer(ivec2 p) {
   s.model = g.w & 255u;
   vec2 a = unpackHalf2x16(g.x), b = unpackHalf2x16(g.y), c = unpackHalf2x16(g.z);
   s.albedo = vec3(a, b.x);
+#ifdef TD_GBUFFER_COMPACT
+  s.normal = td_octDecode(unpackSnorm2x16(g.z));
+#else
   s.normal = td_safeNormalize(vec3(b.y, c), vec3(0.0, 1.0, 0.0));
+#endif
   s.specular = float((g.w >> 8) & 255u) / 255.0;
   s.emissive = vec3(float((g.w >> 27) & 31u) / 31.0, float((g.w >> 21) & 63u) / 63.0,
                     float((g.w >> 16) & 31u) / 31.0);
-#ifdef TD_GBUFFER_POSITION_BITS
+#ifdef TD_GBUFFER_COMPACT
+  // Pixel centre and stored depth back to clip space, then through the inverse projection.
+  vec2 size = vec2(textureSize(td_gbufferPacked, 0));
+  float depth = texelFetch(td_gbufferDepth, p, 0).r;
+  vec4 clip = vec4((vec2(p) + 0.5) / size * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
+  vec4 world = td_inverseViewProjection * clip;
+  s.position = vec4(world.xyz / world.w, b.y);
+#elif defined(TD_GBUFFER_POSITION_BITS)
   s.position = uintBitsToFloat(texelFetch(td_gbufferPosition, p, 0));
 #else
   s.position = texelFetch(td_gbufferPosition, p, 0);

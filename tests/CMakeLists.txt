@@ -6,6 +6,7 @@ add_executable(teardrop_unit_tests
   unit/CameraTest.cpp
   unit/FontAtlasTest.cpp
   unit/DdsTest.cpp
+  unit/GBufferEncodingTest.cpp
   unit/MaterialTest.cpp
   unit/ObjLoaderTest.cpp
   unit/PlatformOptionsTest.cpp

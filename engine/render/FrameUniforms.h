@@ -23,11 +23,12 @@ struct GpuFrameBlock {
   glm::mat4 view;
   glm::mat4 projection;
   glm::mat4 viewProjection;
+  glm::mat4 inverseViewProjection;
   glm::vec4 cameraPosition;
   glm::ivec4 lightCount;  // x: number of lights in use
   GpuLight lights[kMaxLights];
 };
-static_assert(sizeof(GpuFrameBlock) == 3 * 64 + 16 + 16 + kMaxLights * 64, "std140 layout");
+static_assert(sizeof(GpuFrameBlock) == 4 * 64 + 16 + 16 + kMaxLights * 64, "std140 layout");
 
 // Owns the uniform buffer for TdFrame: written once per frame, read by every program.
 class FrameUniforms {

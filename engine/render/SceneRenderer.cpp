@@ -119,11 +119,20 @@ bool parseVisMode(const std::string& name, VisMode& out) {
   return false;
 }
 
+const char* gbufferLayoutName(GBufferLayout l) { return l == GBufferLayout::Thesis ? "thesis" : "compact"; }
+
+bool parseGBufferLayout(const std::string& name, GBufferLayout& out) {
+  if (name == "thesis") out = GBufferLayout::Thesis;
+  else if (name == "compact") out = GBufferLayout::Compact;
+  else return false;
+  return true;
+}
+
 Shader* SceneRenderer::programFor(const Material& m, bool gbuffer, std::string& error) {
   std::vector<std::string> defines = m.defines();
   if (gbuffer) {
     defines.push_back("TD_GBUFFER");
-    if (caps_.formats.gbufferPosition == "RGBA32UI") defines.push_back("TD_GBUFFER_POSITION_BITS");
+    for (const auto& d : gbufferDefines()) defines.push_back(d);
   } else if (linearOutput_) {
     defines.push_back("TD_LINEAR_OUTPUT");
   }
@@ -143,13 +152,16 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
                   [&] { ok = ok && drawScene(scene, target, stats, error, false); });
   } else {
     // G-buffer formats come from the capabilities (RGBA32F positions, or the fallbacks).
+    const bool compact = layout_ == GBufferLayout::Compact;
     const auto packed = graph.createTexture("gbuffer.packed", {caps_.formats.gbufferPacked});
-    const auto position = graph.createTexture("gbuffer.position", {caps_.formats.gbufferPosition});
     const auto depth = graph.createTexture("gbuffer.depth", {caps_.formats.depth});
+    // Compact: depth stands in for the position target in every read below.
+    const auto position =
+        compact ? depth : graph.createTexture("gbuffer.position", {caps_.formats.gbufferPosition});
     graph.addPass("gbuffer",
                   [&](RenderGraph::PassBuilder& b) {
                     b.write(packed);
-                    b.write(position);
+                    if (!compact) b.write(position);
                     b.write(depth);
                   },
                   [&] { ok = ok && drawGBuffer(scene, target, stats, error); });
@@ -170,8 +182,7 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
                       if (!ssaoKernel_) ssaoKernel_ = std::make_unique<SsaoKernelBuffer>(memory_);
                       ssaoKernel_->update(ssao_);
                       ok = ok && drawFullScreen("ssao", "ao.raw",
-                                                {{"td_gbufferPacked", "gbuffer.packed"},
-                                                 {"td_gbufferPosition", "gbuffer.position"}},
+                                                {{"td_gbufferPacked", "gbuffer.packed"}, positionInput()},
                                                 target, error);
                     });
       graph.addPass("ssao-blur",
@@ -184,8 +195,7 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
                     [&] {
                       ok = ok && drawFullScreen("ssao_blur", "ao.blurred",
                                                 {{"td_aoRaw", "ao.raw"},
-                                                 {"td_gbufferPacked", "gbuffer.packed"},
-                                                 {"td_gbufferPosition", "gbuffer.position"}},
+                                                 {"td_gbufferPacked", "gbuffer.packed"}, positionInput()},
                                                 target, error);
                     });
       graph.addPass("lighting",
@@ -252,15 +262,23 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
 
 bool SceneRenderer::drawGBuffer(Scene& scene, const RenderTarget& target, FrameStats& stats,
                                 std::string& error) {
-  const unsigned fbo = targets_.framebuffer({"gbuffer.packed", "gbuffer.position"}, "gbuffer.depth", error);
+  const std::vector<std::string> colors =
+      layout_ == GBufferLayout::Compact ? std::vector<std::string>{"gbuffer.packed"}
+                                        : std::vector<std::string>{"gbuffer.packed", "gbuffer.position"};
+  const unsigned fbo = targets_.framebuffer(colors, "gbuffer.depth", error);
   if (!fbo) return false;
   return drawScene(scene, {fbo, target.width, target.height}, stats, error, true);
 }
 
 std::vector<std::string> SceneRenderer::gbufferDefines() const {
-  std::vector<std::string> defines;
-  if (caps_.formats.gbufferPosition == "RGBA32UI") defines.push_back("TD_GBUFFER_POSITION_BITS");
-  return defines;
+  if (layout_ == GBufferLayout::Compact) return {"TD_GBUFFER_COMPACT"};
+  if (caps_.formats.gbufferPosition == "RGBA32UI") return {"TD_GBUFFER_POSITION_BITS"};
+  return {};
+}
+
+std::pair<std::string, std::string> SceneRenderer::positionInput() const {
+  if (layout_ == GBufferLayout::Compact) return {"td_gbufferDepth", "gbuffer.depth"};
+  return {"td_gbufferPosition", "gbuffer.position"};
 }
 
 bool SceneRenderer::drawFullScreen(const std::string& shader, const std::string& output,
@@ -308,8 +326,8 @@ bool SceneRenderer::drawLighting(Scene& scene, const RenderTarget& target, bool 
   glBindTexture(GL_TEXTURE_2D, targets_.texture("gbuffer.packed"));
   glUniform1i(program->uniform("td_gbufferPacked"), 0);
   glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D, targets_.texture("gbuffer.position"));
-  glUniform1i(program->uniform("td_gbufferPosition"), 1);
+  glBindTexture(GL_TEXTURE_2D, targets_.texture(positionInput().second));
+  glUniform1i(program->uniform(positionInput().first), 1);
   if (withAo) {
     glActiveTexture(GL_TEXTURE2);
     glBindTexture(GL_TEXTURE_2D, targets_.texture("ao.blurred"));
@@ -349,8 +367,12 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
     const GLuint zeros[4] = {0, 0, 0, 0};
     const GLfloat zerosF[4] = {0, 0, 0, 0}, far = 1.0f;
     glClearBufferuiv(GL_COLOR, 0, zeros);
-    if (caps_.formats.gbufferPosition == "RGBA32UI") glClearBufferuiv(GL_COLOR, 1, zeros);
-    else glClearBufferfv(GL_COLOR, 1, zerosF);
+    if (layout_ == GBufferLayout::Compact) {
+    } else if (caps_.formats.gbufferPosition == "RGBA32UI") {
+      glClearBufferuiv(GL_COLOR, 1, zeros);
+    } else {
+      glClearBufferfv(GL_COLOR, 1, zerosF);
+    }
     glClearBufferfv(GL_DEPTH, 0, &far);
   } else {
     if (linearOutput_) glClearColor(bg.r, bg.g, bg.b, 1.0f);
@@ -366,6 +388,7 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
     block.view = camera->viewMatrix();
     block.projection = camera->projectionMatrix();
     block.viewProjection = block.projection * block.view;
+    block.inverseViewProjection = glm::inverse(block.viewProjection);
     block.cameraPosition = glm::vec4(camera->owner().transform().worldPosition(), 1.0f);
     const std::vector<Light*> lights = scene.lights();
     int count = 0;

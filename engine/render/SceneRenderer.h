@@ -25,6 +25,14 @@ enum class RenderPath { Forward, Deferred, DeferredSsao };
 const char* renderPathName(RenderPath p);  // "forward", "deferred", "ssao"
 bool parseRenderPath(const std::string& name, RenderPath& out);
 
+// How the G-buffer stores a surface. Thesis: the packed RGBA32UI (half albedo and normal) plus
+// a position target (RGBA32F, or a fallback); 36 bytes a pixel with RGBA32F. Compact: the same
+// packed target with an octahedral 16-bit normal, positions rebuilt from the depth buffer;
+// 20 bytes a pixel. Their errors against float32 are stated in docs/gbuffer.md and tested.
+enum class GBufferLayout { Thesis, Compact };
+const char* gbufferLayoutName(GBufferLayout l);  // "thesis", "compact"
+bool parseGBufferLayout(const std::string& name, GBufferLayout& out);
+
 // What the deferred lighting pass shows: the lit image, or one G-buffer channel.
 enum class VisMode { Lit = 0, Normals = 1, Positions = 2, Albedo = 3, Material = 4, Ao = 5 };
 const char* visModeName(VisMode v);
@@ -55,6 +63,7 @@ class SceneRenderer {
   RenderPath path() const { return path_; }
   void setVisMode(VisMode v) { vis_ = v; }
   void setSsao(const SsaoSettings& s) { ssao_ = s; }
+  void setGBufferLayout(GBufferLayout l) { layout_ = l; }
 
   GpuMemory& memory() { return memory_; }
   ShaderLibrary& shaders() { return shaders_; }
@@ -69,6 +78,8 @@ class SceneRenderer {
                       const std::vector<std::pair<std::string, std::string>>& inputs,
                       const RenderTarget& target, std::string& error);
   std::vector<std::string> gbufferDefines() const;
+  // The sampler and target that give positions: the position target, or depth when compact.
+  std::pair<std::string, std::string> positionInput() const;
   const platform::Capabilities& caps_;
   GpuMemory memory_;
   ShaderLibrary shaders_;
@@ -80,6 +91,7 @@ class SceneRenderer {
   RenderPath path_ = RenderPath::Forward;
   VisMode vis_ = VisMode::Lit;
   SsaoSettings ssao_;
+  GBufferLayout layout_ = GBufferLayout::Thesis;
   std::unique_ptr<SsaoKernelBuffer> ssaoKernel_;
   std::shared_ptr<Material> defaultMaterial_;
   // (material, its revision, program) pairs already validated.

@@ -150,6 +150,23 @@ TEST(Ssao, EveryPassIsTimed) {
   }
 }
 
+// The compact layout (20 B/px, no position target) gives the thesis layout's picture: the
+// octahedral normal and depth-rebuilt positions are within a step of 8-bit output.
+TEST(Ssao, CompactLayoutAgreesWithTheThesisLayout) {
+  EngineOptions thesis = ssao(VisMode::Lit, 160, 90, 2);
+  EngineOptions compact = thesis;
+  compact.gbufferLayout = GBufferLayout::Compact;
+  const test::Capture a = test::runHeadless(thesis, buildPrimitives);
+  const test::Capture b = test::runHeadless(compact, buildPrimitives);
+  ASSERT_EQ(a.exitCode, 0) << a.error;
+  ASSERT_EQ(b.exitCode, 0) << b.error;
+  EXPECT_EQ(b.stats.lastFrame.gbufferBytesPerPixel, 20);
+  EXPECT_FALSE(hasTarget(b.stats.lastFrame, "gbuffer.position"));
+  const ImageTolerance t{3, 0.002};
+  const ImageComparison cmp = compareImages(a.image, b.image, t);
+  EXPECT_TRUE(cmp.passes(t)) << cmp.describe();
+}
+
 TEST(Ssao, NaNNormalsAndExtremeLightsGiveNoNaN) {
   EngineOptions o = ssao(VisMode::Lit, 64, 48);
   o.context.floatOutput = true;
