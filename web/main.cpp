@@ -5,11 +5,14 @@
 //   --capture N     test mode: fixed 1/60 s steps; after frame N time stops and frame N's
 //                   pixels are kept for teardrop_capture_*() (the browser test reads them)
 //   --overlay 0|1   the frame-time GuiText overlay (default on, off in test mode)
+//   --renderer forward|deferred|ssao, --vis lit|normals|positions|albedo|material|ao,
+//   --gbuffer thesis|compact, --ao-samples N, --ao-radius R   as for `teardrop render`
 // Shader hot reload in the browser: write new sources into the module's file system under
 // /shaders_es (Module.FS.writeFile), then call teardrop_reload_shaders(); failures keep the
 // last good program and are listed by teardrop_shader_errors() (JSON).
 #include <emscripten.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -117,9 +120,23 @@ int main(int argc, char** argv) {
       captureAt = std::atoi(value.c_str());
     } else if (flag == "--overlay") {
       overlay = std::atoi(value.c_str());
+    } else if (flag == "--renderer") {
+      if (!td::parseRenderPath(value, o.renderPath)) state.error = "unknown renderer '" + value + "'";
+    } else if (flag == "--vis") {
+      if (!td::parseVisMode(value, o.visMode)) state.error = "unknown visualisation '" + value + "'";
+    } else if (flag == "--gbuffer") {
+      if (!td::parseGBufferLayout(value, o.gbufferLayout)) state.error = "unknown G-buffer layout '" + value + "'";
+    } else if (flag == "--ao-samples") {
+      o.ssao.samples = std::clamp(std::atoi(value.c_str()), 1, td::kMaxSsaoSamples);
+    } else if (flag == "--ao-radius") {
+      o.ssao.radius = std::max(float(std::atof(value.c_str())), 1e-3f);
     } else {
       td::log::warning() << "ignoring unknown option " << flag;
     }
+  }
+  if (!state.error.empty()) {
+    td::log::error() << state.error;
+    return 2;
   }
   // The engine outlives main(): frames are requestAnimationFrame callbacks.
   auto* web = new WebApp(o, scene, captureAt, overlay < 0 ? captureAt == 0 : overlay != 0);

@@ -112,6 +112,37 @@ test("the materials scene matches the GLES golden in WebGL2", async () => {
   }
 });
 
+// Deferred + SSAO in WebGL2 (integer G-buffer, packHalf2x16, texelFetch, the TdSsao block)
+// against the native GLES goldens: lit and AO-only.
+for (const vis of ["lit", "ao"]) {
+  test(`deferred + SSAO (${vis}) matches the GLES golden in WebGL2`, async () => {
+    const { page, logs } = await openPage(`?size=320x180&capture=3&renderer=ssao&vis=${vis}`);
+    try {
+      await page.waitForFunction(() => window.teardropError || window.teardropFrames >= 4, null, { timeout: 60000 });
+      assert.equal(await page.evaluate(() => window.teardropError), undefined, logs.join("\n"));
+      const stats = await page.evaluate(() => JSON.parse(
+        window.teardropModule.UTF8ToString(window.teardropModule._teardrop_stats_json())));
+      assert.deepEqual(stats.passes, ["gbuffer", "ssao", "ssao-blur", "lighting"]);
+      const captured = await page.evaluate(() => {
+        const m = window.teardropModule;
+        const w = m._teardrop_capture_width(), h = m._teardrop_capture_height();
+        const ptr = m._teardrop_capture_pixels();
+        return { width: w, height: h, pixels: Array.from(m.HEAPU8.subarray(ptr, ptr + w * h * 4)) };
+      });
+      mkdirSync(outDir, { recursive: true });
+      writeFileSync(join(outDir, `ssao_${vis}_webgl2.png`), writePng(join(outDir, "s"), captured));
+      const golden = readPng(join(root, "tests", "goldens", `ssao_${vis}_gles.png`));
+      const cmp = compare(captured, golden, kMaxChannel);
+      assert.ok(cmp.sameSize);
+      assert.ok(cmp.fraction <= kMaxFraction,
+                `WebGL2 ssao ${vis} vs GLES golden: ${(cmp.fraction * 100).toFixed(2)}% differ by more ` +
+                `than ${kMaxChannel} (max ${cmp.max}); see ${outDir}`);
+    } finally {
+      await page.close();
+    }
+  });
+}
+
 test("an unknown scene shows a readable error in the page", async () => {
   const { page } = await openPage("?scene=no-such-scene");
   try {
