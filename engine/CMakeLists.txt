@@ -22,6 +22,7 @@ add_library(teardrop_engine STATIC
   assets/Tangents.cpp
   assets/TinyObjImplementation.cpp
   render/PassTimer.cpp
+  render/RenderSettings.cpp
   render/SceneRenderer.cpp
   render/FrameStats.cpp
   render/FrameUniforms.cpp

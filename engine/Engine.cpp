@@ -105,6 +105,7 @@ bool Engine::frame() {
   if (stats_.frameMs.size() == kFrameHistory) stats_.frameMs.erase(stats_.frameMs.begin());
   stats_.frameMs.push_back(double(nowNs() - start) * 1e-6);
   stats_.lastFrame = frameStats;
+  if (!frameStats.renderer.empty()) stats_.renderer = frameStats.renderer;
   stats_.width = target.width;
   stats_.height = target.height;
   frameRendered();

@@ -21,6 +21,7 @@ struct RenderTargetStat {
 
 // What one frame did. The engine keeps the last frame's and the frame times of the run.
 struct FrameStats {
+  std::string renderer;                   // the path this frame used (a camera may choose)
   std::vector<std::string> passes;        // passes that ran, in order
   std::vector<std::string> culledPasses;  // passes set up but skipped (nothing reads them)
   std::vector<PassTime> passTimes;        // the latest complete timings, per pass

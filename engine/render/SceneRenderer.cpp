@@ -79,54 +79,6 @@ SceneRenderer::~SceneRenderer() {
   if (emptyVao_) glDeleteVertexArrays(1, &emptyVao_);
 }
 
-const char* renderPathName(RenderPath p) {
-  switch (p) {
-    case RenderPath::Forward: return "forward";
-    case RenderPath::Deferred: return "deferred";
-    case RenderPath::DeferredSsao: return "ssao";
-  }
-  return "forward";
-}
-
-bool parseRenderPath(const std::string& name, RenderPath& out) {
-  for (RenderPath p : {RenderPath::Forward, RenderPath::Deferred, RenderPath::DeferredSsao})
-    if (name == renderPathName(p)) {
-      out = p;
-      return true;
-    }
-  return false;
-}
-
-const char* visModeName(VisMode v) {
-  switch (v) {
-    case VisMode::Lit: return "lit";
-    case VisMode::Normals: return "normals";
-    case VisMode::Positions: return "positions";
-    case VisMode::Albedo: return "albedo";
-    case VisMode::Material: return "material";
-    case VisMode::Ao: return "ao";
-  }
-  return "lit";
-}
-
-bool parseVisMode(const std::string& name, VisMode& out) {
-  for (VisMode v : {VisMode::Lit, VisMode::Normals, VisMode::Positions, VisMode::Albedo,
-                    VisMode::Material, VisMode::Ao})
-    if (name == visModeName(v)) {
-      out = v;
-      return true;
-    }
-  return false;
-}
-
-const char* gbufferLayoutName(GBufferLayout l) { return l == GBufferLayout::Thesis ? "thesis" : "compact"; }
-
-bool parseGBufferLayout(const std::string& name, GBufferLayout& out) {
-  if (name == "thesis") out = GBufferLayout::Thesis;
-  else if (name == "compact") out = GBufferLayout::Compact;
-  else return false;
-  return true;
-}
 
 Shader* SceneRenderer::programFor(const Material& m, bool gbuffer, std::string& error) {
   std::vector<std::string> defines = m.defines();
@@ -142,6 +94,19 @@ Shader* SceneRenderer::programFor(const Material& m, bool gbuffer, std::string& 
 bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats& stats,
                              std::string& error) {
   stats = FrameStats{};
+  // The current camera may choose its own renderer and view; the settings are restored after.
+  struct Restore {
+    RenderPath& path;
+    VisMode& vis;
+    RenderPath savedPath;
+    VisMode savedVis;
+    ~Restore() { path = savedPath, vis = savedVis; }
+  } restore{path_, vis_, path_, vis_};
+  if (const Camera* cam = scene.currentCamera()) {
+    if (cam->renderPath) path_ = *cam->renderPath;
+    if (cam->visMode) vis_ = *cam->visMode;
+  }
+  stats.renderer = renderPathName(path_);
   // The frame as a graph: "forward" draws the scene into the output; "gui" blends text over
   // it and is only set up when the scene has text.
   RenderGraph graph;

@@ -10,6 +10,7 @@
 #include "Material.h"
 #include "ShaderLibrary.h"
 #include "PassTimer.h"
+#include "RenderSettings.h"
 #include "SsaoKernel.h"
 #include "TextRenderer.h"
 #include "graph/GraphTargets.h"
@@ -18,25 +19,6 @@
 namespace td {
 
 class Scene;
-
-// How the scene becomes a picture. Forward shades each object as it is drawn; deferred
-// (thesis 2.4.1) writes a G-buffer first and lights every pixel once in a full-screen pass.
-enum class RenderPath { Forward, Deferred, DeferredSsao };
-const char* renderPathName(RenderPath p);  // "forward", "deferred", "ssao"
-bool parseRenderPath(const std::string& name, RenderPath& out);
-
-// How the G-buffer stores a surface. Thesis: the packed RGBA32UI (half albedo and normal) plus
-// a position target (RGBA32F, or a fallback); 36 bytes a pixel with RGBA32F. Compact: the same
-// packed target with an octahedral 16-bit normal, positions rebuilt from the depth buffer;
-// 20 bytes a pixel. Their errors against float32 are stated in docs/gbuffer.md and tested.
-enum class GBufferLayout { Thesis, Compact };
-const char* gbufferLayoutName(GBufferLayout l);  // "thesis", "compact"
-bool parseGBufferLayout(const std::string& name, GBufferLayout& out);
-
-// What the deferred lighting pass shows: the lit image, or one G-buffer channel.
-enum class VisMode { Lit = 0, Normals = 1, Positions = 2, Albedo = 3, Material = 4, Ao = 5 };
-const char* visModeName(VisMode v);
-bool parseVisMode(const std::string& name, VisMode& out);
 
 // Where a frame goes: a framebuffer and its size.
 struct RenderTarget {

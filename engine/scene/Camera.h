@@ -1,7 +1,10 @@
 #pragma once
+#include <optional>
+
 #include <glm/glm.hpp>
 
 #include "Component.h"
+#include "render/RenderSettings.h"
 
 namespace td {
 
@@ -19,6 +22,11 @@ class Camera final : public Component {
   void setClipPlanes(float nearPlane, float farPlane);
   // A 0-height target keeps the previous aspect: 0 or infinity would poison the projection.
   void setAspectFromSize(int width, int height);
+
+  // This camera's renderer and view, when it wants other than the engine's (a debug camera
+  // showing normals, say). Unset: the engine's options decide.
+  std::optional<RenderPath> renderPath;
+  std::optional<VisMode> visMode;
 
   glm::mat4 projectionMatrix() const;
   glm::mat4 viewMatrix() const;  // inverse of the owner's world matrix (without scale)

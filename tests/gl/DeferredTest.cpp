@@ -140,6 +140,22 @@ TEST(Deferred, SixtyFourExtremeLightsStayFinite) {
   EXPECT_GT(*std::max_element(c.floatPixels.begin(), c.floatPixels.end()), 1000.0f);
 }
 
+// A camera can choose its own renderer and view; the engine's stay the default.
+TEST(Deferred, TheCurrentCameraMayChooseTheRenderer) {
+  const test::Capture c = test::renderHeadless(
+      [](Scene& s) {
+        buildPrimitives(s);
+        Camera* cam = s.currentCamera();
+        cam->renderPath = RenderPath::Deferred;
+        cam->visMode = VisMode::Normals;
+      },
+      320, 180, 3);
+  ASSERT_EQ(c.exitCode, 0) << c.error;
+  EXPECT_EQ(c.stats.renderer, "deferred");
+  EXPECT_EQ(c.stats.lastFrame.passes, (std::vector<std::string>{"gbuffer", "lighting"}));
+  EXPECT_TRUE(test::matchesGolden(c.image, "deferred_normals_" + test::apiUnderTest(), kGoldenTolerance));
+}
+
 TEST(Deferred, ResizeReallocatesTheGBuffer) {
   std::vector<std::pair<int, int>> packedSizes;
   const test::Capture c = test::runHeadless(

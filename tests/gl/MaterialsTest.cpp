@@ -59,6 +59,8 @@ struct ModelCase {
   bool cube;
 };
 
+void PrintTo(const ModelCase& c, std::ostream* os) { *os << c.name; }
+
 class ShadingModel : public ::testing::TestWithParam<ModelCase> {};
 
 TEST_P(ShadingModel, MatchesItsGolden) {
