@@ -1,5 +1,8 @@
 #include "ObjLoader.h"
 
+#include <tiny_obj_loader.h>
+
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
@@ -8,8 +11,6 @@
 #include <regex>
 #include <sstream>
 #include <unordered_map>
-
-#include <tiny_obj_loader.h>
 
 #include "Tangents.h"
 
@@ -38,9 +39,12 @@ std::string locateBadFace(const std::string& path, size_t nv, size_t nvt, size_t
     std::istringstream ls(line);
     std::string tag;
     ls >> tag;
-    if (tag == "v") ++seenV;
-    else if (tag == "vt") ++seenVt;
-    else if (tag == "vn") ++seenVn;
+    if (tag == "v")
+      ++seenV;
+    else if (tag == "vt")
+      ++seenVt;
+    else if (tag == "vn")
+      ++seenVn;
     if (tag != "f") continue;
     std::string corner;
     while (ls >> corner) {
@@ -55,8 +59,8 @@ std::string locateBadFace(const std::string& path, size_t nv, size_t nvt, size_t
         const long resolved = idx < 0 ? long(seen[k]) + idx + 1 : idx;
         if (idx == 0 || resolved < 1 || resolved > long(totals[k])) {
           return path + ":" + std::to_string(lineNo) + ": face " + names[k] + " index " + part +
-                 " is out of range (the file has " + std::to_string(totals[k]) + " " +
-                 names[k] + (totals[k] == 1 ? "" : "s") + ")";
+                 " is out of range (the file has " + std::to_string(totals[k]) + " " + names[k] +
+                 (totals[k] == 1 ? "" : "s") + ")";
         }
       }
     }
@@ -81,7 +85,8 @@ bool finiteVec(const glm::vec3& v) {
 
 }  // namespace
 
-bool loadObj(const std::string& path, MeshData& out, std::string& error, ObjLoadReport* report) {
+bool loadObj(const std::string& path, MeshData& out, std::string& error, ObjLoadReport* report,
+             std::vector<ObjMaterial>* materials) {
   const auto start = std::chrono::steady_clock::now();
   {
     std::ifstream probe(path);
@@ -108,81 +113,114 @@ bool loadObj(const std::string& path, MeshData& out, std::string& error, ObjLoad
   ObjLoadReport rep;
   rep.positions = nv;
   rep.warnings = reader.Warning();
+  const auto& mtls = reader.GetMaterials();
   for (const auto& shape : reader.GetShapes()) {
     const auto& m = shape.mesh;
-    MeshShape s;
-    s.name = shape.name;
-    std::unordered_map<CornerKey, uint32_t, CornerHash> unique;
-    std::vector<bool> needsNormal;
-    size_t offset = 0;
-    for (size_t f = 0; f < m.num_face_vertices.size(); ++f) {
-      const size_t corners = m.num_face_vertices[f];
-      if (corners < 3) {
-        ++rep.droppedFaces;
-        offset += corners;
-        continue;
-      }
-      std::vector<uint32_t> ids;
-      ids.reserve(corners);
-      for (size_t c = 0; c < corners; ++c) {
-        const auto& idx = m.indices[offset + c];
-        if (idx.vertex_index < 0 || size_t(idx.vertex_index) >= nv ||
-            (idx.texcoord_index >= 0 && size_t(idx.texcoord_index) >= nvt) ||
-            (idx.normal_index >= 0 && size_t(idx.normal_index) >= nvn) ||
-            idx.texcoord_index < -1 || idx.normal_index < -1) {
-          error = locateBadFace(path, nv, nvt, nvn);
-          return false;
-        }
-        const CornerKey key{idx.vertex_index, idx.texcoord_index, idx.normal_index};
-        auto [it, inserted] = unique.try_emplace(key, uint32_t(s.vertices.size()));
-        if (inserted) {
-          Vertex v;
-          v.position = {attrib.vertices[3 * key.v], attrib.vertices[3 * key.v + 1],
-                        attrib.vertices[3 * key.v + 2]};
-          if (key.vt >= 0) v.uv = {attrib.texcoords[2 * key.vt], attrib.texcoords[2 * key.vt + 1]};
-          bool computed = true;
-          if (key.vn >= 0) {
-            v.normal = {attrib.normals[3 * key.vn], attrib.normals[3 * key.vn + 1],
-                        attrib.normals[3 * key.vn + 2]};
-            const float len = glm::length(v.normal);
-            computed = !(len > 1e-20f) || !std::isfinite(len);  // zero/NaN: replaced below
-            if (!computed) v.normal /= len;
-          }
-          if (computed) v.normal = glm::vec3(0.0f);
-          s.vertices.push_back(v);
-          needsNormal.push_back(computed);
-        }
-        ids.push_back(it->second);
-      }
-      offset += corners;
-      for (size_t c = 1; c + 1 < corners; ++c) {
-        const glm::vec3 &a = s.vertices[ids[0]].position, &b = s.vertices[ids[c]].position,
-                        &d = s.vertices[ids[c + 1]].position;
-        const glm::vec3 n = glm::cross(b - a, d - a);  // |n| = twice the area: area weighting
-        const float area2 = glm::length(n);
-        if (!(area2 > 0.0f) || !std::isfinite(area2) || !finiteVec(a) || !finiteVec(b) ||
-            !finiteVec(d)) {
-          ++rep.droppedFaces;
+    // One MeshShape per material used in this OBJ shape, in order of first use.
+    std::vector<int> materialOrder;
+    for (int id : m.material_ids)
+      if (std::find(materialOrder.begin(), materialOrder.end(), id) == materialOrder.end())
+        materialOrder.push_back(id);
+    if (materialOrder.empty()) materialOrder.push_back(-1);
+    for (int materialId : materialOrder) {
+      MeshShape s;
+      s.name = shape.name;
+      if (materialOrder.size() > 1 && materialId >= 0 && size_t(materialId) < mtls.size())
+        s.name += "/" + mtls[size_t(materialId)].name;
+      std::unordered_map<CornerKey, uint32_t, CornerHash> unique;
+      std::vector<bool> needsNormal;
+      size_t offset = 0;
+      for (size_t f = 0; f < m.num_face_vertices.size(); ++f) {
+        const size_t corners = m.num_face_vertices[f];
+        const int faceMaterial = f < m.material_ids.size() ? m.material_ids[f] : -1;
+        if (faceMaterial != materialId && !(materialOrder.size() == 1)) {
+          offset += corners;
           continue;
         }
-        for (uint32_t id : {ids[0], ids[c], ids[c + 1]})
-          if (needsNormal[id]) s.vertices[id].normal += n;
-        s.indices.insert(s.indices.end(), {ids[0], ids[c], ids[c + 1]});
+        if (corners < 3) {
+          ++rep.droppedFaces;
+          offset += corners;
+          continue;
+        }
+        std::vector<uint32_t> ids;
+        ids.reserve(corners);
+        for (size_t c = 0; c < corners; ++c) {
+          const auto& idx = m.indices[offset + c];
+          if (idx.vertex_index < 0 || size_t(idx.vertex_index) >= nv ||
+              (idx.texcoord_index >= 0 && size_t(idx.texcoord_index) >= nvt) ||
+              (idx.normal_index >= 0 && size_t(idx.normal_index) >= nvn) ||
+              idx.texcoord_index < -1 || idx.normal_index < -1) {
+            error = locateBadFace(path, nv, nvt, nvn);
+            return false;
+          }
+          const CornerKey key{idx.vertex_index, idx.texcoord_index, idx.normal_index};
+          auto [it, inserted] = unique.try_emplace(key, uint32_t(s.vertices.size()));
+          if (inserted) {
+            Vertex v;
+            v.position = {attrib.vertices[3 * key.v], attrib.vertices[3 * key.v + 1],
+                          attrib.vertices[3 * key.v + 2]};
+            if (key.vt >= 0)
+              v.uv = {attrib.texcoords[2 * key.vt], attrib.texcoords[2 * key.vt + 1]};
+            bool computed = true;
+            if (key.vn >= 0) {
+              v.normal = {attrib.normals[3 * key.vn], attrib.normals[3 * key.vn + 1],
+                          attrib.normals[3 * key.vn + 2]};
+              const float len = glm::length(v.normal);
+              computed = !(len > 1e-20f) || !std::isfinite(len);  // zero/NaN: replaced below
+              if (!computed) v.normal /= len;
+            }
+            if (computed) v.normal = glm::vec3(0.0f);
+            s.vertices.push_back(v);
+            needsNormal.push_back(computed);
+          }
+          ids.push_back(it->second);
+        }
+        offset += corners;
+        for (size_t c = 1; c + 1 < corners; ++c) {
+          const glm::vec3 &a = s.vertices[ids[0]].position, &b = s.vertices[ids[c]].position,
+                          &d = s.vertices[ids[c + 1]].position;
+          const glm::vec3 n = glm::cross(b - a, d - a);  // |n| = twice the area: area weighting
+          const float area2 = glm::length(n);
+          if (!(area2 > 0.0f) || !std::isfinite(area2) || !finiteVec(a) || !finiteVec(b) ||
+              !finiteVec(d)) {
+            ++rep.droppedFaces;
+            continue;
+          }
+          for (uint32_t id : {ids[0], ids[c], ids[c + 1]})
+            if (needsNormal[id]) s.vertices[id].normal += n;
+          s.indices.insert(s.indices.end(), {ids[0], ids[c], ids[c + 1]});
+        }
       }
+      for (size_t i = 0; i < s.vertices.size(); ++i) {
+        if (!needsNormal[i]) continue;
+        ++rep.generatedNormals;
+        const float len = glm::length(s.vertices[i].normal);
+        s.vertices[i].normal = len > 0.0f ? s.vertices[i].normal / len : glm::vec3(0, 1, 0);
+      }
+      for (const auto& v : s.vertices)
+        if (finiteVec(v.position)) s.bounds.expand(v.position);
+      generateTangents(s);
+      s.materialIndex = materialId >= 0 && size_t(materialId) < mtls.size() ? materialId : -1;
+      rep.triangles += s.triangleCount();
+      rep.vertices += s.vertices.size();
+      if (!s.indices.empty()) mesh.shapes.push_back(std::move(s));
     }
-    for (size_t i = 0; i < s.vertices.size(); ++i) {
-      if (!needsNormal[i]) continue;
-      ++rep.generatedNormals;
-      const float len = glm::length(s.vertices[i].normal);
-      s.vertices[i].normal = len > 0.0f ? s.vertices[i].normal / len : glm::vec3(0, 1, 0);
+  }
+  if (materials) {
+    materials->clear();
+    const std::string dir = config.mtl_search_path;
+    for (const auto& t : mtls) {
+      ObjMaterial om;
+      om.name = t.name;
+      om.ambient = {t.ambient[0], t.ambient[1], t.ambient[2]};
+      om.diffuse = {t.diffuse[0], t.diffuse[1], t.diffuse[2]};
+      om.specular = {t.specular[0], t.specular[1], t.specular[2]};
+      om.shininess = t.shininess;
+      om.opacity = t.dissolve;
+      if (!t.diffuse_texname.empty()) om.diffuseMap = dir + t.diffuse_texname;
+      if (!t.bump_texname.empty()) om.bumpMap = dir + t.bump_texname;
+      materials->push_back(std::move(om));
     }
-    for (const auto& v : s.vertices)
-      if (finiteVec(v.position)) s.bounds.expand(v.position);
-    generateTangents(s);
-    s.materialIndex = m.material_ids.empty() ? -1 : m.material_ids[0];
-    rep.triangles += s.triangleCount();
-    rep.vertices += s.vertices.size();
-    if (!s.indices.empty()) mesh.shapes.push_back(std::move(s));
   }
   if (mesh.shapes.empty()) {
     error = path + ": no triangles (the file has " + std::to_string(nv) + " vertices and no " +

@@ -180,16 +180,38 @@ bool buildBuiltinScene(const std::string& name, Scene& scene, std::string& error
   return false;
 }
 
+// An engine material for an MTL one: Phong with the file's colours (sRGB as exporters write
+// them), Ns as the shininess, map_Kd as the diffuse map. The ambient factor stays 1: MTL
+// files mostly leave Ka at 0, which would make the scene's ambient light vanish. A missing
+// texture shows the placeholder and is logged with its name.
+std::shared_ptr<Material> fromObjMaterial(const ObjMaterial& o) {
+  auto toLinear = [](const glm::vec3& c) { return srgb(c.r, c.g, c.b); };
+  std::shared_ptr<Texture> map;
+  if (!o.diffuseMap.empty()) map = Texture::fromFileOrPlaceholder(o.diffuseMap);
+  // Kd multiplies map_Kd (MTL specification), so one formula serves both.
+  auto m = Material::phong(toLinear(o.diffuse), toLinear(o.specular), std::max(o.shininess, 1.0f),
+                           map);
+  m->setName(o.name);
+  return m;
+}
+
 bool buildModelScene(const std::string& objPath, Scene& scene, std::string& error,
                      ObjLoadReport* report) {
   MeshData data;
-  if (!loadObj(objPath, data, error, report)) return false;
+  std::vector<ObjMaterial> objMaterials;
+  if (!loadObj(objPath, data, error, report, &objMaterials)) return false;
   const Bounds bounds = data.bounds();
   scene.background = srgb(0.12f, 0.14f, 0.18f);
+  // One material per shape: the shape's MTL material, or a neutral grey without one.
+  std::vector<std::shared_ptr<Material>> fromFile;
+  for (const ObjMaterial& o : objMaterials) fromFile.push_back(fromObjMaterial(o));
+  const auto grey = Material::phong(srgb(0.78f, 0.78f, 0.75f), glm::vec3(0.3f), 32.0f);
+  std::vector<std::shared_ptr<Material>> perShape;
+  for (const MeshShape& s : data.shapes)
+    perShape.push_back(s.materialIndex >= 0 ? fromFile[size_t(s.materialIndex)] : grey);
   GameObject& model = scene.createObject("model");
   model.addComponent<Mesh>()->setData(std::move(data));
-  model.addComponent<Renderer>()->setMaterial(
-      Material::phong(srgb(0.78f, 0.78f, 0.75f), glm::vec3(0.3f), 32.0f));
+  model.addComponent<Renderer>()->setMaterials(std::move(perShape));
   addKeyAndFill(scene);
   addCamera(scene);
   frameCamera(scene, bounds);

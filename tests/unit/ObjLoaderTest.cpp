@@ -151,3 +151,55 @@ TEST(ObjLoader, EveryTestModelLoadsOrFailsCleanly) {
 
 }  // namespace
 }  // namespace td
+
+namespace td {
+namespace {
+
+TEST(ObjMaterials, EachShapeGetsItsMtlMaterial) {
+  MeshData mesh;
+  std::vector<ObjMaterial> materials;
+  std::string error;
+  ASSERT_TRUE(loadObj(kModels + "/cornell_box.obj", mesh, error, nullptr, &materials)) << error;
+  ASSERT_EQ(materials.size(), 5u);
+  bool sawRed = false;
+  for (const MeshShape& s : mesh.shapes) {
+    ASSERT_GE(s.materialIndex, 0) << s.name;
+    ASSERT_LT(size_t(s.materialIndex), materials.size());
+    if (s.name == "red_wall") {
+      EXPECT_EQ(materials[size_t(s.materialIndex)].name, "red");
+      EXPECT_EQ(materials[size_t(s.materialIndex)].diffuse, glm::vec3(1, 0, 0));
+      sawRed = true;
+    }
+  }
+  EXPECT_TRUE(sawRed);
+}
+
+TEST(ObjMaterials, UsemtlInsideAnObjectSplitsItsShapes) {
+  MeshData single, multi;
+  std::vector<ObjMaterial> materials;
+  std::string error;
+  ASSERT_TRUE(loadObj(kModels + "/cornell_box.obj", single, error)) << error;
+  ASSERT_TRUE(loadObj(kModels + "/cornell_box_multimaterial.obj", multi, error, nullptr, &materials))
+      << error;
+  EXPECT_GT(multi.shapes.size(), single.shapes.size());
+  EXPECT_EQ(multi.triangleCount(), single.triangleCount());  // same geometry, split differently
+  for (const MeshShape& s : multi.shapes) EXPECT_GE(s.materialIndex, 0) << s.name;
+}
+
+TEST(ObjMaterials, TexturePathsResolveAgainstTheMtlFolder) {
+  const fs::path dir = fs::temp_directory_path() / "teardrop-mtl-test";
+  fs::create_directories(dir / "textures");
+  std::ofstream(dir / "m.mtl") << "newmtl brick\nKd 0.5 0.5 0.5\nNs 12\nmap_Kd textures/brick.png\n";
+  std::ofstream(dir / "m.obj") << "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl brick\nf 1 2 3\n";
+  MeshData mesh;
+  std::vector<ObjMaterial> materials;
+  std::string error;
+  ASSERT_TRUE(loadObj((dir / "m.obj").string(), mesh, error, nullptr, &materials)) << error;
+  ASSERT_EQ(materials.size(), 1u);
+  EXPECT_EQ(materials[0].diffuseMap, (dir / "textures/brick.png").string());
+  EXPECT_FLOAT_EQ(materials[0].shininess, 12.0f);
+  EXPECT_EQ(mesh.shapes[0].materialIndex, 0);
+}
+
+}  // namespace
+}  // namespace td
