@@ -1,21 +1,12 @@
 #include "Engine.h"
 
-#include <chrono>
-
+#include "core/Clock.h"
 #include "core/Log.h"
 #include "platform/MainLoop.h"
 #include "platform/ShaderSource.h"
 #include "platform/gl.h"
 
 namespace td {
-
-namespace {
-int64_t nowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-}  // namespace
 
 Engine::~Engine() {
   // GPU objects in the scene and renderer must go while their context is still current.
@@ -65,7 +56,7 @@ int Engine::run() {
 bool Engine::frame() {
   if (quitRequested_) return false;
   if (!context_->pollEvents()) return false;
-  const int64_t start = nowNs();
+  const int64_t start = monotonicNs();
   if (options_.fixedDeltaTime > 0) {
     deltaTime_ = options_.fixedDeltaTime;
   } else {
@@ -103,7 +94,7 @@ bool Engine::frame() {
   // A bounded history: interactive sessions run for hours; the median needs only recent frames.
   constexpr size_t kFrameHistory = 4096;
   if (stats_.frameMs.size() == kFrameHistory) stats_.frameMs.erase(stats_.frameMs.begin());
-  stats_.frameMs.push_back(double(nowNs() - start) * 1e-6);
+  stats_.frameMs.push_back(double(monotonicNs() - start) * 1e-6);
   stats_.lastFrame = frameStats;
   if (!frameStats.renderer.empty()) stats_.renderer = frameStats.renderer;
   stats_.width = target.width;

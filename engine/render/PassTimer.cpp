@@ -1,6 +1,6 @@
 #include "PassTimer.h"
 
-#include <chrono>
+#include "core/Clock.h"
 
 #include "core/Log.h"
 #include "platform/gl.h"
@@ -13,14 +13,6 @@
 #endif
 
 namespace td {
-
-namespace {
-int64_t nowNs() {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
-}
-}  // namespace
 
 PassTimer::PassTimer(const platform::Capabilities& caps) : gpu_(caps.gpuTimerQuery.available) {}
 
@@ -36,7 +28,7 @@ void PassTimer::beginFrame() {
 
 void PassTimer::begin(const std::string& pass) {
   current_ = pass;
-  startNs_ = nowNs();
+  startNs_ = monotonicNs();
   if (!gpu_) return;
   unsigned id = 0;
   if (free_.empty()) {
@@ -59,7 +51,7 @@ void PassTimer::begin(const std::string& pass) {
 }
 
 void PassTimer::end() {
-  cpu_.push_back({current_, double(nowNs() - startNs_) * 1e-6, false});
+  cpu_.push_back({current_, double(monotonicNs() - startNs_) * 1e-6, false});
   if (!active_) return;
   glEndQuery(GL_TIME_ELAPSED);
   pending_.push_back({current_, active_, frame_});

@@ -32,6 +32,16 @@ async function openPage(query) {
   return { page, logs };
 }
 
+// The frame the engine captured (the WebGL drawing buffer read back right after rendering).
+function readCapture(page) {
+  return page.evaluate(() => {
+    const m = window.teardropModule;
+    const w = m._teardrop_capture_width(), h = m._teardrop_capture_height();
+    const ptr = m._teardrop_capture_pixels();
+    return { width: w, height: h, pixels: Array.from(m.HEAPU8.subarray(ptr, ptr + w * h * 4)) };
+  });
+}
+
 // Tolerances against the native GLES golden (llvmpipe), each with its reason (measured on
 // Chromium 156 / SwiftShader vs Mesa 22.3 llvmpipe: 28% of pixels differ by 1-2, 0.075% by more
 // than 4, all on silhouettes):
@@ -59,12 +69,7 @@ test("the page renders the primitives scene and its pixels match the GLES golden
     assert.equal(stats.height, 180);
 
     // Frame 3 as the engine read it back from the WebGL drawing buffer.
-    const captured = await page.evaluate(() => {
-      const m = window.teardropModule;
-      const w = m._teardrop_capture_width(), h = m._teardrop_capture_height();
-      const ptr = m._teardrop_capture_pixels();
-      return { width: w, height: h, pixels: Array.from(m.HEAPU8.subarray(ptr, ptr + w * h * 4)) };
-    });
+    const captured = await readCapture(page);
     const golden = readPng(join(root, "tests", "goldens", "primitives_gles.png"));
     const vsGolden = compare(captured, golden, kMaxChannel);
     mkdirSync(outDir, { recursive: true });
@@ -93,12 +98,7 @@ test("the materials scene matches the GLES golden in WebGL2", async () => {
   try {
     await page.waitForFunction(() => window.teardropError || window.teardropFrames >= 2, null, { timeout: 60000 });
     assert.equal(await page.evaluate(() => window.teardropError), undefined, logs.join("\n"));
-    const captured = await page.evaluate(() => {
-      const m = window.teardropModule;
-      const w = m._teardrop_capture_width(), h = m._teardrop_capture_height();
-      const ptr = m._teardrop_capture_pixels();
-      return { width: w, height: h, pixels: Array.from(m.HEAPU8.subarray(ptr, ptr + w * h * 4)) };
-    });
+    const captured = await readCapture(page);
     mkdirSync(outDir, { recursive: true });
     writeFileSync(join(outDir, "materials_webgl2.png"), writePng(join(outDir, "m"), captured));
     const golden = readPng(join(root, "tests", "goldens", "materials_gles.png"));
@@ -123,12 +123,7 @@ for (const vis of ["lit", "ao"]) {
       const stats = await page.evaluate(() => JSON.parse(
         window.teardropModule.UTF8ToString(window.teardropModule._teardrop_stats_json())));
       assert.deepEqual(stats.passes, ["gbuffer", "ssao", "ssao-blur", "lighting"]);
-      const captured = await page.evaluate(() => {
-        const m = window.teardropModule;
-        const w = m._teardrop_capture_width(), h = m._teardrop_capture_height();
-        const ptr = m._teardrop_capture_pixels();
-        return { width: w, height: h, pixels: Array.from(m.HEAPU8.subarray(ptr, ptr + w * h * 4)) };
-      });
+      const captured = await readCapture(page);
       mkdirSync(outDir, { recursive: true });
       writeFileSync(join(outDir, `ssao_${vis}_webgl2.png`), writePng(join(outDir, "s"), captured));
       const golden = readPng(join(root, "tests", "goldens", `ssao_${vis}_gles.png`));
@@ -161,10 +156,7 @@ async function captureNext(page) {
     const start = m._teardrop_frames();
     m._teardrop_capture_next();
     while (m._teardrop_frames() < start + 2) await new Promise((r) => requestAnimationFrame(r));
-    const w = m._teardrop_capture_width(), h = m._teardrop_capture_height();
-    const ptr = m._teardrop_capture_pixels();
-    return { width: w, height: h, pixels: Array.from(m.HEAPU8.subarray(ptr, ptr + w * h * 4)) };
-  });
+  }).then(() => readCapture(page));
 }
 
 function countPureGreen(image) {
