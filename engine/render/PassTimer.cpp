@@ -5,12 +5,6 @@
 #include "core/Log.h"
 #include "platform/gl.h"
 
-#ifndef GL_TIME_ELAPSED
-#define GL_TIME_ELAPSED 0x88BF
-#endif
-#ifndef GL_GPU_DISJOINT_EXT
-#define GL_GPU_DISJOINT_EXT 0x8FBB
-#endif
 
 namespace td {
 

@@ -146,7 +146,7 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
                     [&] {
                       if (!ssaoKernel_) ssaoKernel_ = std::make_unique<SsaoKernelBuffer>(memory_);
                       ssaoKernel_->update(ssao_);
-                      ok = ok && drawFullScreen("ssao", "ao.raw",
+                      ok = ok && drawToTarget("ssao", "ao.raw",
                                                 {{"td_gbufferPacked", "gbuffer.packed"}, positionInput()},
                                                 target, error);
                     });
@@ -158,7 +158,7 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
                       b.write(aoBlurred);
                     },
                     [&] {
-                      ok = ok && drawFullScreen("ssao_blur", "ao.blurred",
+                      ok = ok && drawToTarget("ssao_blur", "ao.blurred",
                                                 {{"td_aoRaw", "ao.raw"},
                                                  {"td_gbufferPacked", "gbuffer.packed"}, positionInput()},
                                                 target, error);
@@ -246,31 +246,38 @@ std::pair<std::string, std::string> SceneRenderer::positionInput() const {
   return {"td_gbufferPosition", "gbuffer.position"};
 }
 
-bool SceneRenderer::drawFullScreen(const std::string& shader, const std::string& output,
-                                   const std::vector<std::pair<std::string, std::string>>& inputs,
-                                   const RenderTarget& target, std::string& error) {
+bool SceneRenderer::drawToTarget(const std::string& shader, const std::string& output,
+                                 const std::vector<std::pair<std::string, std::string>>& inputs,
+                                 const RenderTarget& target, std::string& error) {
   Shader* program = shaders_.get(shader, gbufferDefines(), error);
   if (!program) return false;
   const unsigned fbo = targets_.framebuffer({output}, "", error);
   if (!fbo) return false;
+  drawFullScreen(*program, {fbo, target.width, target.height}, inputs);
+  return true;
+}
+
+void SceneRenderer::drawFullScreen(const Shader& program, const RenderTarget& target,
+                                   const std::vector<std::pair<std::string, std::string>>& inputs,
+                                   const std::function<void()>& setUniforms) {
   if (!emptyVao_) glGenVertexArrays(1, &emptyVao_);
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
   glViewport(0, 0, target.width, target.height);
   glDisable(GL_DEPTH_TEST);
   glDisable(GL_CULL_FACE);
   glDisable(GL_BLEND);
-  glUseProgram(program->program());
+  glUseProgram(program.program());
   for (size_t i = 0; i < inputs.size(); ++i) {
     glActiveTexture(GLenum(GL_TEXTURE0 + i));
     glBindTexture(GL_TEXTURE_2D, targets_.texture(inputs[i].second));
-    glUniform1i(program->uniform(inputs[i].first), int(i));
+    glUniform1i(program.uniform(inputs[i].first), int(i));
   }
+  if (setUniforms) setUniforms();
   glBindVertexArray(emptyVao_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);
   glEnable(GL_DEPTH_TEST);
   glUseProgram(0);
-  return true;
 }
 
 bool SceneRenderer::drawLighting(Scene& scene, const RenderTarget& target, bool withAo,
@@ -280,31 +287,13 @@ bool SceneRenderer::drawLighting(Scene& scene, const RenderTarget& target, bool 
   if (withAo) defines.push_back("TD_SSAO");
   Shader* program = shaders_.get("deferred", defines, error);
   if (!program) return false;
-  if (!emptyVao_) glGenVertexArrays(1, &emptyVao_);
-  glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-  glViewport(0, 0, target.width, target.height);
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_CULL_FACE);
-  glDisable(GL_BLEND);
-  glUseProgram(program->program());
-  glActiveTexture(GL_TEXTURE0);
-  glBindTexture(GL_TEXTURE_2D, targets_.texture("gbuffer.packed"));
-  glUniform1i(program->uniform("td_gbufferPacked"), 0);
-  glActiveTexture(GL_TEXTURE1);
-  glBindTexture(GL_TEXTURE_2D, targets_.texture(positionInput().second));
-  glUniform1i(program->uniform(positionInput().first), 1);
-  if (withAo) {
-    glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, targets_.texture("ao.blurred"));
-    glUniform1i(program->uniform("td_ao"), 2);
-  }
-  glUniform1i(program->uniform("td_visMode"), int(vis_));
-  glUniform3fv(program->uniform("td_background"), 1, glm::value_ptr(scene.background));
-  glBindVertexArray(emptyVao_);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glBindVertexArray(0);
-  glEnable(GL_DEPTH_TEST);
-  glUseProgram(0);
+  std::vector<std::pair<std::string, std::string>> inputs = {{"td_gbufferPacked", "gbuffer.packed"},
+                                                             positionInput()};
+  if (withAo) inputs.push_back({"td_ao", "ao.blurred"});
+  drawFullScreen(*program, target, inputs, [&] {
+    glUniform1i(program->uniform("td_visMode"), int(vis_));
+    glUniform3fv(program->uniform("td_background"), 1, glm::value_ptr(scene.background));
+  });
   return true;
 }
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -56,9 +57,14 @@ class SceneRenderer {
                  bool gbuffer);
   bool drawGBuffer(Scene& scene, const RenderTarget& target, FrameStats& stats, std::string& error);
   bool drawLighting(Scene& scene, const RenderTarget& target, bool withAo, std::string& error);
-  bool drawFullScreen(const std::string& shader, const std::string& output,
+  // A full-screen pass of `shader` (G-buffer variant) into the graph target `output`.
+  bool drawToTarget(const std::string& shader, const std::string& output,
+                    const std::vector<std::pair<std::string, std::string>>& inputs,
+                    const RenderTarget& target, std::string& error);
+  // One full-screen triangle with `program` into `target`; inputs are (sampler, graph target).
+  void drawFullScreen(const Shader& program, const RenderTarget& target,
                       const std::vector<std::pair<std::string, std::string>>& inputs,
-                      const RenderTarget& target, std::string& error);
+                      const std::function<void()>& setUniforms = {});
   std::vector<std::string> gbufferDefines() const;
   // The sampler and target that give positions: the position target, or depth when compact.
   std::pair<std::string, std::string> positionInput() const;

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include <unistd.h>
 
@@ -224,13 +225,22 @@ const uint8_t* centre(const Engine& e, std::vector<uint8_t>& pixels) {
   return &pixels[(size_t(h / 2) * w + w / 2) * 4];
 }
 
-TEST(HotReload, EditedShaderIsUsedAndABrokenEditKeepsTheLastGoodProgram) {
-  const std::string dir = copyShadersToTemp(test::apiUnderTest().c_str());
-  EngineOptions o = test::optionsUnderTest(16, 16, 4);
+// Renders a red basic-material ball for `frames` frames from a private copy of the shaders,
+// writing basic.frag's new text after the frames named in `edits`; returns the centre pixel of
+// every frame.
+struct ReloadRun {
+  test::Capture capture;
+  std::vector<glm::u8vec3> centres;
+};
+
+ReloadRun runWithBasicFragEdits(const std::string& tag, int frames,
+                                const std::map<int, std::string>& edits) {
+  const std::string dir = copyShadersToTemp(tag.c_str());
+  EngineOptions o = test::optionsUnderTest(16, 16, frames);
   o.shaderDirectory = dir;
   o.shaderPollSeconds = 0.0;  // look every frame
-  std::vector<glm::u8vec3> seen;
-  const test::Capture c = test::runHeadless(
+  ReloadRun run;
+  run.capture = test::runHeadless(
       o,
       [](Scene& s) {
         addObject(s, "ball", primitives::uvSphere(1, 16, 8), Material::basic({1, 0, 0}));
@@ -239,22 +249,28 @@ TEST(HotReload, EditedShaderIsUsedAndABrokenEditKeepsTheLastGoodProgram) {
       [&](Engine& e, int frame) {
         std::vector<uint8_t> px;
         const uint8_t* p = centre(e, px);
-        seen.push_back({p[0], p[1], p[2]});
-        if (frame == 0)  // green from now on
-          writeShader(dir + "/basic.frag",
-                      "layout(location = 0) out vec4 o_color;\nuniform vec3 color;\n"
-                      "void main() { o_color = vec4(0.0, 1.0, 0.0, 1.0); }\n");  // `color` now inactive
-        if (frame == 1)  // a typo: must be reported, green must stay
-          writeShader(dir + "/basic.frag",
-                      "layout(location = 0) out vec4 o_color;\nuniform vec3 color;\n"
-                      "void main() {\n  o_color = vec4(colour, 1.0);\n}\n");
+        run.centres.push_back({p[0], p[1], p[2]});
+        if (auto it = edits.find(frame); it != edits.end()) writeShader(dir + "/basic.frag", it->second);
       });
+  return run;
+}
+
+TEST(HotReload, EditedShaderIsUsedAndABrokenEditKeepsTheLastGoodProgram) {
+  const ReloadRun r = runWithBasicFragEdits(
+      test::apiUnderTest(), 4,
+      {// green from now on (`color` declared but inactive)
+       {0, "layout(location = 0) out vec4 o_color;\nuniform vec3 color;\n"
+           "void main() { o_color = vec4(0.0, 1.0, 0.0, 1.0); }\n"},
+       // a typo: must be reported, green must stay
+       {1, "layout(location = 0) out vec4 o_color;\nuniform vec3 color;\n"
+           "void main() {\n  o_color = vec4(colour, 1.0);\n}\n"}});
+  const test::Capture& c = r.capture;
   ASSERT_EQ(c.exitCode, 0) << c.error;
-  ASSERT_EQ(seen.size(), 4u);
-  EXPECT_EQ(seen[0], glm::u8vec3(255, 0, 0));
-  EXPECT_EQ(seen[1], glm::u8vec3(0, 255, 0));  // the edit took effect
-  EXPECT_EQ(seen[2], glm::u8vec3(0, 255, 0));  // the broken edit kept the last good program
-  EXPECT_EQ(seen[3], glm::u8vec3(0, 255, 0));
+  ASSERT_EQ(r.centres.size(), 4u);
+  EXPECT_EQ(r.centres[0], glm::u8vec3(255, 0, 0));
+  EXPECT_EQ(r.centres[1], glm::u8vec3(0, 255, 0));  // the edit took effect
+  EXPECT_EQ(r.centres[2], glm::u8vec3(0, 255, 0));  // the broken edit kept the last good program
+  EXPECT_EQ(r.centres[3], glm::u8vec3(0, 255, 0));
   ASSERT_EQ(c.shaderErrors.size(), 1u);  // reported once, not every frame
   const std::string& report = c.shaderErrors[0];
   EXPECT_NE(report.find("shader 'basic': fragment stage failed"), std::string::npos) << report;
@@ -264,30 +280,16 @@ TEST(HotReload, EditedShaderIsUsedAndABrokenEditKeepsTheLastGoodProgram) {
 }
 
 TEST(HotReload, AnEditThatNoLongerFitsTheMaterialIsRevertedAndReported) {
-  const std::string dir = copyShadersToTemp((test::apiUnderTest() + "-fit").c_str());
-  EngineOptions o = test::optionsUnderTest(16, 16, 3);
-  o.shaderDirectory = dir;
-  o.shaderPollSeconds = 0.0;
-  std::vector<glm::u8vec3> seen;
-  const test::Capture c = test::runHeadless(
-      o,
-      [](Scene& s) {
-        addObject(s, "ball", primitives::uvSphere(1, 16, 8), Material::basic({1, 0, 0}));
-        addCameraAt(s, {0, 0, 3});
-      },
-      [&](Engine& e, int frame) {
-        std::vector<uint8_t> px;
-        const uint8_t* p = centre(e, px);
-        seen.push_back({p[0], p[1], p[2]});
-        if (frame == 0)  // compiles, but the material's `color` is no longer declared
-          writeShader(dir + "/basic.frag",
-                      "layout(location = 0) out vec4 o_color;\n"
-                      "void main() { o_color = vec4(0.0, 0.0, 1.0, 1.0); }\n");
-      });
+  // Compiles, but the material's `color` is no longer declared.
+  const ReloadRun r = runWithBasicFragEdits(
+      test::apiUnderTest() + "-fit", 3,
+      {{0, "layout(location = 0) out vec4 o_color;\n"
+           "void main() { o_color = vec4(0.0, 0.0, 1.0, 1.0); }\n"}});
+  const test::Capture& c = r.capture;
   ASSERT_EQ(c.exitCode, 0) << c.error;  // not fatal: the edit is rejected, the run goes on
-  ASSERT_EQ(seen.size(), 3u);
-  EXPECT_EQ(seen[1], glm::u8vec3(255, 0, 0));  // still the last good program
-  EXPECT_EQ(seen[2], glm::u8vec3(255, 0, 0));
+  ASSERT_EQ(r.centres.size(), 3u);
+  EXPECT_EQ(r.centres[1], glm::u8vec3(255, 0, 0));  // still the last good program
+  EXPECT_EQ(r.centres[2], glm::u8vec3(255, 0, 0));
   ASSERT_EQ(c.shaderErrors.size(), 1u);
   EXPECT_NE(c.shaderErrors[0].find("the shader has no uniform 'color'"), std::string::npos)
       << c.shaderErrors[0];
