@@ -15,6 +15,13 @@ option(TEARDROP_BUILD_TESTS "Build the GoogleTest suites (native only)" ON)
 
 include(cmake/StageDependencies.cmake)
 
+# The libFuzzer build (clang, sanitizers) holds only the fuzz targets.
+option(TEARDROP_FUZZ "Build only the libFuzzer targets in fuzz/ (needs clang)" OFF)
+if(TEARDROP_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
 if(MSVC)
 else()
   add_compile_options(-Wall -Wextra -Wno-unused-parameter)

@@ -2,10 +2,14 @@
 # never tests which platform it is on. One source per line, grouped by folder.
 add_library(teardrop_engine STATIC
   Engine.cpp
+  core/AtomicFile.cpp
   core/Image.cpp
   core/ImageCompare.cpp
   core/Json.cpp
+  core/Checksum.cpp
   core/Log.cpp
+  core/MappedFile.cpp
+  core/Progress.cpp
   core/StbImplementation.cpp
   scene/Camera.cpp
   scene/FrameTimeOverlay.cpp
@@ -14,7 +18,13 @@ add_library(teardrop_engine STATIC
   scene/Scene.cpp
   scene/Script.cpp
   scene/Transform.cpp
+  assets/CityGenerator.cpp
+  assets/MeshCache.cpp
+  assets/MeshChunking.cpp
+  assets/ModelLoader.cpp
   assets/ObjLoader.cpp
+  assets/ObjLoadReport.cpp
+  assets/PackedMesh.cpp
   assets/Dds.cpp
   assets/DdsFlip.cpp
   assets/Primitives.cpp

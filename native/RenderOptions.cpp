@@ -3,6 +3,8 @@
 #include <cstdio>
 
 #include "core/Json.h"
+#include "core/Log.h"
+#include "core/Progress.h"
 #include "scenes/BuiltinScenes.h"
 
 namespace td::cli {
@@ -50,6 +52,17 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
     } else if (flag == "--model") {
       if (!next()) return false;
       o.model = value;
+    } else if (flag == "--compact") {
+      o.load.obj.encoding = VertexEncoding::Compact;
+    } else if (flag == "--cache") {
+      if (!next()) return false;
+      if (value == "off") o.load.cache = CachePolicy::Off;
+      else if (value == "read") o.load.cache = CachePolicy::Read;
+      else if (value == "write") o.load.cache = CachePolicy::ReadWrite;
+      else {
+        error = "--cache " + value + ": expected off, read or write";
+        return false;
+      }
     } else if (flag == "--renderer") {
       if (!next()) return false;
       if (!parseRenderPath(value, o.engine.renderPath)) {
@@ -137,17 +150,22 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
 bool buildRequestedScene(const RenderOptions& o, Scene& scene, std::string& loadJson,
                          std::string& error) {
   std::string model = o.model;
-  if (model.empty() && endsWith(o.scene, ".obj")) model = o.scene;
+  if (model.empty() && (endsWith(o.scene, ".obj") || endsWith(o.scene, ".tdmesh")))
+    model = o.scene;
   if (!model.empty()) {
     ObjLoadReport report;
-    if (!buildModelScene(model, scene, error, &report)) return false;
-    JsonWriter j;
-    j.beginObject().field("file", model).field("total_ms", report.milliseconds);
-    j.field("positions", uint64_t(report.positions)).field("vertices", uint64_t(report.vertices));
-    j.field("triangles", uint64_t(report.triangles));
-    j.field("dropped", uint64_t(report.droppedFaces));
-    j.field("generated_normals", uint64_t(report.generatedNormals)).endObject();
-    loadJson = j.str();
+    ModelLoadOptions load = o.load;
+    load.obj.progress = terminalProgressBar();
+    if (!buildModelScene(model, scene, error, &report, load)) return false;
+    log::info() << "loaded " << report.summary();
+    size_t from = 0;
+    while (from < report.warnings.size()) {
+      size_t nl = report.warnings.find('\n', from);
+      if (nl == std::string::npos) nl = report.warnings.size();
+      if (nl > from) log::warning() << report.warnings.substr(from, nl - from);
+      from = nl + 1;
+    }
+    loadJson = report.toJson();
   } else if (!buildBuiltinScene(o.scene, scene, error)) {
     return false;
   }

@@ -6,13 +6,15 @@
 #include <glm/glm.hpp>
 
 #include "Engine.h"
+#include "assets/ModelLoader.h"
 
 namespace td::cli {
 
 // Options shared by `render` and `view`: what to show and how.
 struct RenderOptions {
   std::string scene = "primitives";  // built-in name, or an .obj file
-  std::string model;                 // --model FILE.obj (wins over --scene)
+  std::string model;                 // --model FILE.obj|FILE.tdmesh (wins over --scene)
+  ModelLoadOptions load;             // --compact, --cache off|read|write
   std::optional<std::pair<glm::vec3, glm::vec3>> camera;  // eye, target
   std::string renderer = "forward";
   int width = 1280, height = 720;

@@ -6,6 +6,8 @@
 
 #include <filesystem>
 
+#include "ConvertCommand.h"
+#include "GenCityCommand.h"
 #include "RenderOptions.h"
 #include "core/Image.h"
 #include "core/ImageCompare.h"
@@ -93,7 +95,10 @@ int usage(FILE* to) {
       "  view     open the scene in a window (Escape quits)\n"
       "  info     print the context's capabilities as JSON\n"
       "  compare  A.png B.png [--max-channel N] [--max-fraction F]: exit 0 when they match\n"
-      "options: --scene NAME|FILE.obj  --model FILE.obj  --camera ex,ey,ez,tx,ty,tz\n"
+      "  convert  IN.obj OUT.tdmesh [--compact]: write the binary mesh cache\n"
+      "  gen-city --scale S --out DIR [--seed N]: write the generated city (OBJ+MTL+PNG)\n"
+      "options: --scene NAME|FILE.obj  --model FILE.obj|FILE.tdmesh  --camera ex,ey,ez,tx,ty,tz\n"
+      "         --compact (quantised vertices)  --cache off|read|write (the .tdmesh beside an OBJ)\n"
       "         --api gl|gles  --disable-extensions A,B  --renderer forward|deferred|ssao\n"
       "         --vis lit|normals|positions|albedo|material|ao  --ao-samples N  --ao-radius R\n"
       "         --gbuffer thesis|compact\n"
@@ -145,6 +150,8 @@ int main(int argc, char** argv) {
   const std::string command = argv[1];
   if (command == "-h" || command == "--help" || command == "help") return usage(stdout);
   if (command == "compare") return compareCommand({argv + 2, argv + argc});
+  if (command == "gen-city") return cli::genCityCommand({argv + 2, argv + argc});
+  if (command == "convert") return cli::convertCommand({argv + 2, argv + argc});
   std::vector<std::string> args(argv + 2, argv + argc);
   for (const auto& a : args)
     if (a == "-h" || a == "--help") return usage(stdout);

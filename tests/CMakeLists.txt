@@ -4,10 +4,13 @@ include(GoogleTest)
 # CPU tests: no GL context (the engine's scene logic is testable without one).
 add_executable(teardrop_unit_tests
   unit/CameraTest.cpp
+  unit/CityGeneratorTest.cpp
   unit/FontAtlasTest.cpp
   unit/DdsTest.cpp
   unit/GBufferEncodingTest.cpp
   unit/MaterialTest.cpp
+  unit/MeshCacheTest.cpp
+  unit/ObjCorpusTest.cpp
   unit/ObjLoaderTest.cpp
   unit/PlatformOptionsTest.cpp
   unit/RenderGraphTest.cpp
@@ -29,6 +32,7 @@ add_executable(teardrop_gl_tests
   gl/GoldenTest.cpp
   gl/GuiTextTest.cpp
   gl/MaterialsTest.cpp
+  gl/PackedMeshTest.cpp
   gl/RenderHardCasesTest.cpp
   gl/SsaoTest.cpp
 )

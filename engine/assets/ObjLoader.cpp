@@ -1,236 +1,581 @@
 #include "ObjLoader.h"
 
+#include <sys/stat.h>
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <chrono>
 #include <cmath>
 #include <cstring>
-#include <fstream>
-#include <regex>
+#include <istream>
+#include <map>
 #include <sstream>
-#include <unordered_map>
+#include <streambuf>
 
+#include "MeshChunking.h"
 #include "Tangents.h"
+#include "core/Clock.h"
+#include "core/MappedFile.h"
 
 namespace td {
 
 namespace {
 
-// tinyobjloader phrases line numbers in several ways ("line 12", "line: 12", "(line 12.)");
-// lift the first one to the front so every message reads FILE:LINE: cause.
-std::string withLocation(const std::string& path, std::string message) {
-  while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
-  std::smatch m;
-  static const std::regex lineRe(R"(line:?\s*(\d+))");
-  if (std::regex_search(message, m, lineRe)) return path + ":" + m[1].str() + ": " + message;
-  return path + ": " + message;
+double msSince(int64_t startNs) { return double(monotonicNs() - startNs) / 1e6; }
+
+std::string folderOf(const std::string& path) {
+  const auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
 }
 
-// Finds the first face line whose indices are out of range or zero. Only runs on the error
-// path, so the parse itself stays a single pass.
-std::string locateBadFace(const std::string& path, size_t nv, size_t nvt, size_t nvn) {
-  std::ifstream in(path);
-  std::string line;
-  size_t lineNo = 0, seenV = 0, seenVt = 0, seenVn = 0;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    std::istringstream ls(line);
-    std::string tag;
-    ls >> tag;
-    if (tag == "v")
-      ++seenV;
-    else if (tag == "vt")
-      ++seenVt;
-    else if (tag == "vn")
-      ++seenVn;
-    if (tag != "f") continue;
-    std::string corner;
-    while (ls >> corner) {
-      const size_t totals[3] = {nv, nvt, nvn}, seen[3] = {seenV, seenVt, seenVn};
-      const char* names[3] = {"vertex", "texcoord", "normal"};
-      std::istringstream cs(corner);
-      std::string part;
-      for (int k = 0; k < 3 && std::getline(cs, part, '/'); ++k) {
-        if (part.empty()) continue;
-        const long idx = std::strtol(part.c_str(), nullptr, 10);
-        // Negative indices count back from the last element read so far.
-        const long resolved = idx < 0 ? long(seen[k]) + idx + 1 : idx;
-        if (idx == 0 || resolved < 1 || resolved > long(totals[k])) {
-          return path + ":" + std::to_string(lineNo) + ": face " + names[k] + " index " + part +
-                 " is out of range (the file has " + std::to_string(totals[k]) + " " + names[k] +
-                 (totals[k] == 1 ? "" : "s") + ")";
+bool fileExists(const std::string& path) {
+  struct stat st{};
+  return stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+// tinyobjloader reads through an istream; this one reads the mapped file in place, and lets
+// the callbacks see where the parser is (for line numbers and the lines the callback API
+// skips, like `s`) and stop it early on an error.
+class MemoryStreambuf : public std::streambuf {
+ public:
+  MemoryStreambuf(const char* begin, size_t size) {
+    char* b = const_cast<char*>(begin);  // read-only: std::streambuf only reads the get area
+    setg(b, b, b + size);
+  }
+  const char* position() const { return gptr(); }
+  void stop() { setg(egptr(), egptr(), egptr()); }
+};
+
+// A unique vertex: indices into the file's arrays. vn < -1 means "normal generated", with
+// -2 - vn the smoothing key (faces share generated normals only within one key).
+struct Corner {
+  int32_t v, vt, vn;
+};
+
+struct ShapeBuild {
+  std::string name;
+  int material = -1;
+  std::vector<Corner> corners;
+  std::vector<uint32_t> indices;
+  std::vector<glm::vec3> normalSum;  // parallel to corners once any normal is generated
+};
+
+// A position's list of the vertices made from it (short: a corner of a voxel world has a few).
+struct VertexLink {
+  uint32_t shape, local;
+  int32_t next;
+};
+
+constexpr uint32_t kDefaultSmoothing = 0;           // no `s` line yet: smooth
+constexpr uint32_t kFacetBase = 0x40000000u;        // `s off`: a key per face
+
+struct ObjParse {
+  std::string path, folder;
+  const char* begin = nullptr;
+  size_t size = 0;
+  MemoryStreambuf* buf = nullptr;
+  ProgressThrottle* progress = nullptr;
+  std::string error, warnings;
+
+  std::vector<glm::vec3> positions;
+  std::vector<glm::vec2> texcoords;
+  std::vector<glm::vec3> normals;
+  std::vector<uint8_t> normalUsable;  // per vn: finite and not zero length
+  std::vector<int32_t> head;          // per position: first VertexLink, -1 none
+  std::vector<VertexLink> links;
+
+  std::vector<ShapeBuild> shapes;
+  std::map<std::pair<std::string, int>, uint32_t> shapeIndex;
+  std::string objectName;
+  int material = -1;
+  int32_t current = -1;  // index into shapes, -1: pick on next face
+
+  std::vector<tinyobj::material_t> materials;
+  std::vector<std::string> materialFolder;  // per material: the folder of its MTL file
+
+  const char* scanned = nullptr;  // lines before this were looked at for `s`
+  uint32_t smoothing = kDefaultSmoothing;
+  uint32_t faceCounter = 0;
+  ObjLoadReport report;
+
+  size_t lineOf(const char* at) const {
+    return size_t(std::count(begin, std::max(begin, std::min(at, begin + size)), '\n')) + 1;
+  }
+  // The start of the line the parser just finished.
+  const char* lastLineStart() const {
+    const char* p = buf->position();
+    if (p > begin) --p;  // the '\n' (or last byte)
+    while (p > begin && p[-1] != '\n') --p;
+    return p;
+  }
+  void fail(const std::string& message) {
+    if (!error.empty()) return;
+    error = path + ":" + std::to_string(lineOf(lastLineStart())) + ": " + message;
+    buf->stop();
+  }
+
+  // Applies the `s` lines between the previous face and this one (the callback API has no
+  // callback for them).
+  void scanSmoothing() {
+    const char* end = buf->position();
+    const char* p = scanned ? scanned : begin;
+    while (p < end) {
+      while (p < end && (*p == ' ' || *p == '\t')) ++p;
+      const char* nl = static_cast<const char*>(std::memchr(p, '\n', size_t(end - p)));
+      const char* lineEnd = nl ? nl : end;
+      if (p + 1 < lineEnd && p[0] == 's' && (p[1] == ' ' || p[1] == '\t')) {
+        const char* q = p + 2;
+        while (q < lineEnd && (*q == ' ' || *q == '\t')) ++q;
+        if (lineEnd - q >= 3 && std::strncmp(q, "off", 3) == 0) {
+          smoothing = kFacetBase;
+        } else {
+          const long id = std::strtol(q, nullptr, 10);
+          smoothing = id > 0 && id < long(kFacetBase) ? uint32_t(id) : kFacetBase;
         }
+      }
+      p = lineEnd + 1;
+    }
+    scanned = end;
+  }
+
+  uint32_t shapeFor() {
+    if (current >= 0) return uint32_t(current);
+    const auto key = std::make_pair(objectName, material);
+    auto [it, inserted] = shapeIndex.try_emplace(key, uint32_t(shapes.size()));
+    if (inserted) {
+      ShapeBuild s;
+      s.name = objectName;
+      s.material = material;
+      shapes.push_back(std::move(s));
+    }
+    current = int32_t(it->second);
+    return it->second;
+  }
+
+  uint32_t vertexFor(uint32_t shapeId, const Corner& c) {
+    ShapeBuild& s = shapes[shapeId];
+    for (int32_t l = head[size_t(c.v)]; l >= 0; l = links[size_t(l)].next) {
+      const VertexLink& link = links[size_t(l)];
+      if (link.shape != shapeId) continue;
+      const Corner& o = s.corners[link.local];
+      if (o.vt == c.vt && o.vn == c.vn) return link.local;
+    }
+    const uint32_t local = uint32_t(s.corners.size());
+    s.corners.push_back(c);
+    if (!s.normalSum.empty() || c.vn < -1) s.normalSum.resize(s.corners.size(), glm::vec3(0.0f));
+    links.push_back({shapeId, local, head[size_t(c.v)]});
+    head[size_t(c.v)] = int32_t(links.size() - 1);
+    return local;
+  }
+
+  // Resolves a raw OBJ index (1-based, negative = relative; 0 = absent) against `count`.
+  static bool resolve(int raw, size_t count, int32_t& out) {
+    if (raw > 0) {
+      out = raw - 1;
+      return size_t(raw) <= count;
+    }
+    if (raw < 0) {
+      out = int32_t(int64_t(count) + raw);
+      return out >= 0;
+    }
+    out = -1;
+    return true;
+  }
+
+  void face(const tinyobj::index_t* idx, int n) {
+    if (!error.empty()) return;
+    scanSmoothing();
+    ++report.faces;
+    ++faceCounter;
+    if ((faceCounter & 0xFFF) == 0 && progress)
+      progress->report("parse", uint64_t(buf->position() - begin), size);
+    if (n < 3) {
+      ++report.droppedFaces;
+      return;
+    }
+    if (hasOverlongNumber()) return fail("face index too large (more than 9 digits)");
+    corners_.resize(size_t(n));
+    for (int i = 0; i < n; ++i) {
+      Corner& c = corners_[size_t(i)];
+      if (idx[i].vertex_index == 0) return fail("face vertex index 0 (OBJ indices start at 1)");
+      if (!resolve(idx[i].vertex_index, positions.size(), c.v))
+        return fail("face vertex index " + std::to_string(idx[i].vertex_index) +
+                    " is out of range (the file has " + std::to_string(positions.size()) +
+                    " vertices so far)");
+      // A missing uv or normal can be made up; a missing position cannot. So out-of-range
+      // vt/vn indices are repaired (uv 0, generated normal), counted and warned about once.
+      if (!resolve(idx[i].texcoord_index, texcoords.size(), c.vt)) {
+        badIndex("texcoord", idx[i].texcoord_index, texcoords.size());
+        c.vt = -1;
+      }
+      if (!resolve(idx[i].normal_index, normals.size(), c.vn)) {
+        badIndex("normal", idx[i].normal_index, normals.size());
+        c.vn = -1;
+      }
+      if (c.vn >= 0 && !normalUsable[size_t(c.vn)]) {
+        ++brokenNormalCorners_;
+        c.vn = -1;
+      }
+      if (c.vn < 0) {
+        const uint32_t key = smoothing == kFacetBase ? kFacetBase + (faceCounter & 0x3FFFFFFF)
+                                                     : smoothing;
+        c.vn = -2 - int32_t(key & 0x7FFFFFFF);
+      }
+    }
+    const uint32_t shapeId = shapeFor();
+    ids_.assign(size_t(n), UINT32_MAX);
+    for (int c = 1; c + 1 < n; ++c) {
+      const int tri[3] = {0, c, c + 1};
+      const glm::vec3& a = positions[size_t(corners_[0].v)];
+      const glm::vec3& b = positions[size_t(corners_[size_t(c)].v)];
+      const glm::vec3& d = positions[size_t(corners_[size_t(c + 1)].v)];
+      const glm::vec3 normal = glm::cross(b - a, d - a);  // |normal| = twice the area
+      const float area2 = glm::length(normal);
+      if (!(area2 > 0.0f) || !std::isfinite(area2)) {
+        ++report.degenerateTriangles;
+        continue;
+      }
+      ShapeBuild& s = shapes[shapeId];
+      for (int k : tri) {
+        uint32_t& id = ids_[size_t(k)];
+        if (id == UINT32_MAX) id = vertexFor(shapeId, corners_[size_t(k)]);
+        s.indices.push_back(id);
+        if (corners_[size_t(k)].vn < -1) s.normalSum[id] += normal;  // area weighted
       }
     }
   }
-  return path + ": face index out of range";
-}
 
-struct CornerKey {
-  int v, vt, vn;
-  bool operator==(const CornerKey& o) const { return v == o.v && vt == o.vt && vn == o.vn; }
-};
-struct CornerHash {
-  size_t operator()(const CornerKey& k) const {
-    return (size_t(uint32_t(k.v)) * 73856093u) ^ (size_t(uint32_t(k.vt)) * 19349663u) ^
-           (size_t(uint32_t(k.vn)) * 83492791u);
+  // tinyobjloader reads indices with atoi, which wraps silently past int's range (so
+  // 99999999999 could become a valid -1); a run of 10+ digits on the face line is refused.
+  bool hasOverlongNumber() const {
+    int run = 0;
+    for (const char* q = lastLineStart(); q < buf->position(); ++q) {
+      run = (*q >= '0' && *q <= '9') ? run + 1 : 0;
+      if (run >= 10) return true;
+    }
+    return false;
   }
+
+  void badIndex(const char* what, int raw, size_t count) {
+    ++report.badAttributeIndices;
+    if (report.badAttributeIndices > 1) return;
+    warnings += path + ":" + std::to_string(lineOf(lastLineStart())) + ": face " + what +
+                " index " + std::to_string(raw) + " is out of range (the file has " +
+                std::to_string(count) + " so far); treated as absent (this and any later ones)\n";
+  }
+
+  std::vector<Corner> corners_;
+  std::vector<uint32_t> ids_;
+  size_t brokenNormalCorners_ = 0;
 };
 
-bool finiteVec(const glm::vec3& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+// Records which MTL file each material came from, so textures resolve against its folder.
+class RecordingMaterialReader : public tinyobj::MaterialReader {
+ public:
+  explicit RecordingMaterialReader(ObjParse& p) : p_(p), inner_(p.folder.empty() ? "./" : p.folder) {}
+  bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
+                  std::map<std::string, int>* map, std::string* warn,
+                  std::string* err) override {
+    const size_t before = materials->size();
+    std::string w, e;
+    const bool ok = inner_(name, materials, map, &w, &e);
+    const std::string file = p_.folder + name;
+    if (!ok) {
+      p_.warnings += file + ": cannot read the material library (" +
+                     (e.empty() ? std::string("not found") : trim(e)) +
+                     "); its materials use the default\n";
+      if (err) err->clear();
+      return false;
+    }
+    if (!w.empty()) p_.warnings += file + ": " + trim(w) + "\n";
+    if (!e.empty() && warn) *warn += e;
+    for (size_t i = before; i < materials->size(); ++i) p_.materialFolder.push_back(folderOf(file));
+    return true;
+  }
+
+ private:
+  static std::string trim(std::string s) {
+    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+    for (auto& ch : s)
+      if (ch == '\n') ch = ' ';
+    return s;
+  }
+  ObjParse& p_;
+  tinyobj::MaterialFileReader inner_;
+};
+
+ObjMaterial toObjMaterial(const tinyobj::material_t& t, const std::string& folder,
+                          std::string& warnings, const std::string& mtlName) {
+  ObjMaterial om;
+  om.name = t.name;
+  om.ambient = {t.ambient[0], t.ambient[1], t.ambient[2]};
+  om.diffuse = {t.diffuse[0], t.diffuse[1], t.diffuse[2]};
+  om.specular = {t.specular[0], t.specular[1], t.specular[2]};
+  om.shininess = t.shininess;
+  om.opacity = t.dissolve;
+  auto resolveTexture = [&](const std::string& name) {
+    if (name.empty()) return std::string();
+    const std::string p = name[0] == '/' ? name : folder + name;
+    if (!fileExists(p))
+      warnings += mtlName + ": material '" + t.name + "': texture '" + p +
+                  "' not found (the placeholder is used)\n";
+    return p;
+  };
+  om.diffuseMap = resolveTexture(t.diffuse_texname);
+  om.bumpMap = resolveTexture(t.bump_texname.empty() ? t.normal_texname : t.bump_texname);
+  return om;
 }
 
 }  // namespace
 
+bool loadObjPacked(const std::string& path, const ObjLoadOptions& options, PackedMesh& out,
+                   std::string& error, ObjLoadReport* reportOut) {
+  const int64_t start = monotonicNs();
+  std::shared_ptr<const MappedFile> file = MappedFile::open(path, error);
+  if (!file) return false;
+  const double readMs = msSince(start);
+  ObjLoadReport report;
+  if (!loadObjFromMemory(reinterpret_cast<const char*>(file->data()), file->size(), path, options,
+                         out, error, &report))
+    return false;
+  report.readMs = readMs;
+  report.milliseconds = msSince(start);
+  if (reportOut) *reportOut = report;
+  return true;
+}
+
+bool loadObjFromMemory(const char* data, size_t size, const std::string& path,
+                       const ObjLoadOptions& options, PackedMesh& out, std::string& error,
+                       ObjLoadReport* reportOut, const std::string* materialText) {
+  const int64_t start = monotonicNs();
+  ObjParse p;
+  p.path = path;
+  p.folder = folderOf(path);
+  p.report.file = path;
+  p.report.bytes = size;
+  p.begin = data;
+  p.size = size;
+  if (std::memchr(p.begin, '\0', std::min<size_t>(p.size, 4096))) {
+    error = path + ": not a text OBJ file (it has NUL bytes)";
+    return false;
+  }
+  ProgressThrottle progress(options.progress);
+  p.progress = &progress;
+  // Rough reservations (a voxel-world OBJ spends ~80 bytes per position) keep reallocation
+  // copies out of the hot path without over-committing for small files.
+  p.positions.reserve(p.size / 80);
+  p.head.reserve(p.size / 80);
+
+  MemoryStreambuf buf(p.begin, p.size);
+  p.buf = &buf;
+  std::istream in(&buf);
+  tinyobj::callback_t cb;
+  cb.vertex_cb = [](void* u, tinyobj::real_t x, tinyobj::real_t y, tinyobj::real_t z,
+                    tinyobj::real_t) {
+    auto& q = *static_cast<ObjParse*>(u);
+    if (!(std::isfinite(x) && std::isfinite(y) && std::isfinite(z))) ++q.report.nonFinitePositions;
+    q.positions.emplace_back(x, y, z);
+    q.head.push_back(-1);
+  };
+  cb.texcoord_cb = [](void* u, tinyobj::real_t x, tinyobj::real_t y, tinyobj::real_t) {
+    auto& q = *static_cast<ObjParse*>(u);
+    q.texcoords.emplace_back(std::isfinite(x) ? x : 0.0f, std::isfinite(y) ? y : 0.0f);
+  };
+  cb.normal_cb = [](void* u, tinyobj::real_t x, tinyobj::real_t y, tinyobj::real_t z) {
+    auto& q = *static_cast<ObjParse*>(u);
+    const glm::vec3 n(x, y, z);
+    const float len = glm::length(n);
+    const bool usable = std::isfinite(len) && len > 1e-20f;
+    q.normals.push_back(usable ? n / len : glm::vec3(0.0f));
+    q.normalUsable.push_back(usable ? 1 : 0);
+  };
+  cb.index_cb = [](void* u, tinyobj::index_t* idx, int n) {
+    static_cast<ObjParse*>(u)->face(idx, n);
+  };
+  cb.usemtl_cb = [](void* u, const char* name, int id) {
+    auto& q = *static_cast<ObjParse*>(u);
+    if (id < 0 && q.error.empty())
+      q.warnings += q.path + ":" + std::to_string(q.lineOf(q.lastLineStart())) + ": usemtl '" +
+                    name + "': no such material in the MTL files; the default is used\n";
+    q.material = id;
+    q.current = -1;
+  };
+  cb.mtllib_cb = [](void* u, const tinyobj::material_t* m, int n) {
+    auto& q = *static_cast<ObjParse*>(u);
+    q.materials.assign(m, m + n);
+  };
+  cb.group_cb = [](void* u, const char** names, int n) {
+    auto& q = *static_cast<ObjParse*>(u);
+    if (n > 0 && names && names[0]) q.objectName = names[0];
+    q.current = -1;
+  };
+  cb.object_cb = [](void* u, const char* name) {
+    auto& q = *static_cast<ObjParse*>(u);
+    q.objectName = name ? name : "";
+    q.current = -1;
+  };
+  RecordingMaterialReader fileReader(p);
+  std::istringstream materialStream(materialText ? *materialText : std::string());
+  tinyobj::MaterialStreamReader streamReader(materialStream);
+  tinyobj::MaterialReader* mtlReader = &fileReader;
+  if (materialText) mtlReader = &streamReader;
+  std::string warn, err;
+  const int64_t parseStart = monotonicNs();
+  tinyobj::LoadObjWithCallback(in, cb, &p, mtlReader, &warn, &err);
+  p.report.parseMs = msSince(parseStart);
+  if (!p.error.empty()) {
+    error = p.error;
+    return false;
+  }
+  progress.report("parse", p.size, p.size);
+  if (!err.empty()) p.warnings += path + ": " + err;
+  p.head = {};
+  p.links = {};
+
+  ObjLoadReport& rep = p.report;
+  rep.positions = p.positions.size();
+  rep.texcoords = p.texcoords.size();
+  rep.normals = p.normals.size();
+  size_t triangles = 0;
+  for (const ShapeBuild& s : p.shapes) triangles += s.indices.size() / 3;
+  if (triangles == 0) {
+    error = path + ": no triangles (the file has " + std::to_string(rep.positions) +
+            " vertices, " + std::to_string(rep.faces) + " faces and none usable)";
+    return false;
+  }
+
+  // Materials (with textures resolved against their MTL's folder).
+  PackedMesh mesh;
+  mesh.encoding = options.encoding;
+  for (size_t i = 0; i < p.materials.size(); ++i) {
+    const std::string folder = i < p.materialFolder.size() ? p.materialFolder[i] : p.folder;
+    mesh.materials.push_back(toObjMaterial(p.materials[i], folder, p.warnings, path));
+  }
+
+  // Per shape: bounds, generated normals, chunks.
+  const int64_t buildStart = monotonicNs();
+  std::vector<Bounds> shapeBounds(p.shapes.size());
+  Bounds all;
+  for (size_t si = 0; si < p.shapes.size(); ++si) {
+    ShapeBuild& s = p.shapes[si];
+    for (const Corner& c : s.corners) shapeBounds[si].expand(p.positions[size_t(c.v)]);
+    all.expand(shapeBounds[si]);
+    for (size_t i = 0; i < s.normalSum.size(); ++i) {
+      if (s.corners[i].vn >= -1) continue;
+      ++rep.generatedNormals;
+      const float len = glm::length(s.normalSum[i]);
+      s.normalSum[i] = len > 0.0f && std::isfinite(len) ? s.normalSum[i] / len : glm::vec3(0, 1, 0);
+    }
+  }
+  rep.repairedNormals = p.brokenNormalCorners_;
+  rep.buildMs = msSince(buildStart);
+  if (options.encoding == VertexEncoding::Compact) mesh.grid = positionGridFor(all);
+
+  const int64_t packStart = monotonicNs();
+  double chunkMs = 0;
+  for (size_t si = 0; si < p.shapes.size(); ++si) {
+    ShapeBuild& s = p.shapes[si];
+    if (s.indices.empty()) continue;
+    const int64_t chunkStart = monotonicNs();
+    PackedShape ps;
+    ps.name = s.name;
+    ps.materialIndex = s.material >= 0 && size_t(s.material) < mesh.materials.size() ? s.material : -1;
+    ps.bounds = shapeBounds[si];
+    ps.chunks = splitIntoChunks(
+        s.indices, [&](uint32_t v) -> const glm::vec3& { return p.positions[size_t(s.corners[v].v)]; },
+        options.chunkTriangles);
+    chunkMs += msSince(chunkStart);
+    const bool tangents =
+        options.tangentsForAll ||
+        (ps.materialIndex >= 0 && !mesh.materials[size_t(ps.materialIndex)].bumpMap.empty());
+    bool uvInUnit = true;
+    for (const Corner& c : s.corners) {
+      if (c.vt < 0) continue;
+      const glm::vec2 t = p.texcoords[size_t(c.vt)];
+      uvInUnit = uvInUnit && t.x >= 0.0f && t.x <= 1.0f && t.y >= 0.0f && t.y <= 1.0f;
+    }
+    ps.format = VertexFormat::make(options.encoding, tangents, !uvInUnit);
+    ps.vertexCount = uint32_t(s.corners.size());
+    std::vector<uint8_t> vbytes(size_t(ps.vertexCount) * ps.format.stride);
+    auto normalOf = [&](size_t i) {
+      const Corner& c = s.corners[i];
+      return c.vn >= 0 ? p.normals[size_t(c.vn)] : s.normalSum[i];
+    };
+    auto uvOf = [&](const Corner& c) {
+      return c.vt >= 0 ? p.texcoords[size_t(c.vt)] : glm::vec2(0.0f);
+    };
+    if (tangents) {
+      MeshShape tmp;
+      tmp.vertices.resize(s.corners.size());
+      for (size_t i = 0; i < s.corners.size(); ++i) {
+        tmp.vertices[i].position = p.positions[size_t(s.corners[i].v)];
+        tmp.vertices[i].normal = normalOf(i);
+        tmp.vertices[i].uv = uvOf(s.corners[i]);
+      }
+      tmp.indices = s.indices;
+      generateTangents(tmp);
+      for (size_t i = 0; i < tmp.vertices.size(); ++i) {
+        const Vertex& v = tmp.vertices[i];
+        writeVertex(vbytes.data() + i * ps.format.stride, ps.format, mesh.grid, v.position,
+                    v.normal, v.uv, v.tangent);
+      }
+    } else {
+      const glm::vec4 noTangent(1.0f, 0.0f, 0.0f, 1.0f);
+      for (size_t i = 0; i < s.corners.size(); ++i)
+        writeVertex(vbytes.data() + i * ps.format.stride, ps.format, mesh.grid,
+                    p.positions[size_t(s.corners[i].v)], normalOf(i), uvOf(s.corners[i]),
+                    noTangent);
+    }
+    ps.indexCount = uint32_t(s.indices.size());
+    ps.indexSize = ps.vertexCount <= 65535 ? 2 : 4;
+    std::vector<uint8_t> ibytes(size_t(ps.indexCount) * ps.indexSize);
+    if (ps.indexSize == 2) {
+      uint16_t* dst = reinterpret_cast<uint16_t*>(ibytes.data());
+      for (size_t i = 0; i < s.indices.size(); ++i) dst[i] = uint16_t(s.indices[i]);
+    } else {
+      std::memcpy(ibytes.data(), s.indices.data(), ibytes.size());
+    }
+    // This shape's build data is no longer needed: free it now to keep the peak low.
+    s.corners = {};
+    s.indices = {};
+    s.normalSum = {};
+    ps.vertices = vbytes.data();
+    ps.indices = ibytes.data();
+    mesh.blobs.push_back(std::move(vbytes));
+    mesh.blobs.push_back(std::move(ibytes));
+    rep.vertices += ps.vertexCount;
+    rep.triangles += ps.triangleCount();
+    rep.chunks += ps.chunks.size();
+    mesh.shapes.push_back(std::move(ps));
+    progress.report("build", si + 1, p.shapes.size(), "shapes");
+  }
+  rep.chunkMs = chunkMs;
+  rep.packMs = msSince(packStart) - chunkMs;
+  rep.shapes = mesh.shapes.size();
+  rep.materials = mesh.materials.size();
+  rep.gpuBytes = mesh.gpuBytes();
+  rep.encoding = encodingName(options.encoding);
+  rep.warnings = p.warnings;
+  if (!warn.empty()) {
+    // tinyobjloader's own notes (unknown statements and the like), once, under the file.
+    std::string w = warn;
+    while (!w.empty() && w.back() == '\n') w.pop_back();
+    if (!w.empty()) rep.warnings += path + ": " + w + "\n";
+  }
+  rep.milliseconds = msSince(start);
+  out = std::move(mesh);
+  if (reportOut) *reportOut = rep;
+  return true;
+}
+
 bool loadObj(const std::string& path, MeshData& out, std::string& error, ObjLoadReport* report,
              std::vector<ObjMaterial>* materials) {
-  const auto start = std::chrono::steady_clock::now();
-  {
-    std::ifstream probe(path);
-    if (!probe) {
-      error = path + ": cannot open: " + std::strerror(errno);
-      return false;
-    }
-  }
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = false;  // fan-triangulated below, so face order maps to file lines
-  config.vertex_color = false;
-  const auto slash = path.find_last_of('/');
-  config.mtl_search_path = slash == std::string::npos ? "./" : path.substr(0, slash + 1);
-  tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(path, config)) {
-    error = withLocation(path, reader.Error().empty() ? "parse failed" : reader.Error());
-    return false;
-  }
-  const auto& attrib = reader.GetAttrib();
-  const size_t nv = attrib.vertices.size() / 3, nvt = attrib.texcoords.size() / 2,
-               nvn = attrib.normals.size() / 3;
-
-  MeshData mesh;
-  ObjLoadReport rep;
-  rep.positions = nv;
-  rep.warnings = reader.Warning();
-  const auto& mtls = reader.GetMaterials();
-  for (const auto& shape : reader.GetShapes()) {
-    const auto& m = shape.mesh;
-    // One MeshShape per material used in this OBJ shape, in order of first use.
-    std::vector<int> materialOrder;
-    for (int id : m.material_ids)
-      if (std::find(materialOrder.begin(), materialOrder.end(), id) == materialOrder.end())
-        materialOrder.push_back(id);
-    if (materialOrder.empty()) materialOrder.push_back(-1);
-    for (int materialId : materialOrder) {
-      MeshShape s;
-      s.name = shape.name;
-      if (materialOrder.size() > 1 && materialId >= 0 && size_t(materialId) < mtls.size())
-        s.name += "/" + mtls[size_t(materialId)].name;
-      std::unordered_map<CornerKey, uint32_t, CornerHash> unique;
-      std::vector<bool> needsNormal;
-      size_t offset = 0;
-      for (size_t f = 0; f < m.num_face_vertices.size(); ++f) {
-        const size_t corners = m.num_face_vertices[f];
-        const int faceMaterial = f < m.material_ids.size() ? m.material_ids[f] : -1;
-        if (faceMaterial != materialId && !(materialOrder.size() == 1)) {
-          offset += corners;
-          continue;
-        }
-        if (corners < 3) {
-          ++rep.droppedFaces;
-          offset += corners;
-          continue;
-        }
-        std::vector<uint32_t> ids;
-        ids.reserve(corners);
-        for (size_t c = 0; c < corners; ++c) {
-          const auto& idx = m.indices[offset + c];
-          if (idx.vertex_index < 0 || size_t(idx.vertex_index) >= nv ||
-              (idx.texcoord_index >= 0 && size_t(idx.texcoord_index) >= nvt) ||
-              (idx.normal_index >= 0 && size_t(idx.normal_index) >= nvn) ||
-              idx.texcoord_index < -1 || idx.normal_index < -1) {
-            error = locateBadFace(path, nv, nvt, nvn);
-            return false;
-          }
-          const CornerKey key{idx.vertex_index, idx.texcoord_index, idx.normal_index};
-          auto [it, inserted] = unique.try_emplace(key, uint32_t(s.vertices.size()));
-          if (inserted) {
-            Vertex v;
-            v.position = {attrib.vertices[3 * key.v], attrib.vertices[3 * key.v + 1],
-                          attrib.vertices[3 * key.v + 2]};
-            if (key.vt >= 0)
-              v.uv = {attrib.texcoords[2 * key.vt], attrib.texcoords[2 * key.vt + 1]};
-            bool computed = true;
-            if (key.vn >= 0) {
-              v.normal = {attrib.normals[3 * key.vn], attrib.normals[3 * key.vn + 1],
-                          attrib.normals[3 * key.vn + 2]};
-              const float len = glm::length(v.normal);
-              computed = !(len > 1e-20f) || !std::isfinite(len);  // zero/NaN: replaced below
-              if (!computed) v.normal /= len;
-            }
-            if (computed) v.normal = glm::vec3(0.0f);
-            s.vertices.push_back(v);
-            needsNormal.push_back(computed);
-          }
-          ids.push_back(it->second);
-        }
-        offset += corners;
-        for (size_t c = 1; c + 1 < corners; ++c) {
-          const glm::vec3 &a = s.vertices[ids[0]].position, &b = s.vertices[ids[c]].position,
-                          &d = s.vertices[ids[c + 1]].position;
-          const glm::vec3 n = glm::cross(b - a, d - a);  // |n| = twice the area: area weighting
-          const float area2 = glm::length(n);
-          if (!(area2 > 0.0f) || !std::isfinite(area2) || !finiteVec(a) || !finiteVec(b) ||
-              !finiteVec(d)) {
-            ++rep.droppedFaces;
-            continue;
-          }
-          for (uint32_t id : {ids[0], ids[c], ids[c + 1]})
-            if (needsNormal[id]) s.vertices[id].normal += n;
-          s.indices.insert(s.indices.end(), {ids[0], ids[c], ids[c + 1]});
-        }
-      }
-      for (size_t i = 0; i < s.vertices.size(); ++i) {
-        if (!needsNormal[i]) continue;
-        ++rep.generatedNormals;
-        const float len = glm::length(s.vertices[i].normal);
-        s.vertices[i].normal = len > 0.0f ? s.vertices[i].normal / len : glm::vec3(0, 1, 0);
-      }
-      for (const auto& v : s.vertices)
-        if (finiteVec(v.position)) s.bounds.expand(v.position);
-      generateTangents(s);
-      s.materialIndex = materialId >= 0 && size_t(materialId) < mtls.size() ? materialId : -1;
-      rep.triangles += s.triangleCount();
-      rep.vertices += s.vertices.size();
-      if (!s.indices.empty()) mesh.shapes.push_back(std::move(s));
-    }
-  }
-  if (materials) {
-    materials->clear();
-    const std::string dir = config.mtl_search_path;
-    for (const auto& t : mtls) {
-      ObjMaterial om;
-      om.name = t.name;
-      om.ambient = {t.ambient[0], t.ambient[1], t.ambient[2]};
-      om.diffuse = {t.diffuse[0], t.diffuse[1], t.diffuse[2]};
-      om.specular = {t.specular[0], t.specular[1], t.specular[2]};
-      om.shininess = t.shininess;
-      om.opacity = t.dissolve;
-      if (!t.diffuse_texname.empty()) om.diffuseMap = dir + t.diffuse_texname;
-      if (!t.bump_texname.empty()) om.bumpMap = dir + t.bump_texname;
-      materials->push_back(std::move(om));
-    }
-  }
-  if (mesh.shapes.empty()) {
-    error = path + ": no triangles (the file has " + std::to_string(nv) + " vertices and no " +
-            "usable faces)";
-    return false;
-  }
-  rep.milliseconds =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  out = std::move(mesh);
-  if (report) *report = rep;
+  ObjLoadOptions options;
+  options.tangentsForAll = true;
+  options.chunkTriangles = UINT32_MAX;
+  PackedMesh packed;
+  if (!loadObjPacked(path, options, packed, error, report)) return false;
+  out = unpackMesh(packed);
+  if (materials) *materials = packed.materials;
   return true;
 }
 

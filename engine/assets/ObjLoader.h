@@ -1,35 +1,65 @@
 #pragma once
 #include <string>
+#include <vector>
 
 #include "MeshData.h"
+#include "ObjMaterial.h"
+#include "PackedMesh.h"
+#include "core/Progress.h"
 
 namespace td {
 
-// A material from the model's MTL file, as the file states it (colours as written, which
-// exporters mean as display, i.e. sRGB, values; texture paths resolved against the MTL's
-// folder). The scene code turns it into an engine Material.
-struct ObjMaterial {
-  std::string name;
-  glm::vec3 ambient{0.0f}, diffuse{0.8f}, specular{0.0f};
-  float shininess = 1.0f;  // Ns
-  float opacity = 1.0f;    // d
-  std::string diffuseMap;  // map_Kd
-  std::string bumpMap;     // map_Bump / bump
+struct ObjLoadOptions {
+  VertexEncoding encoding = VertexEncoding::Exact;
+  // Shapes with more triangles are split into spatial chunks of at most this many, each with
+  // its bounds, so the renderer can cull them.
+  uint32_t chunkTriangles = 16384;
+  // Tangents cost 16 B (4 B compact) per vertex: by default only shapes whose material has a
+  // bump map get them.
+  bool tangentsForAll = false;
+  ProgressCallback progress;
 };
 
+// What one load did, per stage (printed, and the `load` object of `render --stats`).
 struct ObjLoadReport {
-  size_t positions = 0, triangles = 0, vertices = 0;
-  size_t droppedFaces = 0;      // fewer than 3 corners, or zero area
-  size_t generatedNormals = 0;  // vertices whose normal was computed (none in the file)
-  double milliseconds = 0;
-  std::string warnings;
+  std::string file, source = "obj";  // "obj" or "cache"
+  uint64_t bytes = 0;
+  uint64_t sourceBytes = 0;  // from a cache: the size of the OBJ it was made from
+  size_t positions = 0, texcoords = 0, normals = 0, faces = 0;
+  size_t vertices = 0, triangles = 0, shapes = 0, chunks = 0, materials = 0;
+  size_t droppedFaces = 0;         // fewer than 3 corners
+  size_t degenerateTriangles = 0;  // zero area or a non-finite corner: dropped
+  size_t generatedNormals = 0;     // vertices without a normal in the file: computed
+  size_t repairedNormals = 0;      // face corners whose file normal was zero/NaN: recomputed
+  size_t badAttributeIndices = 0;  // face corners with an out-of-range vt/vn: treated as absent
+  size_t nonFinitePositions = 0;   // `v` lines with NaN/Inf (faces using them are dropped)
+  double readMs = 0, parseMs = 0, buildMs = 0, chunkMs = 0, packMs = 0, cacheMs = 0;
+  double milliseconds = 0;  // total
+  uint64_t gpuBytes = 0;
+  std::string encoding = "exact";
+  std::string warnings;  // one per line, each naming its file
+  size_t dropped() const { return droppedFaces + degenerateTriangles; }
+  size_t repaired() const { return repairedNormals + badAttributeIndices; }
+  std::string toJson() const;
+  std::string summary() const;  // one line for the terminal
 };
 
-// Loads a Wavefront OBJ through tinyobjloader (the thesis' loadOBJ): one MeshShape per OBJ
-// shape and material (a `usemtl` inside an object splits it), unique vertices, polygons
-// fan-triangulated, normals generated (area-weighted) where the file has none. Each shape's
-// materialIndex points into `materials` (filled from the MTL when given); -1: none.
+// Loads a Wavefront OBJ (+ MTL) through tinyobjloader's streaming callback API straight into a
+// GPU-ready mesh: one shape per (object, material), n-gons fan-triangulated, unique vertices
+// (position, uv, normal) with indices, normals generated where missing or broken (area
+// weighted, within smoothing groups; `s off` facets), degenerate faces dropped and counted,
+// big shapes split into spatial chunks. Texture paths resolve against the MTL's folder.
 // On failure returns false and sets `error` as "FILE:LINE: cause" (or "FILE: cause").
+bool loadObjPacked(const std::string& path, const ObjLoadOptions& options, PackedMesh& out,
+                   std::string& error, ObjLoadReport* report = nullptr);
+
+// The same on bytes in memory; `path` names them in errors and locates MTL files, unless
+// `materialText` is given, which then serves every `mtllib` (the fuzz target's way in).
+bool loadObjFromMemory(const char* data, size_t size, const std::string& path,
+                       const ObjLoadOptions& options, PackedMesh& out, std::string& error,
+                       ObjLoadReport* report = nullptr, const std::string* materialText = nullptr);
+
+// The same, decoded to CPU vertices with tangents everywhere (tools and tests).
 bool loadObj(const std::string& path, MeshData& out, std::string& error,
              ObjLoadReport* report = nullptr, std::vector<ObjMaterial>* materials = nullptr);
 

@@ -31,6 +31,7 @@ std::string RunStats::toJson() const {
   j.endArray();
   j.field("draw_calls", f.drawCalls).field("triangles", f.triangles);
   j.field("objects_drawn", f.objectsDrawn);
+  j.field("chunks_drawn", f.chunksDrawn).field("chunks_culled", f.chunksCulled);
   j.key("lights").beginObject().field("in_block", f.lights).field("dropped", f.lightsDropped);
   j.field("skipped", f.lightsSkipped).field("object_pairs_culled", f.lightObjectPairsCulled);
   j.endObject();

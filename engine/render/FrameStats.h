@@ -28,6 +28,8 @@ struct FrameStats {
   int drawCalls = 0;
   int64_t triangles = 0;
   int objectsDrawn = 0;
+  int chunksDrawn = 0;   // spatial pieces of meshes drawn
+  int chunksCulled = 0;  // ... skipped: outside the camera's frustum
   int lights = 0;                  // in the frame's light block
   int lightsDropped = 0;           // beyond the block's capacity
   int lightsSkipped = 0;           // whose range reaches no drawn object

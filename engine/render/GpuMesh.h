@@ -2,20 +2,23 @@
 #include <cstdint>
 #include <vector>
 
-#include "assets/MeshData.h"
 #include "GpuMemory.h"
+#include "assets/PackedMesh.h"
 
 namespace td {
 
-// GPU copy of a MeshData: one VAO + vertex buffer + index buffer per shape (thesis: "GPU
-// buffers per shape"). Attribute locations: 0 position, 1 normal, 2 uv, 3 tangent, for every shader.
+// GPU copy of a PackedMesh: one VAO + vertex buffer + index buffer per shape (thesis: "GPU
+// buffers per shape"), uploaded from the packed bytes as they are. Attribute locations: 0
+// position, 1 normal, 2 uv, 3 tangent, for every shader; an absent tangent reads (1,0,0,1).
 class GpuMesh {
  public:
   struct Shape {
     unsigned vao = 0, vbo = 0, ibo = 0;
     int32_t indexCount = 0;
+    unsigned indexType = 0;  // GL_UNSIGNED_SHORT or GL_UNSIGNED_INT
+    uint32_t indexSize = 4;
   };
-  GpuMesh(const MeshData& data, GpuMemory& memory);
+  GpuMesh(const PackedMesh& data, GpuMemory& memory);
   ~GpuMesh();
   GpuMesh(const GpuMesh&) = delete;
   GpuMesh& operator=(const GpuMesh&) = delete;

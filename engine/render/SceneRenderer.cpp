@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "Frustum.h"
 #include "GpuMesh.h"
 #include "Renderer.h"
 #include "graph/RenderGraph.h"
@@ -361,6 +363,7 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
     ++stats.frameBlockUploads;
 
     std::vector<bool> lightUsed(size_t(count), false);
+    const Frustum frustum(block.viewProjection);
     for (const auto& object : scene.objects()) {
       if (!object->active()) continue;
       Mesh* mesh = object->getComponent<Mesh>();
@@ -371,7 +374,17 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
       const glm::mat4 model = object->transform().worldMatrix();
       // Inverse-transpose keeps normals perpendicular under non-uniform scale.
       const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(model)));
-      const Bounds worldBounds = transformBounds(mesh->data()->bounds(), model);
+      const PackedMesh& packed = *mesh->data();
+      // Compact positions are grid steps: the grid's offset and (uniform, power-of-two) step
+      // join the model matrix, so shaders read them as ordinary positions.
+      const glm::mat4 drawModel =
+          packed.encoding == VertexEncoding::Compact
+              ? model * glm::translate(glm::mat4(1.0f), packed.grid.offset) *
+                    glm::scale(glm::mat4(1.0f), glm::vec3(packed.grid.step))
+              : model;
+      const glm::mat3 drawNormalMatrix =
+          packed.encoding == VertexEncoding::Compact ? normalMatrix / packed.grid.step : normalMatrix;
+      const Bounds worldBounds = transformBounds(packed.bounds(), model);
       // Only the lights whose range reaches the object are evaluated for it.
       glm::ivec4 lightIndex[kMaxLights / 4] = {};
       int objectLights = 0;
@@ -411,16 +424,36 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
           validated_[key] = true;
         }
         glUseProgram(program->program());
-        glUniformMatrix4fv(program->uniform("td_model"), 1, GL_FALSE, glm::value_ptr(model));
+        glUniformMatrix4fv(program->uniform("td_model"), 1, GL_FALSE, glm::value_ptr(drawModel));
         glUniformMatrix3fv(program->uniform("td_normalMatrix"), 1, GL_FALSE,
-                           glm::value_ptr(normalMatrix));
+                           glm::value_ptr(drawNormalMatrix));
         glUniform1i(program->uniform("td_objectLightCount"), objectLights);
         glUniform4iv(program->uniform("td_objectLights"), kMaxLights / 4, &lightIndex[0].x);
         stats.uniformCalls += 4 + m->apply(*program, 0);
         glBindVertexArray(shape.vao);
-        glDrawElements(GL_TRIANGLES, shape.indexCount, GL_UNSIGNED_INT, nullptr);
-        ++stats.drawCalls;
-        stats.triangles += shape.indexCount / 3;
+        // One draw per visible chunk; neighbouring visible chunks are contiguous index
+        // ranges, so they merge into one draw.
+        const auto& chunks = packed.shapes[s].chunks;
+        size_t runStart = 0, runCount = 0;
+        auto flush = [&] {
+          if (runCount == 0) return;
+          glDrawElements(GL_TRIANGLES, GLsizei(runCount), shape.indexType,
+                         reinterpret_cast<const void*>(runStart * shape.indexSize));
+          ++stats.drawCalls;
+          stats.triangles += int64_t(runCount / 3);
+          runCount = 0;
+        };
+        for (const MeshChunk& c : chunks) {
+          if (!frustum.mayContain(transformBounds(c.bounds, model))) {
+            ++stats.chunksCulled;
+            flush();
+            continue;
+          }
+          ++stats.chunksDrawn;
+          if (runCount == 0) runStart = c.firstIndex;
+          runCount += c.indexCount;
+        }
+        flush();
       }
     }
     for (bool used : lightUsed) stats.lightsSkipped += used ? 0 : 1;

@@ -196,21 +196,21 @@ std::shared_ptr<Material> fromObjMaterial(const ObjMaterial& o) {
 }
 
 bool buildModelScene(const std::string& objPath, Scene& scene, std::string& error,
-                     ObjLoadReport* report) {
-  MeshData data;
-  std::vector<ObjMaterial> objMaterials;
-  if (!loadObj(objPath, data, error, report, &objMaterials)) return false;
-  const Bounds bounds = data.bounds();
+                     ObjLoadReport* report, const ModelLoadOptions& load) {
+  auto data = std::make_shared<PackedMesh>();
+  if (!loadModel(objPath, load, *data, error, report)) return false;
+  const Bounds bounds = data->bounds();
+  const std::vector<ObjMaterial>& objMaterials = data->materials;
   scene.background = srgb(0.12f, 0.14f, 0.18f);
   // One material per shape: the shape's MTL material, or a neutral grey without one.
   std::vector<std::shared_ptr<Material>> fromFile;
   for (const ObjMaterial& o : objMaterials) fromFile.push_back(fromObjMaterial(o));
   const auto grey = Material::phong(srgb(0.78f, 0.78f, 0.75f), glm::vec3(0.3f), 32.0f);
   std::vector<std::shared_ptr<Material>> perShape;
-  for (const MeshShape& s : data.shapes)
+  for (const PackedShape& s : data->shapes)
     perShape.push_back(s.materialIndex >= 0 ? fromFile[size_t(s.materialIndex)] : grey);
   GameObject& model = scene.createObject("model");
-  model.addComponent<Mesh>()->setData(std::move(data));
+  model.addComponent<Mesh>()->setData(std::shared_ptr<const PackedMesh>(std::move(data)));
   model.addComponent<Renderer>()->setMaterials(std::move(perShape));
   addKeyAndFill(scene);
   addCamera(scene);

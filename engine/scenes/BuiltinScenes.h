@@ -5,7 +5,7 @@
 
 #include <glm/glm.hpp>
 
-#include "assets/ObjLoader.h"
+#include "assets/ModelLoader.h"
 #include "scene/Scene.h"
 
 namespace td {
@@ -18,7 +18,7 @@ bool buildBuiltinScene(const std::string& name, Scene& scene, std::string& error
 
 // One OBJ model, lit by a key and a fill light, with a camera framed on its bounds.
 bool buildModelScene(const std::string& objPath, Scene& scene, std::string& error,
-                     ObjLoadReport* report = nullptr);
+                     ObjLoadReport* report = nullptr, const ModelLoadOptions& load = {});
 
 // Places the scene's current camera so that `bounds` fills the view (from the front-right,
 // slightly above) and sets near/far to enclose it.

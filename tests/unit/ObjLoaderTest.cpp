@@ -93,7 +93,8 @@ TEST(ObjLoader, DegenerateFacesAreDroppedAndCounted) {
   ObjLoadReport report;
   ASSERT_TRUE(loadObj(path, mesh, error, &report)) << error;
   EXPECT_EQ(mesh.triangleCount(), 1u);
-  EXPECT_EQ(report.droppedFaces, 2u);  // collinear and repeated corners
+  EXPECT_EQ(report.dropped(), 2u);  // collinear and repeated corners
+  EXPECT_EQ(report.degenerateTriangles, 2u);
 }
 
 TEST(ObjLoader, MissingNormalsAreGeneratedAreaWeighted) {
@@ -199,6 +200,132 @@ TEST(ObjMaterials, TexturePathsResolveAgainstTheMtlFolder) {
   EXPECT_EQ(materials[0].diffuseMap, (dir / "textures/brick.png").string());
   EXPECT_FLOAT_EQ(materials[0].shininess, 12.0f);
   EXPECT_EQ(mesh.shapes[0].materialIndex, 0);
+}
+
+}  // namespace
+}  // namespace td
+
+namespace td {
+namespace {
+
+TEST(ObjLoaderMalformed, OverflowingCoordinatesAreCountedAndTheirFacesDropped) {
+  // 1e39 overflows float to infinity: the face using it is dropped, the bounds stay finite.
+  const std::string path = writeTemp("overflow.obj",
+                                     "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1e39 0 0\n"
+                                     "f 1 2 3\nf 1 4 3\n");
+  PackedMesh mesh;
+  ObjLoadReport report;
+  std::string error;
+  ASSERT_TRUE(loadObjPacked(path, {}, mesh, error, &report)) << error;
+  EXPECT_EQ(report.nonFinitePositions, 1u);
+  EXPECT_EQ(report.degenerateTriangles, 1u);
+  EXPECT_EQ(mesh.triangleCount(), 1u);
+  EXPECT_TRUE(std::isfinite(mesh.bounds().max.x));
+}
+
+TEST(ObjLoaderMalformed, TruncatedFileLoadsWhatIsComplete) {
+  // Cut mid-face: the partial last line still parses as far as it goes, nothing crashes.
+  const std::string path = writeTemp("truncated.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2");
+  PackedMesh mesh;
+  ObjLoadReport report;
+  std::string error;
+  ASSERT_TRUE(loadObjPacked(path, {}, mesh, error, &report)) << error;
+  EXPECT_EQ(mesh.triangleCount(), 1u);
+  EXPECT_EQ(report.droppedFaces, 1u);
+}
+
+TEST(ObjLoaderMalformed, AbsurdIndexNamesTheLine) {
+  const std::string path =
+      writeTemp("absurd.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 99999999999999999999\n");
+  PackedMesh mesh;
+  std::string error;
+  EXPECT_FALSE(loadObjPacked(path, {}, mesh, error));
+  EXPECT_EQ(error.rfind(path + ":4: face index too large", 0), 0u) << error;
+}
+
+TEST(ObjLoaderMalformed, BinaryGarbageIsNotAnObj) {
+  const std::string path = writeTemp("garbage.obj", std::string("\x89PNG\r\n\x1a\n\0\0\0", 11));
+  PackedMesh mesh;
+  std::string error;
+  EXPECT_FALSE(loadObjPacked(path, {}, mesh, error));
+  EXPECT_EQ(error.rfind(path + ": ", 0), 0u) << error;
+}
+
+TEST(ObjLoaderMalformed, HugePolygonTriangulates) {
+  std::string text;
+  const int n = 2000;
+  for (int i = 0; i < n; ++i)
+    text += "v " + std::to_string(std::cos(i * 6.2831853 / n)) + " " +
+            std::to_string(std::sin(i * 6.2831853 / n)) + " 0\n";
+  text += "f";
+  for (int i = 1; i <= n; ++i) text += " " + std::to_string(i);
+  text += "\n";
+  PackedMesh mesh;
+  std::string error;
+  ASSERT_TRUE(loadObjPacked(writeTemp("ngon.obj", text), {}, mesh, error)) << error;
+  EXPECT_EQ(mesh.triangleCount(), size_t(n - 2));
+}
+
+TEST(ObjLoaderMalformed, ChunksAreSpatialAndCoverEveryTriangle) {
+  // A 64x64 grid of quads in chunks of at most 512 triangles: the chunks tile the index
+  // list and each one's bounds are a small part of the whole.
+  std::string text;
+  const int n = 64;
+  for (int z = 0; z <= n; ++z)
+    for (int x = 0; x <= n; ++x) text += "v " + std::to_string(x) + " 0 " + std::to_string(z) + "\n";
+  for (int z = 0; z < n; ++z)
+    for (int x = 0; x < n; ++x) {
+      const int a = z * (n + 1) + x + 1;
+      text += "f " + std::to_string(a) + " " + std::to_string(a + n + 1) + " " +
+              std::to_string(a + n + 2) + " " + std::to_string(a + 1) + "\n";
+    }
+  ObjLoadOptions options;
+  options.chunkTriangles = 512;
+  PackedMesh mesh;
+  ObjLoadReport report;
+  std::string error;
+  ASSERT_TRUE(loadObjPacked(writeTemp("grid.obj", text), options, mesh, error, &report)) << error;
+  ASSERT_EQ(mesh.shapes.size(), 1u);
+  const PackedShape& s = mesh.shapes[0];
+  EXPECT_EQ(s.triangleCount(), size_t(2 * n * n));
+  EXPECT_GE(s.chunks.size(), size_t(2 * n * n / 512));
+  uint32_t next = 0;
+  for (const MeshChunk& c : s.chunks) {
+    EXPECT_EQ(c.firstIndex, next);
+    EXPECT_LE(c.indexCount / 3, 512u);
+    next += c.indexCount;
+    const glm::vec3 e = c.bounds.max - c.bounds.min;
+    EXPECT_LE(e.x * e.z, 0.1f * n * n);  // each chunk covers a small part of the grid
+  }
+  EXPECT_EQ(next, s.indexCount);
+  EXPECT_EQ(report.chunks, s.chunks.size());
+}
+
+}  // namespace
+}  // namespace td
+
+namespace td {
+namespace {
+
+TEST(ObjLoaderSmoothing, GroupsShareGeneratedNormalsAndOffFacets) {
+  const std::string body = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\n";
+  auto load = [&](const std::string& name, const std::string& faces) {
+    PackedMesh mesh;
+    std::string error;
+    EXPECT_TRUE(loadObjPacked(writeTemp(name, body + faces), {}, mesh, error)) << error;
+    return mesh;
+  };
+  // Two triangles folded 90 degrees along the edge 1-2.
+  EXPECT_EQ(load("smooth.obj", "s 1\nf 1 2 3\nf 2 1 4\n").vertexCount(), 4u);
+  EXPECT_EQ(load("facets.obj", "s off\nf 1 2 3\nf 2 1 4\n").vertexCount(), 6u);
+  EXPECT_EQ(load("groups.obj", "s 1\nf 1 2 3\ns 2\nf 2 1 4\n").vertexCount(), 6u);
+  EXPECT_EQ(load("default.obj", "f 1 2 3\nf 2 1 4\n").vertexCount(), 4u);  // no `s`: smooth
+  // The shared edge's normal in the smooth case is the average of the two faces' normals.
+  const MeshData smooth = unpackMesh(load("smooth2.obj", "s 1\nf 1 2 3\nf 2 1 4\n"));
+  const glm::vec3 n = smooth.shapes[0].vertices[0].normal;
+  EXPECT_NEAR(n.y, n.z, 1e-5f);  // faces facing +z and +y
+  EXPECT_NEAR(n.x, 0.0f, 1e-5f);
+  EXPECT_NEAR(glm::length(n), 1.0f, 1e-5f);
 }
 
 }  // namespace
