@@ -8,7 +8,7 @@ import { fileURLToPath } from "node:url";
 
 const types = {
   ".html": "text/html; charset=utf-8", ".js": "text/javascript", ".mjs": "text/javascript",
-  ".wasm": "application/wasm", ".json": "application/json", ".png": "image/png",
+  ".wasm": "application/wasm", ".json": "application/json", ".tdmesh": "application/octet-stream", ".png": "image/png",
   ".obj": "text/plain", ".mtl": "text/plain", ".css": "text/css",
 };
 
@@ -22,7 +22,7 @@ export function startServer(root, port = 0) {
       if ((await stat(file)).isDirectory()) file = join(file, "index.html");
       const body = await readFile(file);
       res.writeHead(200, { "Content-Type": types[extname(file)] ?? "application/octet-stream",
-                           "Cache-Control": "no-store" });
+                           "Content-Length": body.length, "Cache-Control": "no-store" });
       res.end(body);
     } catch (e) {
       const code = e.code === 403 ? 403 : 404;

@@ -2,6 +2,7 @@
 // Query options arrive as program arguments (see index.html):
 //   --size WxH      canvas size in pixels (default 960x540)
 //   --scene NAME    built-in scene (default primitives)
+//   --model PATH    an OBJ or .tdmesh in the in-memory file system (the page fetches it)
 //   --capture N     test mode: fixed 1/60 s steps; after frame N time stops and frame N's
 //                   pixels are kept for teardrop_capture_*() (the browser test reads them)
 //   --overlay 0|1   the frame-time GuiText overlay (default on, off in test mode)
@@ -32,15 +33,23 @@ struct WebState {
   uint64_t frames = 0;
   std::string error;
   std::string shaderErrorsJson = "[]";
+  std::string loadJson = "null";  // the model's load report, when the page named one
 };
 WebState state;
+
+// Loading progress to the page: window.teardropOnProgress(stage, unit, done, total), if the
+// page set one (the default page shows a bar and dispatches a "teardrop-progress" event).
+EM_JS(void, reportProgress, (const char* stage, const char* unit, double done, double total), {
+  if (typeof window !== "undefined" && window.teardropOnProgress)
+    window.teardropOnProgress(UTF8ToString(stage), UTF8ToString(unit), done, total);
+});
 td::Engine* app = nullptr;
 
 class WebApp final : public td::Engine {
  public:
-  WebApp(td::EngineOptions o, std::string sceneName, int captureAt, bool overlay)
-      : Engine(std::move(o)), sceneName_(std::move(sceneName)), captureAt_(captureAt),
-        overlay_(overlay) {
+  WebApp(td::EngineOptions o, std::string sceneName, std::string model, int captureAt, bool overlay)
+      : Engine(std::move(o)), sceneName_(std::move(sceneName)), model_(std::move(model)),
+        captureAt_(captureAt), overlay_(overlay) {
     if (captureAt_ > 0) options().fixedDeltaTime = 1.0 / 60.0;
   }
   ~WebApp() override { app = nullptr; }
@@ -48,7 +57,23 @@ class WebApp final : public td::Engine {
  protected:
   void setup() override {
     std::string error;
-    if (!td::buildBuiltinScene(sceneName_, scene(), error)) {
+    if (!model_.empty()) {
+      // The page fetched the file (one fetch) into the in-memory file system; a cache beside
+      // it would only cost memory there, so none is written.
+      td::ModelLoadOptions load;
+      load.cache = td::CachePolicy::Read;
+      load.obj.progress = [](const td::ProgressEvent& e) {
+        reportProgress(e.stage, e.unit, double(e.done), double(e.total));
+      };
+      td::ObjLoadReport report;
+      if (!td::buildModelScene(model_, scene(), error, &report, load)) {
+        state.error = error;
+        fail(error);
+        return;
+      }
+      state.loadJson = report.toJson();
+      td::log::info() << "loaded " << report.summary();
+    } else if (!td::buildBuiltinScene(sceneName_, scene(), error)) {
       state.error = error;
       fail(error);
       return;
@@ -72,7 +97,7 @@ class WebApp final : public td::Engine {
   }
 
  private:
-  std::string sceneName_;
+  std::string sceneName_, model_;
   int captureAt_;
   bool overlay_;
 };
@@ -83,6 +108,7 @@ extern "C" {
 EMSCRIPTEN_KEEPALIVE uint32_t teardrop_frames() { return uint32_t(state.frames); }
 EMSCRIPTEN_KEEPALIVE const char* teardrop_stats_json() { return state.statsJson.c_str(); }
 EMSCRIPTEN_KEEPALIVE const char* teardrop_error() { return state.error.c_str(); }
+EMSCRIPTEN_KEEPALIVE const char* teardrop_load_json() { return state.loadJson.c_str(); }
 EMSCRIPTEN_KEEPALIVE const uint8_t* teardrop_capture_pixels() { return state.capture.data(); }
 EMSCRIPTEN_KEEPALIVE int teardrop_capture_width() { return state.captureWidth; }
 EMSCRIPTEN_KEEPALIVE int teardrop_capture_height() { return state.captureHeight; }
@@ -107,7 +133,7 @@ int main(int argc, char** argv) {
   o.context.surface = td::platform::Surface::Window;
   o.context.width = 960;
   o.context.height = 540;
-  std::string scene = "primitives";
+  std::string scene = "primitives", model;
   int captureAt = 0;
   int overlay = -1;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -116,6 +142,8 @@ int main(int argc, char** argv) {
       std::sscanf(value.c_str(), "%dx%d", &o.context.width, &o.context.height);
     } else if (flag == "--scene") {
       scene = value;
+    } else if (flag == "--model") {
+      model = value;
     } else if (flag == "--capture") {
       captureAt = std::atoi(value.c_str());
     } else if (flag == "--overlay") {
@@ -139,7 +167,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   // The engine outlives main(): frames are requestAnimationFrame callbacks.
-  auto* web = new WebApp(o, scene, captureAt, overlay < 0 ? captureAt == 0 : overlay != 0);
+  auto* web = new WebApp(o, scene, model, captureAt, overlay < 0 ? captureAt == 0 : overlay != 0);
   web->deleteWhenFinished();
   app = web;
   const int code = web->run();

@@ -2,7 +2,7 @@
 // canvas pixels match the native GLES golden (same GLSL ES source, another rasteriser).
 import { after, before, test } from "node:test";
 import assert from "node:assert/strict";
-import { mkdirSync, writeFileSync } from "node:fs";
+import { mkdirSync, readFileSync, writeFileSync } from "node:fs";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 import { startServer } from "../../tools/serve.mjs";
@@ -189,6 +189,55 @@ test("shader hot reload in the page: an edit is used, a broken edit keeps the la
     assert.match(bad.errors[0], /shader 'basic[^']*': fragment stage failed/);
     assert.match(bad.errors[0], /colour/);
     assert.equal(countPureGreen(await captureNext(page)), afterEdit, "the last good program stays");
+  } finally {
+    await page.close();
+  }
+});
+
+test("a model fetched by the page loads with progress events and matches the GLES golden", { timeout: 90000 }, async () => {
+  // The page fetches the OBJ and its MTL into the engine's file system (one fetch each), the
+  // engine reports its loading stages back, and the picture is the native Cornell box golden.
+  const models = join(site, "test-models");
+  mkdirSync(models, { recursive: true });
+  const corpus = join(root, "..", "shared", "testdata", "obj", "tinyobjloader-models");
+  for (const f of ["cornell_box.obj", "cornell_box.mtl"])
+    writeFileSync(join(models, f), readFileSync(join(corpus, f)));
+  const { page, logs } = await openPage(
+      "?model=test-models/cornell_box.obj&files=cornell_box.mtl&size=200x200&capture=2");
+  try {
+    await page.waitForFunction(() => window.teardropError || window.teardropFrames >= 3, null,
+                               { timeout: 60000 });
+    assert.equal(await page.evaluate(() => window.teardropError), undefined, logs.join("\n"));
+    const progress = await page.evaluate(() => window.teardropProgress);
+    const stages = new Set(progress.map((e) => e.stage));
+    assert.ok(stages.has("download"), JSON.stringify([...stages]));
+    assert.ok(stages.has("parse"), JSON.stringify([...stages]));
+    const last = progress.filter((e) => e.stage === "parse").pop();
+    assert.equal(last.done, last.total);
+    const load = await page.evaluate(() =>
+        JSON.parse(window.teardropModule.UTF8ToString(window.teardropModule._teardrop_load_json())));
+    assert.equal(load.source, "obj");
+    assert.ok(load.triangles > 0);
+    assert.equal(load.materials, 5);
+    const actual = await readCapture(page);
+    const golden = readPng(join(root, "tests", "goldens", "cornell_box_gles.png"));
+    const d = compare(actual, golden, kMaxChannel);
+    if (d.fraction > kMaxFraction) {
+      mkdirSync(outDir, { recursive: true });
+      writeFileSync(join(outDir, "cornell_box_web.png"), writePng(null, actual));
+    }
+    assert.ok(d.sameSize && d.fraction <= kMaxFraction,
+              `differs from the GLES golden in ${(100 * d.fraction).toFixed(3)}% of pixels`);
+  } finally {
+    await page.close();
+  }
+});
+
+test("a model that cannot be fetched is a readable error naming it", async () => {
+  const { page } = await openPage("?model=test-models/missing.tdmesh");
+  try {
+    await page.waitForFunction(() => window.teardropError, null, { timeout: 60000 });
+    assert.match(await page.evaluate(() => window.teardropError), /missing\.tdmesh: HTTP 404/);
   } finally {
     await page.close();
   }
