@@ -6,6 +6,7 @@ add_library(teardrop_engine STATIC
   core/Image.cpp
   core/ImageCompare.cpp
   core/Json.cpp
+  core/LargeAllocator.cpp
   core/Checksum.cpp
   core/Log.cpp
   core/MappedFile.cpp

@@ -17,6 +17,7 @@ add_library(teardrop_fuzz_assets STATIC
   ${ENGINE}/core/AtomicFile.cpp
   ${ENGINE}/core/Checksum.cpp
   ${ENGINE}/core/Json.cpp
+  ${ENGINE}/core/LargeAllocator.cpp
   ${ENGINE}/core/MappedFile.cpp
   ${ENGINE}/core/Progress.cpp
 )

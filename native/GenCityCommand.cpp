@@ -59,8 +59,8 @@ int genCityCommand(const std::vector<std::string>& args) {
     } else if (a == "--scale") {
       if (!hasValue) return usageError("--scale needs a value");
       const std::string& v = args[++i];
-      if (!parseNumber(v, options.scale) || !std::isfinite(options.scale) ||
-          options.scale <= 0.0 || options.scale > kMaxCityScale)
+      if (!parseNumber(v, options.scale) || !std::isfinite(options.scale) || options.scale <= 0.0 ||
+          options.scale > kMaxCityScale)
         return usageError("--scale wants a positive number up to " +
                           std::to_string(int(kMaxCityScale)) + ", not '" + v + "'");
     } else if (a == "--seed") {
@@ -80,16 +80,16 @@ int genCityCommand(const std::vector<std::string>& args) {
 
   CityStats stats;
   std::string error;
-  if (!generateCity(options, out, &stats, error, quiet ? ProgressCallback{} : terminalProgressBar())) {
+  if (!generateCity(options, out, &stats, error,
+                    quiet ? ProgressCallback{} : terminalProgressBar())) {
     std::fprintf(stderr, "teardrop gen-city: %s\n", error.c_str());
     return 1;
   }
   const std::string obj = (std::filesystem::path(out) / "city.obj").string();
   std::printf("%s: %llu positions, %llu triangles (%llu quads), %.1f MB, %d x %d blocks, %.0f ms\n",
-              obj.c_str(), (unsigned long long)stats.positions,
-              (unsigned long long)stats.triangles, (unsigned long long)stats.faces,
-              double(stats.objBytes) / 1e6, stats.widthBlocks, stats.depthBlocks,
-              stats.milliseconds);
+              obj.c_str(), (unsigned long long)stats.positions, (unsigned long long)stats.triangles,
+              (unsigned long long)stats.faces, double(stats.objBytes) / 1e6, stats.widthBlocks,
+              stats.depthBlocks, stats.milliseconds);
   return 0;
 }
 

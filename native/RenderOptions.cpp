@@ -169,7 +169,10 @@ bool buildRequestedScene(const RenderOptions& o, Scene& scene, std::string& load
   } else if (!buildBuiltinScene(o.scene, scene, error)) {
     return false;
   }
-  if (o.camera) placeCamera(scene, o.camera->first, o.camera->second);
+  if (o.camera) {
+    placeCamera(scene, o.camera->first, o.camera->second);
+    fitClipPlanes(scene, sceneBounds(scene));  // the framing's planes fit its own viewpoint
+  }
   if (o.overlay) addFrameTimeOverlay(scene);
   return true;
 }

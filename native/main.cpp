@@ -96,7 +96,7 @@ int usage(FILE* to) {
       "  info     print the context's capabilities as JSON\n"
       "  compare  A.png B.png [--max-channel N] [--max-fraction F]: exit 0 when they match\n"
       "  convert  IN.obj OUT.tdmesh [--compact]: write the binary mesh cache\n"
-      "  gen-city --scale S --out DIR [--seed N]: write the generated city (OBJ+MTL+PNG)\n"
+      "  gen-city --scale S --out DIR [--seed N] [--quiet]: write the generated city (OBJ+MTL+PNG)\n"
       "options: --scene NAME|FILE.obj  --model FILE.obj|FILE.tdmesh  --camera ex,ey,ez,tx,ty,tz\n"
       "         --compact (quantised vertices)  --cache off|read|write (the .tdmesh beside an OBJ)\n"
       "         --api gl|gles  --disable-extensions A,B  --renderer forward|deferred|ssao\n"

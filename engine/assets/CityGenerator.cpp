@@ -40,10 +40,12 @@ int floorDiv(int a, int b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 int floorMod(int a, int b) { return a - floorDiv(a, b) * b; }
 
 // Hash streams: each kind of decision draws from its own.
+// clang-format off
 enum Stream : uint32_t {
   kHills = 1, kCoast, kCoastDetail, kSeabed, kCellKind, kChurch, kHouse, kTree, kTreeShape,
   kForestTrees, kGardenTrees, kBoat, kPier, kPlant
 };
+// clang-format on
 
 // Value noise in [0, 65535]: hashed lattice values every `cell` blocks, smoothstep-blended in
 // 16.16 fixed point (floats could round differently under another compiler's contraction).
@@ -59,20 +61,25 @@ int valueNoise(uint32_t seed, uint32_t stream, int x, int z, int cell) {
 }
 
 int fractalNoise(uint32_t seed, uint32_t stream, int x, int z) {
-  return (4 * valueNoise(seed, stream, x, z, 64) + 2 * valueNoise(seed, stream + 100, x, z, 32) +
-          valueNoise(seed, stream + 200, x, z, 16)) / 7;
+  const int sum = 4 * valueNoise(seed, stream, x, z, 64) +
+                  2 * valueNoise(seed, stream + 100, x, z, 32) +
+                  valueNoise(seed, stream + 200, x, z, 16);
+  return sum / 7;
 }
 
 // ---------------------------------------------------------------------------------------------
 // Blocks and the atlas tiles their faces show.
 
+// clang-format off
 enum Block : uint8_t {
   kAir, kWater, kGlass, kLeaves,  // see-through: the faces behind them stay
   kGrass, kDirt, kStone, kSand, kGravel, kCobble, kPlanks, kBrick, kStoneBrick, kPlaster,
   kTimber, kRoofRed, kRoofSlate, kLog, kWool, kBlockCount
 };
+// clang-format on
 bool opaque(uint8_t b) { return b >= kGrass; }
 
+// clang-format off
 enum Tile : uint8_t {
   kTileGrassTop, kTileGrassSide, kTileDirt, kTileStone, kTileSand, kTileGravel, kTileCobble,
   kTilePlanks, kTileBrick, kTileStoneBrick, kTilePlaster, kTileTimber, kTileRoofRed,
@@ -80,9 +87,12 @@ enum Tile : uint8_t {
   kTileWater, kTileGlass, kTileLeaves, kTileTallGrass, kTilePoppy, kTileDandelion, kTileLantern,
   kTileCount
 };
+// clang-format on
 constexpr int kTilePixels = 16, kAtlasTiles = 16, kAtlasPixels = kTilePixels * kAtlasTiles;
 
-struct BlockTiles { uint8_t top, side, bottom; };
+struct BlockTiles {
+  uint8_t top, side, bottom;
+};
 constexpr BlockTiles kBlockTiles[kBlockCount] = {
     {0, 0, 0},  // air: never meshed
     {kTileWater, kTileWater, kTileWater},
@@ -140,9 +150,11 @@ bool facesToward(uint8_t self, uint8_t next) {
 constexpr int kHeight = 64;  // church spires top out at y = 52
 constexpr int kSea = 12;     // the top water block; the water surface is the plane y = kSea + 1
 
+// clang-format off
 enum ColumnFlag : uint8_t {
   kSeaColumn = 1, kQuay = 2, kStreet = 4, kBuilt = 8, kPierColumn = 16, kFence = 32, kLamp = 64
 };
+// clang-format on
 
 // Sub-block models (glass panes, doors, fence posts and rails, street lamps, grass and flowers),
 // in sixteenths of a block like the game's models. They stand in air cells of the grid and add
@@ -159,8 +171,11 @@ struct Detail {
 class VoxelWorld {
  public:
   VoxelWorld(int width, int depth)
-      : width_(width), depth_(depth), blocks_(size_t(width) * depth * kHeight, kAir),
-        ground_(size_t(width) * depth, 0), flags_(size_t(width) * depth, 0) {}
+      : width_(width),
+        depth_(depth),
+        blocks_(size_t(width) * depth * kHeight, kAir),
+        ground_(size_t(width) * depth, 0),
+        flags_(size_t(width) * depth, 0) {}
   int width() const { return width_; }
   int depth() const { return depth_; }
   bool inside(int x, int z) const { return x >= 0 && z >= 0 && x < width_ && z < depth_; }
@@ -177,7 +192,9 @@ class VoxelWorld {
   int& ground(int x, int z) { return ground_[column(x, z)]; }
   int ground(int x, int z) const { return ground_[column(x, z)]; }
   uint8_t& flags(int x, int z) { return flags_[column(x, z)]; }
-  bool has(int x, int z, uint8_t flag) const { return inside(x, z) && (flags_[column(x, z)] & flag); }
+  bool has(int x, int z, uint8_t flag) const {
+    return inside(x, z) && (flags_[column(x, z)] & flag);
+  }
   std::vector<Detail>& details() { return details_; }
   const std::vector<Detail>& details() const { return details_; }
 
@@ -294,8 +311,8 @@ void buildStreets(VoxelWorld& world, uint32_t seed) {
 
 // A thin slab filling the block (x, y, z) except across `thinAxis` (0: x, 2: z), where it spans
 // sixteenths [from, to]; the four faces against the opening's sides are not drawn.
-void addSlab(VoxelWorld& world, Detail::Kind kind, uint8_t tile, int x, int y, int z,
-             int thinAxis, int from, int to) {
+void addSlab(VoxelWorld& world, Detail::Kind kind, uint8_t tile, int x, int y, int z, int thinAxis,
+             int from, int to) {
   world.set(x, y, z, kAir);
   Detail d{kind, tile, 0, x, z, {x * 16, y * 16, z * 16}, {x * 16 + 16, y * 16 + 16, z * 16 + 16}};
   const int cellStart = d.lo[thinAxis];
@@ -364,8 +381,10 @@ int buildHouse(VoxelWorld& world, const Footprint& f, int base, const BuildingSt
         const bool window = !corner && windowRow && along % 3 == 2 && along < length - 1 &&
                             !(x == doorX && z == doorZ);
         const bool alongX = z == f.z0 || z == f.z1;
-        if (window) addWindow(world, x, y, z, alongX ? 2 : 0);
-        else world.set(x, y, z, corner || level == 0 ? s.frame : s.wall);
+        if (window)
+          addWindow(world, x, y, z, alongX ? 2 : 0);
+        else
+          world.set(x, y, z, corner || level == 0 ? s.frame : s.wall);
       }
       world.flags(x, z) |= kBuilt;
     }
@@ -377,8 +396,10 @@ int buildHouse(VoxelWorld& world, const Footprint& f, int base, const BuildingSt
   const int s0 = ridgeAlongX ? f.z0 : f.x0, s1 = ridgeAlongX ? f.z1 : f.x1;
   const int l0 = ridgeAlongX ? f.x0 : f.z0, l1 = ridgeAlongX ? f.x1 : f.z1;
   auto put = [&](int l, int across, int y, uint8_t b) {
-    if (ridgeAlongX) world.set(l, y, across, b);
-    else world.set(across, y, l, b);
+    if (ridgeAlongX)
+      world.set(l, y, across, b);
+    else
+      world.set(across, y, l, b);
   };
   int ridge = wallTop;
   for (int j = 0; s0 - 1 + j <= s1 + 1 - j; ++j) {
@@ -390,9 +411,12 @@ int buildHouse(VoxelWorld& world, const Footprint& f, int base, const BuildingSt
     for (int across = a + 1; across < b; ++across) {
       const bool gableWindow = across == (a + b) / 2 && j >= 1 && b - a >= 4;
       for (int l : {l0, l1}) {
-        if (!gableWindow) put(l, across, y, s.wall);
-        else if (ridgeAlongX) addWindow(world, l, y, across, 0);
-        else addWindow(world, across, y, l, 2);
+        if (!gableWindow)
+          put(l, across, y, s.wall);
+        else if (ridgeAlongX)
+          addWindow(world, l, y, across, 0);
+        else
+          addWindow(world, across, y, l, 2);
       }
     }
     ridge = y;
@@ -554,8 +578,8 @@ void buildCell(VoxelWorld& world, int cx, int cz, uint32_t seed) {
     if (base < 0) continue;
     BuildingStyle style;
     style.storeys = 1 + int((h >> 8) % 5 + 1) / 2;  // 1, 2, 2, 3, 3 -> mostly two or three
-    static constexpr Block kWalls[] = {kPlanks, kBrick, kPlaster, kPlaster, kStoneBrick,
-                                         kCobble, kBrick, kPlanks};
+    static constexpr Block kWalls[] = {kPlanks,     kBrick,  kPlaster, kPlaster,
+                                       kStoneBrick, kCobble, kBrick,   kPlanks};
     style.wall = kWalls[(h >> 12) % 8];
     style.frame = style.wall == kPlaster ? kTimber : kLog;
     style.roof = (h >> 16) % 5 < 3 ? kRoofRed : kRoofSlate;
@@ -605,7 +629,8 @@ void launchBoats(VoxelWorld& world, uint32_t seed) {
           if (end && w != 1) continue;
           if (!end) world.set(wx, kSea, wz, kPlanks);
           if (end || w != 1) world.set(wx, kSea + 1, wz, kPlanks);
-          if (l == 4) for (int y = kSea + 3; y <= kSea + 5; ++y) world.set(wx, y, wz, kWool);
+          if (l == 4)
+            for (int y = kSea + 3; y <= kSea + 5; ++y) world.set(wx, y, wz, kWool);
         }
       }
       int mx, mz;
@@ -624,8 +649,8 @@ uint64_t packPoint(int x, int y, int z) {
   return (uint64_t(x) << 42) | (uint64_t(z) << 21) | uint64_t(y);
 }
 
-// Open addressing with linear probing: ~3 M points at scale 1 in ~100 MB, about twice as
-// compact and fast as std::unordered_map here.
+// Open addressing with linear probing in flat arrays (12 bytes a slot, at most half full): at
+// scale 1, 3.3 M points in 8 M slots, 100 MB, with no allocation per point.
 class PointIndex {
  public:
   explicit PointIndex(size_t expected) {
@@ -670,7 +695,7 @@ class PointIndex {
 };
 
 struct Quad {
-  uint32_t corner[4];  // 0-based position indices
+  uint32_t corner[4];       // 0-based position indices
   uint8_t tile, direction;  // direction: a Direction, or 6 + a diagonal (plant crosses)
 };
 
@@ -687,7 +712,7 @@ struct CityMesh {
 };
 
 // Stage names are compared by pointer in ProgressThrottle: one constant each.
-constexpr const char* kStageTerrain = "terrain";
+constexpr const char* kStageBuild = "build";
 constexpr const char* kStageGenerate = "generate";
 constexpr const char* kStageWrite = "write";
 
@@ -698,8 +723,8 @@ Quad boxFace(PointIndex& index, const int lo[3], const int hi[3], int dir, uint8
   Quad q;
   for (int c = 0; c < 4; ++c) {
     const int* o = kCorners[dir][c];
-    q.corner[c] = index.indexOf(packPoint(o[0] ? hi[0] : lo[0], o[1] ? hi[1] : lo[1],
-                                          o[2] ? hi[2] : lo[2]));
+    q.corner[c] =
+        index.indexOf(packPoint(o[0] ? hi[0] : lo[0], o[1] ? hi[1] : lo[1], o[2] ? hi[2] : lo[2]));
   }
   q.tile = tile;
   q.direction = uint8_t(dir);
@@ -748,7 +773,8 @@ CityMesh meshWorld(const VoxelWorld& world, ProgressThrottle& progress) {
   PointIndex index(columns * 9);  // measured: ~9 points per column
   mesh.quads.reserve(columns * 8);
   std::array<std::vector<Quad>, kMaterialCount> pending;
-  const int tilesX = (w + kObjectTile - 1) / kObjectTile, tilesZ = (d + kObjectTile - 1) / kObjectTile;
+  const int tilesX = (w + kObjectTile - 1) / kObjectTile,
+            tilesZ = (d + kObjectTile - 1) / kObjectTile;
   std::vector<std::vector<uint32_t>> detailsOfTile(size_t(tilesX) * tilesZ);
   for (uint32_t i = 0; i < world.details().size(); ++i) {
     const Detail& detail = world.details()[i];
@@ -760,8 +786,8 @@ CityMesh meshWorld(const VoxelWorld& world, ProgressThrottle& progress) {
       for (int z = tz * kObjectTile; z < std::min(d, (tz + 1) * kObjectTile); ++z) {
         for (int x = tx * kObjectTile; x < std::min(w, (tx + 1) * kObjectTile); ++x) {
           const uint8_t* column = world.columnBlocks(x, z);
-          const int from = std::min({solid[size_t(z) * w + x] - 1, solidAt(x + 1, z), solidAt(x - 1, z),
-                           solidAt(x, z + 1), solidAt(x, z - 1)});
+          const int from = std::min({solid[size_t(z) * w + x] - 1, solidAt(x + 1, z),
+                                     solidAt(x - 1, z), solidAt(x, z + 1), solidAt(x, z - 1)});
           for (int y = std::max(0, from); y <= top[size_t(z) * w + x]; ++y) {
             const uint8_t b = column[y];
             if (b == kAir) continue;
@@ -770,7 +796,8 @@ CityMesh meshWorld(const VoxelWorld& world, ProgressThrottle& progress) {
               if (!facesToward(b, world.get(x + s[0], y + s[1], z + s[2]))) continue;
               const BlockTiles& t = kBlockTiles[b];
               const uint8_t tile = dir == kPosY ? t.top : dir == kNegY ? t.bottom : t.side;
-              const int lo[3] = {x * 16, y * 16, z * 16}, hi[3] = {lo[0] + 16, lo[1] + 16, lo[2] + 16};
+              const int lo[3] = {x * 16, y * 16, z * 16},
+                        hi[3] = {lo[0] + 16, lo[1] + 16, lo[2] + 16};
               pending[materialOf(b)].push_back(boxFace(index, lo, hi, dir, tile));
             }
           }
@@ -793,14 +820,13 @@ CityMesh meshWorld(const VoxelWorld& world, ProgressThrottle& progress) {
         mesh.quads.insert(mesh.quads.end(), pending[m].begin(), pending[m].end());
       }
       mesh.objects.push_back(object);
-      progress.report(kStageGenerate, uint64_t(tz) * tilesX + tx + 1,
-                      uint64_t(tilesX) * tilesZ, "tiles");
+      progress.report(kStageGenerate, uint64_t(tz) * tilesX + tx + 1, uint64_t(tilesX) * tilesZ,
+                      "tiles");
     }
   }
   mesh.points = index.takePoints();
   return mesh;
 }
-
 
 // Railings along the harbour wall's water side, except where a street or pier meets it.
 void railQuays(VoxelWorld& world) {
@@ -826,8 +852,8 @@ int standingHeight(const VoxelWorld& world, int x, int z) {
 
 void addBox(VoxelWorld& world, int x, int z, uint8_t tile, uint8_t hidden, std::array<int, 3> lo,
             std::array<int, 3> hi) {
-  world.details().push_back({Detail::kBox, tile, hidden, x, z, {lo[0], lo[1], lo[2]},
-                             {hi[0], hi[1], hi[2]}});
+  world.details().push_back(
+      {Detail::kBox, tile, hidden, x, z, {lo[0], lo[1], lo[2]}, {hi[0], hi[1], hi[2]}});
 }
 
 // The fence, lamp and plant models, once every block they stand on is in place. A fence is a
@@ -864,8 +890,8 @@ void addDetails(VoxelWorld& world, uint32_t seed, int plantPercent) {
         const int kind = (h >> 8) % 20;
         const uint8_t tile = kind < 14 ? kTileTallGrass : kind < 17 ? kTilePoppy : kTileDandelion;
         const int height = tile == kTileTallGrass ? 14 : 11;
-        world.details().push_back({Detail::kCross, tile, 0, x, z, {X + 2, Y, Z + 2},
-                                   {X + 14, Y + height, Z + 14}});
+        world.details().push_back(
+            {Detail::kCross, tile, 0, x, z, {X + 2, Y, Z + 2}, {X + 14, Y + height, Z + 14}});
       }
     }
   }
@@ -876,13 +902,13 @@ void addDetails(VoxelWorld& world, uint32_t seed, int plantPercent) {
 void buildWorld(VoxelWorld& world, uint32_t seed, ProgressThrottle& progress) {
   constexpr uint64_t kSteps = 4;
   buildTerrain(world, seed);
-  progress.report(kStageTerrain, 1, kSteps, "steps");
+  progress.report(kStageBuild, 1, kSteps, "steps");
   buildQuays(world);
   buildStreets(world, seed);
-  progress.report(kStageTerrain, 2, kSteps, "steps");
+  progress.report(kStageBuild, 2, kSteps, "steps");
   for (int cz = cellOf(0); cz <= cellOf(world.depth() - 1); ++cz)
     for (int cx = cellOf(0); cx <= cellOf(world.width() - 1); ++cx) buildCell(world, cx, cz, seed);
-  progress.report(kStageTerrain, 3, kSteps, "steps");
+  progress.report(kStageBuild, 3, kSteps, "steps");
   launchBoats(world, seed);
   railQuays(world);
   addDetails(world, seed, kPlantPercent);
@@ -892,7 +918,7 @@ void buildWorld(VoxelWorld& world, uint32_t seed, ProgressThrottle& progress) {
   };
   auto& details = world.details();
   details.erase(std::remove_if(details.begin(), details.end(), buried), details.end());
-  progress.report(kStageTerrain, 4, kSteps, "steps");
+  progress.report(kStageBuild, 4, kSteps, "steps");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -918,7 +944,8 @@ int tileNoise(int tile, int salt, int x, int y, int cell) {
     return int(hash(kAtlasSeed + salt, tile, (cx + i) % periods, (cy + k) % periods) >> 24);
   };
   return (at(0, 0) * (cell - fx) * (cell - fy) + at(1, 0) * fx * (cell - fy) +
-          at(0, 1) * (cell - fx) * fy + at(1, 1) * fx * fy) / (cell * cell);
+          at(0, 1) * (cell - fx) * fy + at(1, 1) * fx * fy) /
+         (cell * cell);
 }
 
 Texel dirtTexel(uint32_t n) {
@@ -944,14 +971,15 @@ Texel drawTexel(int tile, int x, int y) {
       return tone(219, 207, 161, jitter(n, 9) + ((n >> 8) % 11 == 0 ? -18 : 0));
     case kTileGravel: {
       static constexpr int kShades[4] = {22, -4, -24, 38};
-      return tone(128, 120, 118, kShades[hash(kAtlasSeed, tile, x / 2, y / 2 + 99) % 4] +
-                                     jitter(n, 6));
+      return tone(128, 120, 118,
+                  kShades[hash(kAtlasSeed, tile, x / 2, y / 2 + 99) % 4] + jitter(n, 6));
     }
     case kTileCobble: {
       const int row = y / 4, stone = (x + row * 3) / 5;
       if (y % 4 == 0 || (x + row * 3) % 5 == 0) return tone(78, 78, 78, jitter(n, 6));
-      return tone(132, 132, 132, jitter(hash(kAtlasSeed, tile, stone, row + 50), 20) +
-                                     jitter(n, 6) + (y % 4 == 1 ? 10 : 0));
+      return tone(132, 132, 132,
+                  jitter(hash(kAtlasSeed, tile, stone, row + 50), 20) + jitter(n, 6) +
+                      (y % 4 == 1 ? 10 : 0));
     }
     case kTilePlanks: {
       const int row = y / 4;
@@ -982,8 +1010,8 @@ Texel drawTexel(int tile, int x, int y) {
                                   : tone(74, 82, 98, shade + jitter(n, 6));
     }
     case kTileLogSide:
-      return tone(102, 80, 48, jitter(hash(kAtlasSeed, tile, x, 3), 14) + jitter(n, 6) +
-                                   (x % 4 == 0 ? -20 : 0));
+      return tone(102, 80, 48,
+                  jitter(hash(kAtlasSeed, tile, x, 3), 14) + jitter(n, 6) + (x % 4 == 0 ? -20 : 0));
     case kTileLogTop: {
       if (border) return tone(102, 80, 48, jitter(n, 8));
       const int d2 = (2 * x - 15) * (2 * x - 15) + (2 * y - 15) * (2 * y - 15);
@@ -1097,9 +1125,8 @@ std::string fraction512(int n) {
 
 // Sixteenths of a block as exact decimals: "12", "-3.5", "0.0625" (every k/16 has at most four
 // decimals, so the text is exact and needs no float formatting).
-constexpr const char* kSixteenths[16] = {"",     "0625", "125", "1875", "25",  "3125",
-                                         "375",  "4375", "5",   "5625", "625", "6875",
-                                         "75",   "8125", "875", "9375"};
+constexpr const char* kSixteenths[16] = {"",  "0625", "125", "1875", "25", "3125", "375", "4375",
+                                         "5", "5625", "625", "6875", "75", "8125", "875", "9375"};
 char* putSixteenths(char* p, int64_t v) {
   if (v < 0) *p++ = '-';
   const uint64_t a = uint64_t(v < 0 ? -v : v);
@@ -1188,9 +1215,8 @@ bool writeObj(const std::string& path, const CityMesh& mesh, int width, int dept
                        std::to_string(depth) + " blocks\n";
   header += "# 1 unit = 1 block, +Y up; each face a quad, counter-clockwise seen from outside\n";
   header += "# " + std::to_string(mesh.points.size()) + " positions, " +
-            std::to_string(mesh.quads.size()) + " quads (" +
-            std::to_string(mesh.quads.size() * 2) + " triangles), " +
-            std::to_string(int(kMaterialCount)) + " materials, " +
+            std::to_string(mesh.quads.size()) + " quads (" + std::to_string(mesh.quads.size() * 2) +
+            " triangles), " + std::to_string(int(kMaterialCount)) + " materials, " +
             std::to_string(mesh.objects.size()) + " objects\n";
   header += "mtllib city.mtl\n";
   std::string attributes;
@@ -1200,14 +1226,15 @@ bool writeObj(const std::string& path, const CityMesh& mesh, int width, int dept
     const int c = t % kAtlasTiles, r = t / kAtlasTiles;
     const std::string u0 = fraction512(32 * c + 1), u1 = fraction512(32 * c + 31);
     const std::string vTop = fraction512(511 - 32 * r), vBottom = fraction512(481 - 32 * r);
-    attributes += "vt " + u0 + " " + vBottom + "\nvt " + u1 + " " + vBottom + "\nvt " + u1 +
-                  " " + vTop + "\nvt " + u0 + " " + vTop + "\n";
+    attributes += "vt " + u0 + " " + vBottom + "\nvt " + u1 + " " + vBottom + "\nvt " + u1 + " " +
+                  vTop + "\nvt " + u0 + " " + vTop + "\n";
   }
   for (const auto& s : kStep)
     attributes += "vn " + std::to_string(s[0]) + " " + std::to_string(s[1]) + " " +
                   std::to_string(s[2]) + "\n";
-  attributes += "vn 0.7071068 0 0.7071068\nvn -0.7071068 0 -0.7071068\n"  // the Diagonal order
-                "vn 0.7071068 0 -0.7071068\nvn -0.7071068 0 0.7071068\n";
+  attributes +=
+      "vn 0.7071068 0 0.7071068\nvn -0.7071068 0 -0.7071068\n"  // the Diagonal order
+      "vn 0.7071068 0 -0.7071068\nvn -0.7071068 0 0.7071068\n";
 
   // The exact size first, so progress has a total and the stats need no second look.
   uint64_t total = header.size() + attributes.size();
@@ -1279,8 +1306,8 @@ std::string mtlText() {
   std::string s = "# Teardrop generated city: the materials of city.obj, one atlas for all\n";
   for (int m = 0; m < kMaterialCount; ++m) {
     const Look& l = looks[m];
-    s += std::string("\nnewmtl ") + kMaterialNames[m] + "\nKa 0.2 0.2 0.2\nKd " + l.kd +
-         "\nKs " + l.ks + "\nNs " + std::to_string(l.ns) + "\nd " + l.d + "\nillum " +
+    s += std::string("\nnewmtl ") + kMaterialNames[m] + "\nKa 0.2 0.2 0.2\nKd " + l.kd + "\nKs " +
+         l.ks + "\nNs " + std::to_string(l.ns) + "\nd " + l.d + "\nillum " +
          std::to_string(l.illum) + "\nmap_Kd city_atlas.png\n";
   }
   return s;

@@ -16,8 +16,8 @@ struct CityOptions {
   uint32_t seed = 1;
 };
 
-// The memory bound: the voxel grid, face list and position map grow with the scale (~0.5 GB
-// at scale 1), so 16 keeps a run within a few GB.
+// The memory bound: the voxel grid, face list and position map grow with the scale (peak RSS
+// 0.22 GB at scale 1, 0.87 GB at 4), so 16 keeps a run within about 3.5 GB.
 inline constexpr double kMaxCityScale = 16.0;
 
 struct CityStats {
@@ -26,7 +26,7 @@ struct CityStats {
   uint64_t triangles = 0;  // 2 * faces, what a loader makes of them
   uint64_t objBytes = 0;
   int materials = 0;
-  int objects = 0;         // `o` groups: square tiles of the town
+  int objects = 0;  // `o` groups: square tiles of the town
   int widthBlocks = 0, depthBlocks = 0;
   double milliseconds = 0;
 };

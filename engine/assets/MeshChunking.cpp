@@ -4,65 +4,84 @@
 
 namespace td {
 
-std::vector<MeshChunk> splitIntoChunks(
-    std::vector<uint32_t>& indices, const std::function<const glm::vec3&(uint32_t)>& positionOf,
-    uint32_t maxTriangles) {
+namespace {
+
+// Spreads the low 10 bits of v so two zero bits follow each (for 3-D Morton codes).
+uint32_t spreadBits(uint32_t v) {
+  v &= 0x3FF;
+  v = (v | (v << 16)) & 0x030000FF;
+  v = (v | (v << 8)) & 0x0300F00F;
+  v = (v | (v << 4)) & 0x030C30C3;
+  v = (v | (v << 2)) & 0x09249249;
+  return v;
+}
+
+// Sorts (key << 32 | triangle) values by key: two 16-bit LSD radix passes over the key.
+void radixSortByKey(LargeVector<uint64_t>& values) {
+  LargeVector<uint64_t> scratch(values.size());
+  for (int shift = 32; shift < 64; shift += 16) {
+    std::vector<size_t> count(65537, 0);
+    for (uint64_t v : values) ++count[((v >> shift) & 0xFFFF) + 1];
+    for (size_t i = 1; i < count.size(); ++i) count[i] += count[i - 1];
+    for (uint64_t v : values) scratch[count[(v >> shift) & 0xFFFF]++] = v;
+    values.swap(scratch);
+  }
+}
+
+}  // namespace
+
+std::vector<MeshChunk> splitIntoChunks(LargeVector<uint32_t>& indices,
+                                       const LargeVector<glm::vec3>& vertexPositions,
+                                       uint32_t maxTriangles) {
   const size_t triangles = indices.size() / 3;
   std::vector<MeshChunk> chunks;
+  const glm::vec3* pos = vertexPositions.data();
   auto boundsOf = [&](const uint32_t* tri, size_t count) {
     Bounds b;
-    for (size_t i = 0; i < count * 3; ++i) b.expand(positionOf(tri[i]));
+    for (size_t i = 0; i < count * 3; ++i) b.expand(pos[tri[i]]);
     return b;
   };
-  if (triangles <= std::max<uint32_t>(maxTriangles, 1)) {
+  maxTriangles = std::max<uint32_t>(maxTriangles, 1);
+  if (triangles <= maxTriangles) {
     chunks.push_back({0, uint32_t(indices.size()), boundsOf(indices.data(), triangles)});
     return chunks;
   }
-  std::vector<glm::vec3> centroid(triangles);
-  for (size_t t = 0; t < triangles; ++t)
-    centroid[t] = (positionOf(indices[3 * t]) + positionOf(indices[3 * t + 1]) +
-                   positionOf(indices[3 * t + 2])) / 3.0f;
-  std::vector<uint32_t> order(triangles);
-  for (size_t t = 0; t < triangles; ++t) order[t] = uint32_t(t);
-
-  // Ranges of `order` still too big; leaves come out in left-to-right order.
-  struct Range {
-    size_t begin, end;
-  };
-  std::vector<Range> stack{{0, triangles}}, leaves;
-  while (!stack.empty()) {
-    const Range r = stack.back();
-    stack.pop_back();
-    if (r.end - r.begin <= maxTriangles) {
-      leaves.push_back(r);
-      continue;
-    }
-    Bounds cb;
-    for (size_t i = r.begin; i < r.end; ++i) cb.expand(centroid[order[i]]);
-    const glm::vec3 e = cb.max - cb.min;
-    const int axis = e.x >= e.y && e.x >= e.z ? 0 : (e.y >= e.z ? 1 : 2);
-    const size_t mid = r.begin + (r.end - r.begin) / 2;
-    std::nth_element(order.begin() + long(r.begin), order.begin() + long(mid),
-                     order.begin() + long(r.end), [&](uint32_t a, uint32_t b) {
-                       return centroid[a][axis] < centroid[b][axis];
-                     });
-    stack.push_back({mid, r.end});  // popped second: the left half comes out first
-    stack.push_back({r.begin, mid});
+  // Triangles in Morton (Z-curve) order of their centroids, then cut into runs: a run of the
+  // curve is a union of few octree cells, so each chunk is compact in space. One O(n) sort,
+  // the way linear BVH builders order primitives.
+  LargeVector<glm::vec3> centroid(triangles);
+  Bounds cb;
+  for (size_t t = 0; t < triangles; ++t) {
+    centroid[t] = (pos[indices[3 * t]] + pos[indices[3 * t + 1]] + pos[indices[3 * t + 2]]) / 3.0f;
+    cb.expand(centroid[t]);
   }
-  std::vector<uint32_t> reordered(indices.size());
-  size_t at = 0;
-  for (const Range& r : leaves) {
-    MeshChunk c;
-    c.firstIndex = uint32_t(at);
-    for (size_t i = r.begin; i < r.end; ++i) {
-      const uint32_t t = order[i];
-      for (int k = 0; k < 3; ++k) reordered[at++] = indices[3 * size_t(t) + size_t(k)];
-    }
-    c.indexCount = uint32_t(at) - c.firstIndex;
-    c.bounds = boundsOf(reordered.data() + c.firstIndex, c.indexCount / 3);
-    chunks.push_back(c);
+  const glm::vec3 extent = glm::max(cb.max - cb.min, glm::vec3(1e-30f));
+  // One scale for all axes keeps cells cubic, so flat models still split along their length.
+  const float scale = 1023.0f / std::max({extent.x, extent.y, extent.z});
+  LargeVector<uint64_t> keyed(triangles);
+  for (size_t t = 0; t < triangles; ++t) {
+    const glm::vec3 q = glm::clamp((centroid[t] - cb.min) * scale, glm::vec3(0.0f), glm::vec3(1023.0f));
+    const uint32_t key = spreadBits(uint32_t(q.x)) | (spreadBits(uint32_t(q.y)) << 1) |
+                         (spreadBits(uint32_t(q.z)) << 2);
+    keyed[t] = (uint64_t(key) << 32) | uint64_t(t);
+  }
+  centroid = {};
+  radixSortByKey(keyed);
+  LargeVector<uint32_t> reordered(indices.size());
+  for (size_t i = 0; i < triangles; ++i) {
+    const size_t t = size_t(keyed[i] & 0xFFFFFFFFu);
+    reordered[3 * i] = indices[3 * t];
+    reordered[3 * i + 1] = indices[3 * t + 1];
+    reordered[3 * i + 2] = indices[3 * t + 2];
   }
   indices.swap(reordered);
+  const size_t count = (triangles + maxTriangles - 1) / maxTriangles;
+  for (size_t c = 0; c < count; ++c) {
+    // Equal runs (within one triangle) rather than full ones and a remainder.
+    const size_t begin = triangles * c / count, end = triangles * (c + 1) / count;
+    chunks.push_back({uint32_t(3 * begin), uint32_t(3 * (end - begin)),
+                      boundsOf(indices.data() + 3 * begin, end - begin)});
+  }
   return chunks;
 }
 

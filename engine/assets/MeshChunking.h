@@ -1,19 +1,20 @@
 #pragma once
 #include <cstdint>
-#include <functional>
 #include <vector>
 
 #include "PackedMesh.h"
+#include "core/LargeAllocator.h"
 
 namespace td {
 
-// Splits a triangle list into spatial chunks of at most `maxTriangles` triangles: recursive
-// median splits of the triangle centroids along the longest axis (a bounding-volume
-// hierarchy's leaves), so each chunk is compact in space and the renderer can cull it.
-// Reorders `indices` in place so each chunk is one contiguous range; returns the chunks with
-// their bounds (from their triangles' corners), in index order. One chunk when small.
-std::vector<MeshChunk> splitIntoChunks(
-    std::vector<uint32_t>& indices, const std::function<const glm::vec3&(uint32_t)>& positionOf,
-    uint32_t maxTriangles);
+// Splits a triangle list into spatial chunks of at most `maxTriangles` triangles: the
+// triangles sorted along a Morton curve of their centroids and cut into equal runs, so each
+// chunk is compact in space and the renderer can cull it. Reorders `indices` in place so each
+// chunk is one contiguous range; returns the chunks with their bounds (from their triangles'
+// corners), in index order. One chunk when small.
+// `vertexPositions[v]` is vertex v's position.
+std::vector<MeshChunk> splitIntoChunks(LargeVector<uint32_t>& indices,
+                                       const LargeVector<glm::vec3>& vertexPositions,
+                                       uint32_t maxTriangles);
 
 }  // namespace td

@@ -54,9 +54,9 @@ struct Corner {
 struct ShapeBuild {
   std::string name;
   int material = -1;
-  std::vector<Corner> corners;
-  std::vector<uint32_t> indices;
-  std::vector<glm::vec3> normalSum;  // parallel to corners once any normal is generated
+  LargeVector<Corner> corners;
+  LargeVector<uint32_t> indices;
+  LargeVector<glm::vec3> normalSum;  // parallel to corners once any normal is generated
 };
 
 // A position's list of the vertices made from it (short: a corner of a voxel world has a few).
@@ -76,12 +76,12 @@ struct ObjParse {
   ProgressThrottle* progress = nullptr;
   std::string error, warnings;
 
-  std::vector<glm::vec3> positions;
-  std::vector<glm::vec2> texcoords;
-  std::vector<glm::vec3> normals;
-  std::vector<uint8_t> normalUsable;  // per vn: finite and not zero length
-  std::vector<int32_t> head;          // per position: first VertexLink, -1 none
-  std::vector<VertexLink> links;
+  LargeVector<glm::vec3> positions;
+  LargeVector<glm::vec2> texcoords;
+  LargeVector<glm::vec3> normals;
+  LargeVector<uint8_t> normalUsable;  // per vn: finite and not zero length
+  LargeVector<int32_t> head;          // per position: first VertexLink, -1 none
+  LargeVector<VertexLink> links;
 
   std::vector<ShapeBuild> shapes;
   std::map<std::pair<std::string, int>, uint32_t> shapeIndex;
@@ -480,9 +480,13 @@ bool loadObjFromMemory(const char* data, size_t size, const std::string& path,
     ps.name = s.name;
     ps.materialIndex = s.material >= 0 && size_t(s.material) < mesh.materials.size() ? s.material : -1;
     ps.bounds = shapeBounds[si];
-    ps.chunks = splitIntoChunks(
-        s.indices, [&](uint32_t v) -> const glm::vec3& { return p.positions[size_t(s.corners[v].v)]; },
-        options.chunkTriangles);
+    if (s.indices.size() / 3 > options.chunkTriangles) {
+      LargeVector<glm::vec3> vertexPositions(s.corners.size());
+      for (size_t i = 0; i < s.corners.size(); ++i) vertexPositions[i] = p.positions[size_t(s.corners[i].v)];
+      ps.chunks = splitIntoChunks(s.indices, vertexPositions, options.chunkTriangles);
+    } else {
+      ps.chunks.push_back({0, uint32_t(s.indices.size()), shapeBounds[si]});
+    }
     chunkMs += msSince(chunkStart);
     const bool tangents =
         options.tangentsForAll ||
@@ -495,7 +499,7 @@ bool loadObjFromMemory(const char* data, size_t size, const std::string& path,
     }
     ps.format = VertexFormat::make(options.encoding, tangents, !uvInUnit);
     ps.vertexCount = uint32_t(s.corners.size());
-    std::vector<uint8_t> vbytes(size_t(ps.vertexCount) * ps.format.stride);
+    ByteBlob vbytes(size_t(ps.vertexCount) * ps.format.stride);
     auto normalOf = [&](size_t i) {
       const Corner& c = s.corners[i];
       return c.vn >= 0 ? p.normals[size_t(c.vn)] : s.normalSum[i];
@@ -511,7 +515,7 @@ bool loadObjFromMemory(const char* data, size_t size, const std::string& path,
         tmp.vertices[i].normal = normalOf(i);
         tmp.vertices[i].uv = uvOf(s.corners[i]);
       }
-      tmp.indices = s.indices;
+      tmp.indices.assign(s.indices.begin(), s.indices.end());
       generateTangents(tmp);
       for (size_t i = 0; i < tmp.vertices.size(); ++i) {
         const Vertex& v = tmp.vertices[i];
@@ -527,7 +531,7 @@ bool loadObjFromMemory(const char* data, size_t size, const std::string& path,
     }
     ps.indexCount = uint32_t(s.indices.size());
     ps.indexSize = ps.vertexCount <= 65535 ? 2 : 4;
-    std::vector<uint8_t> ibytes(size_t(ps.indexCount) * ps.indexSize);
+    ByteBlob ibytes(size_t(ps.indexCount) * ps.indexSize);
     if (ps.indexSize == 2) {
       uint16_t* dst = reinterpret_cast<uint16_t*>(ibytes.data());
       for (size_t i = 0; i < s.indices.size(); ++i) dst[i] = uint16_t(s.indices[i]);

@@ -194,7 +194,7 @@ PackedMesh packMesh(const MeshData& data, VertexEncoding encoding,
     p.bounds = s.bounds;
     p.format = VertexFormat::make(encoding, withTangents, !uvInUnit);
     p.vertexCount = uint32_t(s.vertices.size());
-    std::vector<uint8_t> vbytes(size_t(p.vertexCount) * p.format.stride);
+    ByteBlob vbytes(size_t(p.vertexCount) * p.format.stride);
     for (size_t i = 0; i < s.vertices.size(); ++i) {
       const Vertex& v = s.vertices[i];
       writeVertex(vbytes.data() + i * p.format.stride, p.format, out.grid, v.position, v.normal,
@@ -202,7 +202,7 @@ PackedMesh packMesh(const MeshData& data, VertexEncoding encoding,
     }
     p.indexCount = uint32_t(s.indices.size());
     p.indexSize = p.vertexCount <= 65535 ? 2 : 4;
-    std::vector<uint8_t> ibytes(size_t(p.indexCount) * p.indexSize);
+    ByteBlob ibytes(size_t(p.indexCount) * p.indexSize);
     for (size_t i = 0; i < s.indices.size(); ++i) {
       if (p.indexSize == 2) {
         const uint16_t v = uint16_t(s.indices[i]);

@@ -6,6 +6,7 @@
 
 #include "MeshData.h"
 #include "ObjMaterial.h"
+#include "core/LargeAllocator.h"
 
 namespace td {
 
@@ -73,7 +74,7 @@ struct PackedMesh {
   std::vector<ObjMaterial> materials;
   PositionGrid grid;
   VertexEncoding encoding = VertexEncoding::Exact;
-  std::vector<std::vector<uint8_t>> blobs;
+  std::vector<ByteBlob> blobs;
   std::shared_ptr<const void> keepAlive;
 
   Bounds bounds() const;

@@ -235,6 +235,37 @@ void placeCamera(Scene& scene, const glm::vec3& eye, const glm::vec3& target) {
   t.lookAt(target);
 }
 
+Bounds sceneBounds(Scene& scene) {
+  Bounds all;
+  for (const auto& object : scene.objects()) {
+    const Mesh* mesh = object->getComponent<Mesh>();
+    if (!mesh || !mesh->data()) continue;
+    const Bounds b = mesh->data()->bounds();
+    if (b.empty()) continue;
+    const glm::mat4 m = object->transform().worldMatrix();
+    for (int i = 0; i < 8; ++i) {
+      const glm::vec3 corner(i & 1 ? b.max.x : b.min.x, i & 2 ? b.max.y : b.min.y,
+                             i & 4 ? b.max.z : b.min.z);
+      all.expand(glm::vec3(m * glm::vec4(corner, 1.0f)));
+    }
+  }
+  return all;
+}
+
+void fitClipPlanes(Scene& scene, const Bounds& bounds) {
+  Camera* cam = scene.currentCamera();
+  if (!cam || bounds.empty()) return;
+  const glm::vec3 eye = cam->owner().transform().worldPosition();
+  float farthest = 0.0f;
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 corner(i & 1 ? bounds.max.x : bounds.min.x, i & 2 ? bounds.max.y : bounds.min.y,
+                           i & 4 ? bounds.max.z : bounds.min.z);
+    farthest = std::max(farthest, glm::length(corner - eye));
+  }
+  const float far = std::max(farthest * 1.01f, 1e-3f);
+  cam->setClipPlanes(far * 1e-4f, far);
+}
+
 void frameCamera(Scene& scene, const Bounds& bounds) {
   Camera* cam = scene.currentCamera();
   if (!cam || bounds.empty()) return;

@@ -30,4 +30,11 @@ void addFrameTimeOverlay(Scene& scene);
 // Puts the current camera at `eye`, looking at `target`.
 void placeCamera(Scene& scene, const glm::vec3& eye, const glm::vec3& target);
 
+// The world-space bounds of every mesh in the scene.
+Bounds sceneBounds(Scene& scene);
+
+// Near and far planes that enclose `bounds` from where the current camera stands (far just
+// past the farthest corner, near at far/10000: 24-bit depth keeps that ratio artefact-free).
+void fitClipPlanes(Scene& scene, const Bounds& bounds);
+
 }  // namespace td

@@ -21,8 +21,8 @@ namespace fs = std::filesystem;
 
 // Test processes run in parallel: the pid keeps their folders apart.
 fs::path tempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("teardrop-city-" + name + "-" + std::to_string(getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("teardrop-city-" + name + "-" + std::to_string(getpid()));
   fs::remove_all(dir);
   return dir;
 }
@@ -46,7 +46,7 @@ struct ObjSummary {
   std::vector<std::array<double, 3>> positions, normals;
   size_t texcoords = 0, faces = 0, objects = 0;
   std::set<std::string> mtllibs, materials;
-  int badFaces = 0;  // wrong corner count, index out of range, or not v/vt/vn
+  int badFaces = 0;       // wrong corner count, index out of range, or not v/vt/vn
   int mirroredFaces = 0;  // the winding's normal disagrees with the face's vn
   bool texcoordsInside = true;
 };
@@ -230,8 +230,8 @@ TEST(CityGenerator, TinyobjloaderReadsTheQuads) {
   std::vector<tinyobj::material_t> materials;
   std::string warn, err;
   const std::string obj = (dir / "city.obj").string(), base = dir.string() + "/";
-  ASSERT_TRUE(tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, obj.c_str(),
-                               base.c_str(), /*triangulate=*/false))
+  ASSERT_TRUE(tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, obj.c_str(), base.c_str(),
+                               /*triangulate=*/false))
       << err;
   EXPECT_TRUE(warn.empty()) << warn;
   EXPECT_EQ(attrib.vertices.size() / 3, stats.positions);
@@ -254,9 +254,9 @@ TEST(CityGenerator, ReportsGenerateAndWriteProgress) {
   std::map<std::string, ProgressEvent> last;
   CityStats stats;
   std::string error;
-  ASSERT_TRUE(generateCity({0.004, 1}, dir.string(), &stats, error,
-                           [&](const ProgressEvent& e) { last[e.stage] = e; }))
-      << error;
+  ASSERT_TRUE(generateCity({0.004, 1}, dir.string(), &stats, error, [&](const ProgressEvent& e) {
+    last[e.stage] = e;
+  })) << error;
   ASSERT_TRUE(last.count("generate"));
   EXPECT_STREQ(last["generate"].unit, "tiles");
   EXPECT_EQ(last["generate"].done, last["generate"].total);
@@ -293,8 +293,8 @@ TEST(CityGenerator, FailedObjWriteLeavesNoTemporaryOrHalfFile) {
 
 TEST(CityGenerator, RejectsScalesOutsideTheRange) {
   const fs::path dir = tempDir("badscale");
-  for (double scale : {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity(),
-                       kMaxCityScale * 2}) {
+  for (double scale :
+       {0.0, -1.0, std::nan(""), std::numeric_limits<double>::infinity(), kMaxCityScale * 2}) {
     std::string error;
     EXPECT_FALSE(generateCity({scale, 1}, dir.string(), nullptr, error)) << scale;
     EXPECT_NE(error.find("scale"), std::string::npos) << error;
