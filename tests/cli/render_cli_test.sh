@@ -30,8 +30,45 @@ node -e '
   --out "$out/cli_cube_$api.png" --stats "$out/cli_cube_$api.json" 2>/dev/null || fail "--model"
 node -e '
   const s = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8"));
-  if (s.load.triangles !== 12 || !(s.load.total_ms >= 0)) throw new Error("load report");
+  const l = s.load;
+  if (l.triangles !== 12 || !(l.total_ms >= 0)) throw new Error("load report");
+  for (const k of ["vertices", "dropped", "repaired", "positions", "chunks", "encoding", "gpu_bytes"])
+    if (!(k in l)) throw new Error("load lacks " + k);
+  for (const k of ["read", "parse", "normals", "chunks", "pack"])
+    if (!(l.stages_ms[k] >= 0)) throw new Error("load lacks stage " + k);
+  if (l.source !== "obj" || l.dropped !== 0) throw new Error("load source/dropped");
 ' "$out/cli_cube_$api.json" || fail "load report"
+
+# gen-city -> convert -> render from the cache: the generated town goes through the same loader
+# as any OBJ, and its cache renders the same picture.
+city="$out/city_$api"
+rm -rf "$city"
+"$bin" gen-city --quiet --scale 0.002 --out "$city" >/dev/null || fail "gen-city"
+for f in city.obj city.mtl city_atlas.png; do [ -s "$city/$f" ] || fail "gen-city wrote no $f"; done
+"$bin" convert --quiet "$city/city.obj" "$city/city-copy.tdmesh" || fail "convert"
+"$bin" render --api "$api" --model "$city/city.obj" --cache off --size 160x90 \
+  --out "$city/from_obj.png" --stats "$city/from_obj.json" 2>/dev/null || fail "render the city OBJ"
+"$bin" render --api "$api" --model "$city/city-copy.tdmesh" --size 160x90 \
+  --out "$city/from_cache.png" --stats "$city/from_cache.json" 2>/dev/null || fail "render the cache"
+"$bin" compare "$city/from_obj.png" "$city/from_cache.png" --max-channel 0 --max-fraction 0 \
+  || fail "the cache renders differently from its OBJ"
+node -e '
+  const a = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8")).load;
+  const b = JSON.parse(require("fs").readFileSync(process.argv[2], "utf8")).load;
+  if (b.source !== "cache" || a.source !== "obj") throw new Error("sources " + a.source + " " + b.source);
+  if (a.triangles !== b.triangles || a.vertices !== b.vertices || a.positions !== b.positions)
+    throw new Error("counts differ");
+  if (a.materials !== 4) throw new Error("city materials " + a.materials);
+' "$city/from_obj.json" "$city/from_cache.json" || fail "cache load report"
+# A truncated cache is refused by name; the good one beside it is not touched by a failed convert.
+head -c 1000 "$city/city-copy.tdmesh" > "$city/cut.tdmesh"
+if "$bin" render --api "$api" --model "$city/cut.tdmesh" 2>"$city/err.txt"; then fail "truncated cache rendered"; fi
+grep -q "cut.tdmesh: truncated" "$city/err.txt" || fail "truncated-cache error: $(cat "$city/err.txt")"
+cp "$city/city-copy.tdmesh" "$city/keep.tdmesh"
+if "$bin" convert --quiet "$testdata/obj/tinyobjloader-models/issue-140-zero-face-idx.obj" "$city/keep.tdmesh" 2>/dev/null; then
+  fail "a malformed OBJ converted"; fi
+cmp -s "$city/city-copy.tdmesh" "$city/keep.tdmesh" || fail "a failed convert changed the existing cache"
+if "$bin" gen-city --scale -1 --out "$city/x" 2>/dev/null; then fail "gen-city accepted scale -1"; fi
 
 # Bad input: an error naming the file (and line), a non-zero exit, no crash, no output written.
 rm -f "$out/never.png"
