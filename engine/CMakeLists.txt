@@ -6,6 +6,7 @@ add_library(teardrop_engine STATIC
   core/Image.cpp
   core/ImageCompare.cpp
   core/Json.cpp
+  core/JsonReader.cpp
   core/LargeAllocator.cpp
   core/Checksum.cpp
   core/Log.cpp
@@ -14,7 +15,9 @@ add_library(teardrop_engine STATIC
   core/StbImplementation.cpp
   scene/Camera.cpp
   scene/FrameTimeOverlay.cpp
+  scene/FPSController.cpp
   scene/GameObject.cpp
+  scene/Input.cpp
   scene/Mesh.cpp
   scene/Scene.cpp
   scene/Script.cpp
@@ -60,6 +63,7 @@ add_library(teardrop_engine STATIC
   text/FontAtlas.cpp
   text/StbTruetypeImplementation.cpp
   scenes/BuiltinScenes.cpp
+  scenes/SceneFile.cpp
 )
 target_include_directories(teardrop_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(teardrop_engine PUBLIC teardrop_platform)

@@ -1,5 +1,8 @@
 #include "Engine.h"
 
+#include "render/Renderer.h"
+#include "scene/Mesh.h"
+
 #include "core/Clock.h"
 #include "core/Log.h"
 #include "platform/MainLoop.h"
@@ -22,6 +25,29 @@ void Engine::fail(const std::string& message) {
   quitRequested_ = true;
 }
 
+void Engine::createRenderer() {
+  renderer_ = std::make_unique<SceneRenderer>(
+      context_->capabilities(),
+      options_.shaderDirectory.empty() ? platform::shaderDirectory() : options_.shaderDirectory);
+  renderer_->setLinearOutput(context_->hasFloatOutput());
+  renderer_->setPath(options_.renderPath);
+  renderer_->setVisMode(options_.visMode);
+  renderer_->setSsao(options_.ssao);
+  renderer_->setGBufferLayout(options_.gbufferLayout);
+}
+
+void Engine::recreateGpuResources() {
+  if (!context_) return;
+  // Meshes and textures first: their GPU objects are accounted in the renderer's memory.
+  for (const auto& object : scene_->objects()) {
+    if (Mesh* mesh = object->getComponent<Mesh>()) mesh->releaseGpu();
+    if (Renderer* r = object->getComponent<Renderer>())
+      for (const auto& m : r->materials())
+        if (m) m->releaseTextures();
+  }
+  createRenderer();  // programs, targets, uniform blocks, the text atlas: all made anew
+}
+
 int Engine::run() {
   std::string error;
   context_ = platform::createContext(options_.context, error);
@@ -31,13 +57,7 @@ int Engine::run() {
   }
   const platform::Capabilities& caps = context_->capabilities();
   log::info() << caps.describe();
-  renderer_ = std::make_unique<SceneRenderer>(
-      caps, options_.shaderDirectory.empty() ? platform::shaderDirectory() : options_.shaderDirectory);
-  renderer_->setLinearOutput(context_->hasFloatOutput());
-  renderer_->setPath(options_.renderPath);
-  renderer_->setVisMode(options_.visMode);
-  renderer_->setSsao(options_.ssao);
-  renderer_->setGBufferLayout(options_.gbufferLayout);
+  createRenderer();
   stats_.api = platform::apiName(caps.api);
   stats_.renderer = renderPathName(options_.renderPath);
   if (options_.renderPath != RenderPath::Forward) stats_.visMode = visModeName(options_.visMode);
@@ -57,6 +77,10 @@ bool Engine::frame() {
   if (quitRequested_) return false;
   if (!context_->pollEvents()) return false;
   const int64_t start = monotonicNs();
+  if (renderingPaused_) {
+    lastFrameStartNs_ = start;  // no time passes while paused: no jump when it resumes
+    return true;
+  }
   if (options_.fixedDeltaTime > 0) {
     deltaTime_ = options_.fixedDeltaTime;
   } else {
@@ -65,8 +89,14 @@ bool Engine::frame() {
   lastFrameStartNs_ = start;
   deltaTime_ *= timeScale_;
 
+  input_.beginFrame();
+  inputEvents_.clear();
+  context_->drainInputEvents(inputEvents_);
+  for (const platform::InputEvent& e : inputEvents_) input_.apply(e);
+
   scene_->updateScripts(deltaTime_);
   update();
+  if (std::optional<bool> lock = input_.takeCursorLockRequest()) context_->setCursorLocked(*lock);
   if (quitRequested_) return false;
 
   std::vector<std::string> reloadErrors;

@@ -6,6 +6,7 @@
 #include "platform/Context.h"
 #include "render/SceneRenderer.h"
 #include "render/FrameStats.h"
+#include "scene/Input.h"
 #include "scene/Scene.h"
 
 namespace td {
@@ -31,8 +32,10 @@ struct EngineOptions {
 //   create context -> setup() -> every frame { scripts, update(), render, present } -> clean()
 class Engine {
  public:
-  Engine() = default;
-  explicit Engine(EngineOptions options) : options_(std::move(options)) {}
+  Engine() { scene_->setInput(&input_); }
+  explicit Engine(EngineOptions options) : options_(std::move(options)) {
+    scene_->setInput(&input_);
+  }
   virtual ~Engine();
   Engine(const Engine&) = delete;
   Engine& operator=(const Engine&) = delete;
@@ -53,8 +56,13 @@ class Engine {
   GameObject& createObject(const std::string& name = "GameObject") {
     return scene_->createObject(name);
   }
+  // Keyboard and mouse this frame, fed from the context's events before the scripts run;
+  // cursor-lock requests made during the frame reach the context at its end.
+  Input& input() { return input_; }
   EngineOptions& options() { return options_; }
   platform::Context* context() const { return context_.get(); }
+  // The renderer (null before run() created it): its settings may change between frames.
+  SceneRenderer* renderer() const { return renderer_.get(); }
   const RunStats& stats() const { return stats_; }
 
   void quit() { quitRequested_ = true; }
@@ -64,6 +72,13 @@ class Engine {
   int reloadShaders();
   // Reports of hot-reload failures since the run began (the last good program was kept).
   const std::vector<std::string>& shaderErrors() const { return shaderErrors_; }
+  // Makes every GPU resource again (after the GL context was lost and restored: the old
+  // objects are gone with it): the renderer with its programs and targets, every mesh's
+  // buffers and every material's textures (on next use). The scene itself is untouched.
+  void recreateGpuResources();
+  // While paused no frame is rendered (a lost context); scripts and time stand still too.
+  void setRenderingPaused(bool paused) { renderingPaused_ = paused; }
+
   // Ends the run with exit code 1 after logging `message` (fatal errors in setup or update).
   void fail(const std::string& message);
   bool failed() const { return failed_; }
@@ -83,6 +98,7 @@ class Engine {
 
  private:
   bool frame();
+  void createRenderer();
   int finish();
 
   EngineOptions options_;
@@ -90,7 +106,9 @@ class Engine {
   // the renderer, then the context they were created in.
   std::unique_ptr<platform::Context> context_;
   std::unique_ptr<SceneRenderer> renderer_;
+  Input input_;  // before scene_: it outlives the scripts that hold it
   std::unique_ptr<Scene> scene_ = std::make_unique<Scene>();
+  std::vector<platform::InputEvent> inputEvents_;  // reused each frame
   RunStats stats_;
   double deltaTime_ = 0.0;
   double timeScale_ = 1.0;
@@ -100,6 +118,7 @@ class Engine {
   std::string lastError_;
   std::vector<std::string> shaderErrors_;
   bool quitRequested_ = false, failed_ = false, deleteWhenFinished_ = false;
+  bool renderingPaused_ = false;
 };
 
 // Parses the platform flags (--api, --disable-extensions and their environment variables) and

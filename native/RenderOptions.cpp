@@ -6,6 +6,7 @@
 #include "core/Log.h"
 #include "core/Progress.h"
 #include "scenes/BuiltinScenes.h"
+#include "scenes/SceneFile.h"
 
 namespace td::cli {
 
@@ -148,7 +149,7 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
 }
 
 bool buildRequestedScene(const RenderOptions& o, Scene& scene, std::string& loadJson,
-                         std::string& error) {
+                         std::string& error, Engine* engine) {
   std::string model = o.model;
   if (model.empty() && (endsWith(o.scene, ".obj") || endsWith(o.scene, ".tdmesh")))
     model = o.scene;
@@ -166,6 +167,40 @@ bool buildRequestedScene(const RenderOptions& o, Scene& scene, std::string& load
       from = nl + 1;
     }
     loadJson = report.toJson();
+  } else if (endsWith(o.scene, ".json")) {
+    SceneFileSettings settings;
+    ModelLoadOptions load = o.load;
+    load.obj.progress = terminalProgressBar();
+    if (!loadSceneFile(o.scene, scene, settings, error, load)) return false;
+    for (const auto& w : settings.warnings) log::warning() << w;
+    for (const auto& r : settings.models) log::info() << "loaded " << r.summary();
+    // The statistics' "load": the report of the file's model, or an array when it has several.
+    if (settings.models.size() == 1) loadJson = settings.models[0].toJson();
+    if (settings.models.size() > 1) {
+      loadJson.assign(1, '[');  // not = "[": GCC 12 -Wrestrict false positive
+      for (size_t i = 0; i < settings.models.size(); ++i) {
+        if (i) loadJson += ',';
+        loadJson += settings.models[i].toJson();
+      }
+      loadJson += ']';
+    }
+    // The engine is running (this is its setup()), so the file's path and view go to the
+    // camera, which the renderer reads each frame. --renderer deferred|ssao or --vis on the
+    // command line win over the file; the default (forward, lit) cannot be told from an
+    // explicit "--renderer forward", so then the file decides.
+    if (o.engine.renderPath == RenderPath::Forward && o.engine.visMode == VisMode::Lit && engine &&
+        engine->renderer()) {
+      applySceneFileSettings(settings, engine->options(), *engine->renderer());
+    } else if (o.engine.renderPath == RenderPath::Forward && o.engine.visMode == VisMode::Lit) {
+      const std::vector<std::string> late = applySceneFileSettings(settings, scene);
+      if (!late.empty()) {
+        auto warning = log::warning();
+        warning << o.scene << ":";
+        for (const auto& n : late) warning << " " << n;
+        warning << " must be chosen before the engine starts; not applied (use --gbuffer, "
+                   "--ao-samples, --ao-radius)";
+      }
+    }
   } else if (!buildBuiltinScene(o.scene, scene, error)) {
     return false;
   }

@@ -29,7 +29,9 @@ struct RenderOptions {
 bool parseRenderOptions(std::vector<std::string> args, RenderOptions& out, std::string& error);
 
 // Builds the scene the options ask for into `scene`; `loadJson` receives the load report.
+// `engine`, when given, is the running engine: a scene file's renderer settings then all apply
+// to it (else only its path and view, through the camera).
 bool buildRequestedScene(const RenderOptions& o, Scene& scene, std::string& loadJson,
-                         std::string& error);
+                         std::string& error, Engine* engine = nullptr);
 
 }  // namespace td::cli

@@ -12,6 +12,8 @@
 #include "core/Image.h"
 #include "core/ImageCompare.h"
 #include "core/Log.h"
+#include "scene/Camera.h"
+#include "scene/FPSController.h"
 
 namespace {
 
@@ -36,7 +38,7 @@ class RenderApp final : public Engine {
  protected:
   void setup() override {
     std::string error;
-    if (!cli::buildRequestedScene(opts_, scene(), loadJson_, error)) fail(error);
+    if (!cli::buildRequestedScene(opts_, scene(), loadJson_, error, this)) fail(error);
   }
 
   void clean() override {
@@ -81,7 +83,16 @@ class ViewApp final : public Engine {
  protected:
   void setup() override {
     std::string error, loadJson;
-    if (!cli::buildRequestedScene(opts_, scene(), loadJson, error)) fail(error);
+    if (!cli::buildRequestedScene(opts_, scene(), loadJson, error, this)) {
+      fail(error);
+      return;
+    }
+    // Walk the scene from where it was framed: the controller starts from the camera's view.
+    if (Camera* camera = scene().currentCamera()) {
+      camera->owner().addComponent<FPSController>(input());
+      log::info() << "controls: click to look, WASD move, Space/C up/down, Shift run, "
+                     "Esc release (Esc again quits)";
+    }
   }
 
  private:
@@ -97,7 +108,7 @@ int usage(FILE* to) {
       "  compare  A.png B.png [--max-channel N] [--max-fraction F]: exit 0 when they match\n"
       "  convert  IN.obj OUT.tdmesh [--compact]: write the binary mesh cache\n"
       "  gen-city --scale S --out DIR [--seed N] [--quiet]: write the generated city (OBJ+MTL+PNG)\n"
-      "options: --scene NAME|FILE.obj  --model FILE.obj|FILE.tdmesh  --camera ex,ey,ez,tx,ty,tz\n"
+      "options: --scene NAME|FILE.obj|FILE.json  --model FILE.obj|FILE.tdmesh  --camera ex,ey,ez,tx,ty,tz\n"
       "         --compact (quantised vertices)  --cache off|read|write (the .tdmesh beside an OBJ)\n"
       "         --api gl|gles  --disable-extensions A,B  --renderer forward|deferred|ssao\n"
       "         --vis lit|normals|positions|albedo|material|ao  --ao-samples N  --ao-radius R\n"

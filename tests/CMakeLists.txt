@@ -6,6 +6,9 @@ add_executable(teardrop_unit_tests
   unit/CameraTest.cpp
   unit/CityGeneratorTest.cpp
   unit/FontAtlasTest.cpp
+  unit/FPSControllerTest.cpp
+  unit/InputTest.cpp
+  unit/JsonReaderTest.cpp
   unit/DdsTest.cpp
   unit/GBufferEncodingTest.cpp
   unit/MaterialTest.cpp
@@ -14,6 +17,7 @@ add_executable(teardrop_unit_tests
   unit/ObjLoaderTest.cpp
   unit/PlatformOptionsTest.cpp
   unit/RenderGraphTest.cpp
+  unit/SceneFileTest.cpp
   unit/SceneTest.cpp
   unit/ShaderSourceTest.cpp
   unit/SupportTest.cpp

@@ -30,22 +30,11 @@ void radixSortByKey(LargeVector<uint64_t>& values) {
 
 }  // namespace
 
-std::vector<MeshChunk> splitIntoChunks(LargeVector<uint32_t>& indices,
-                                       const LargeVector<glm::vec3>& vertexPositions,
-                                       uint32_t maxTriangles) {
+void sortTrianglesSpatially(LargeVector<uint32_t>& indices,
+                            const LargeVector<glm::vec3>& vertexPositions) {
   const size_t triangles = indices.size() / 3;
-  std::vector<MeshChunk> chunks;
+  if (triangles < 2) return;
   const glm::vec3* pos = vertexPositions.data();
-  auto boundsOf = [&](const uint32_t* tri, size_t count) {
-    Bounds b;
-    for (size_t i = 0; i < count * 3; ++i) b.expand(pos[tri[i]]);
-    return b;
-  };
-  maxTriangles = std::max<uint32_t>(maxTriangles, 1);
-  if (triangles <= maxTriangles) {
-    chunks.push_back({0, uint32_t(indices.size()), boundsOf(indices.data(), triangles)});
-    return chunks;
-  }
   // Triangles in Morton (Z-curve) order of their centroids, then cut into runs: a run of the
   // curve is a union of few octree cells, so each chunk is compact in space. One O(n) sort,
   // the way linear BVH builders order primitives.
@@ -65,7 +54,7 @@ std::vector<MeshChunk> splitIntoChunks(LargeVector<uint32_t>& indices,
                          (spreadBits(uint32_t(q.z)) << 2);
     keyed[t] = (uint64_t(key) << 32) | uint64_t(t);
   }
-  centroid = {};
+  releaseMemory(centroid);
   radixSortByKey(keyed);
   LargeVector<uint32_t> reordered(indices.size());
   for (size_t i = 0; i < triangles; ++i) {
@@ -75,6 +64,25 @@ std::vector<MeshChunk> splitIntoChunks(LargeVector<uint32_t>& indices,
     reordered[3 * i + 2] = indices[3 * t + 2];
   }
   indices.swap(reordered);
+}
+
+std::vector<MeshChunk> splitIntoChunks(LargeVector<uint32_t>& indices,
+                                       const LargeVector<glm::vec3>& vertexPositions,
+                                       uint32_t maxTriangles) {
+  const size_t triangles = indices.size() / 3;
+  std::vector<MeshChunk> chunks;
+  const glm::vec3* pos = vertexPositions.data();
+  auto boundsOf = [&](const uint32_t* tri, size_t count) {
+    Bounds b;
+    for (size_t i = 0; i < count * 3; ++i) b.expand(pos[tri[i]]);
+    return b;
+  };
+  maxTriangles = std::max<uint32_t>(maxTriangles, 1);
+  if (triangles <= maxTriangles) {
+    chunks.push_back({0, uint32_t(indices.size()), boundsOf(indices.data(), triangles)});
+    return chunks;
+  }
+  sortTrianglesSpatially(indices, vertexPositions);
   const size_t count = (triangles + maxTriangles - 1) / maxTriangles;
   for (size_t c = 0; c < count; ++c) {
     // Equal runs (within one triangle) rather than full ones and a remainder.

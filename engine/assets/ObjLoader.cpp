@@ -84,8 +84,12 @@ struct ObjParse {
   LargeVector<VertexLink> links;
 
   std::vector<ShapeBuild> shapes;
-  std::map<std::pair<std::string, int>, uint32_t> shapeIndex;
+  std::map<std::pair<uint32_t, int>, uint32_t> shapeIndex;  // (object serial, material)
   std::string objectName;
+  uint32_t objectSerial = 0;
+  size_t objectFirstShape = 0;  // the first shape of the current object
+  const MappedFile* mapping = nullptr;  // to give parsed pages back (null: bytes in memory)
+  size_t released = 0;
   int material = -1;
   int32_t current = -1;  // index into shapes, -1: pick on next face
 
@@ -139,7 +143,7 @@ struct ObjParse {
 
   uint32_t shapeFor() {
     if (current >= 0) return uint32_t(current);
-    const auto key = std::make_pair(objectName, material);
+    const auto key = std::make_pair(objectSerial, material);
     auto [it, inserted] = shapeIndex.try_emplace(key, uint32_t(shapes.size()));
     if (inserted) {
       ShapeBuild s;
@@ -149,6 +153,18 @@ struct ObjParse {
     }
     current = int32_t(it->second);
     return it->second;
+  }
+
+  // A new `o`/`g` starts: the finished object's vertices can never be shared again (its shapes
+  // are keyed by its serial), so their links go; the dedup table stays as small as one object.
+  void startObject(std::string name) {
+    for (size_t si = objectFirstShape; si < shapes.size(); ++si)
+      for (const Corner& c : shapes[si].corners) head[size_t(c.v)] = -1;
+    links.clear();
+    objectFirstShape = shapes.size();
+    ++objectSerial;
+    objectName = std::move(name);
+    current = -1;
   }
 
   uint32_t vertexFor(uint32_t shapeId, const Corner& c) {
@@ -186,8 +202,15 @@ struct ObjParse {
     scanSmoothing();
     ++report.faces;
     ++faceCounter;
-    if ((faceCounter & 0xFFF) == 0 && progress)
-      progress->report("parse", uint64_t(buf->position() - begin), size);
+    if ((faceCounter & 0xFFF) == 0) {
+      const size_t at = size_t(buf->position() - begin);
+      if (progress) progress->report("parse", at, size);
+      // The parser never looks back: parsed pages of a mapped file go back to the page cache.
+      if (mapping && at > released + (size_t(32) << 20)) {
+        released = at - (size_t(1) << 20);
+        mapping->releaseBefore(released);
+      }
+    }
     if (n < 3) {
       ++report.droppedFaces;
       return;
@@ -327,15 +350,21 @@ ObjMaterial toObjMaterial(const tinyobj::material_t& t, const std::string& folde
 
 }  // namespace
 
+bool loadObjBytes(const char* data, size_t size, const std::string& path,
+                  const ObjLoadOptions& options, PackedMesh& out, std::string& error,
+                  ObjLoadReport* reportOut, const std::string* materialText,
+                  const MappedFile* mapping);
+
 bool loadObjPacked(const std::string& path, const ObjLoadOptions& options, PackedMesh& out,
                    std::string& error, ObjLoadReport* reportOut) {
   const int64_t start = monotonicNs();
-  std::shared_ptr<const MappedFile> file = MappedFile::open(path, error);
+  // Not prefaulted: the parse reads it once, front to back, and gives pages back as it goes.
+  std::shared_ptr<const MappedFile> file = MappedFile::open(path, error, false);
   if (!file) return false;
   const double readMs = msSince(start);
   ObjLoadReport report;
-  if (!loadObjFromMemory(reinterpret_cast<const char*>(file->data()), file->size(), path, options,
-                         out, error, &report))
+  if (!loadObjBytes(reinterpret_cast<const char*>(file->data()), file->size(), path, options,
+                    out, error, &report, nullptr, file.get()))
     return false;
   report.readMs = readMs;
   report.milliseconds = msSince(start);
@@ -346,8 +375,16 @@ bool loadObjPacked(const std::string& path, const ObjLoadOptions& options, Packe
 bool loadObjFromMemory(const char* data, size_t size, const std::string& path,
                        const ObjLoadOptions& options, PackedMesh& out, std::string& error,
                        ObjLoadReport* reportOut, const std::string* materialText) {
+  return loadObjBytes(data, size, path, options, out, error, reportOut, materialText, nullptr);
+}
+
+bool loadObjBytes(const char* data, size_t size, const std::string& path,
+                  const ObjLoadOptions& options, PackedMesh& out, std::string& error,
+                  ObjLoadReport* reportOut, const std::string* materialText,
+                  const MappedFile* mapping) {
   const int64_t start = monotonicNs();
   ObjParse p;
+  p.mapping = mapping;
   p.path = path;
   p.folder = folderOf(path);
   p.report.file = path;
@@ -405,13 +442,10 @@ bool loadObjFromMemory(const char* data, size_t size, const std::string& path,
   };
   cb.group_cb = [](void* u, const char** names, int n) {
     auto& q = *static_cast<ObjParse*>(u);
-    if (n > 0 && names && names[0]) q.objectName = names[0];
-    q.current = -1;
+    q.startObject(n > 0 && names && names[0] ? names[0] : q.objectName);
   };
   cb.object_cb = [](void* u, const char* name) {
-    auto& q = *static_cast<ObjParse*>(u);
-    q.objectName = name ? name : "";
-    q.current = -1;
+    static_cast<ObjParse*>(u)->startObject(name ? name : "");
   };
   RecordingMaterialReader fileReader(p);
   std::istringstream materialStream(materialText ? *materialText : std::string());
@@ -428,8 +462,8 @@ bool loadObjFromMemory(const char* data, size_t size, const std::string& path,
   }
   progress.report("parse", p.size, p.size);
   if (!err.empty()) p.warnings += path + ": " + err;
-  p.head = {};
-  p.links = {};
+  releaseMemory(p.head);
+  releaseMemory(p.links);
 
   ObjLoadReport& rep = p.report;
   rep.positions = p.positions.size();
@@ -475,31 +509,18 @@ bool loadObjFromMemory(const char* data, size_t size, const std::string& path,
   for (size_t si = 0; si < p.shapes.size(); ++si) {
     ShapeBuild& s = p.shapes[si];
     if (s.indices.empty()) continue;
-    const int64_t chunkStart = monotonicNs();
-    PackedShape ps;
-    ps.name = s.name;
-    ps.materialIndex = s.material >= 0 && size_t(s.material) < mesh.materials.size() ? s.material : -1;
-    ps.bounds = shapeBounds[si];
-    if (s.indices.size() / 3 > options.chunkTriangles) {
-      LargeVector<glm::vec3> vertexPositions(s.corners.size());
-      for (size_t i = 0; i < s.corners.size(); ++i) vertexPositions[i] = p.positions[size_t(s.corners[i].v)];
-      ps.chunks = splitIntoChunks(s.indices, vertexPositions, options.chunkTriangles);
-    } else {
-      ps.chunks.push_back({0, uint32_t(s.indices.size()), shapeBounds[si]});
-    }
-    chunkMs += msSince(chunkStart);
+    const int materialIndex =
+        s.material >= 0 && size_t(s.material) < mesh.materials.size() ? s.material : -1;
     const bool tangents =
         options.tangentsForAll ||
-        (ps.materialIndex >= 0 && !mesh.materials[size_t(ps.materialIndex)].bumpMap.empty());
+        (materialIndex >= 0 && !mesh.materials[size_t(materialIndex)].bumpMap.empty());
     bool uvInUnit = true;
     for (const Corner& c : s.corners) {
       if (c.vt < 0) continue;
       const glm::vec2 t = p.texcoords[size_t(c.vt)];
       uvInUnit = uvInUnit && t.x >= 0.0f && t.x <= 1.0f && t.y >= 0.0f && t.y <= 1.0f;
     }
-    ps.format = VertexFormat::make(options.encoding, tangents, !uvInUnit);
-    ps.vertexCount = uint32_t(s.corners.size());
-    ByteBlob vbytes(size_t(ps.vertexCount) * ps.format.stride);
+    const VertexFormat format = VertexFormat::make(options.encoding, tangents, !uvInUnit);
     auto normalOf = [&](size_t i) {
       const Corner& c = s.corners[i];
       return c.vn >= 0 ? p.normals[size_t(c.vn)] : s.normalSum[i];
@@ -507,49 +528,106 @@ bool loadObjFromMemory(const char* data, size_t size, const std::string& path,
     auto uvOf = [&](const Corner& c) {
       return c.vt >= 0 ? p.texcoords[size_t(c.vt)] : glm::vec2(0.0f);
     };
+    auto positionOf = [&](uint32_t v) -> const glm::vec3& { return p.positions[size_t(s.corners[v].v)]; };
+    // Tangents need the whole shape's triangles; computed once, before the split.
+    MeshShape withTangents;
     if (tangents) {
-      MeshShape tmp;
-      tmp.vertices.resize(s.corners.size());
+      withTangents.vertices.resize(s.corners.size());
       for (size_t i = 0; i < s.corners.size(); ++i) {
-        tmp.vertices[i].position = p.positions[size_t(s.corners[i].v)];
-        tmp.vertices[i].normal = normalOf(i);
-        tmp.vertices[i].uv = uvOf(s.corners[i]);
+        withTangents.vertices[i].position = positionOf(uint32_t(i));
+        withTangents.vertices[i].normal = normalOf(i);
+        withTangents.vertices[i].uv = uvOf(s.corners[i]);
       }
-      tmp.indices.assign(s.indices.begin(), s.indices.end());
-      generateTangents(tmp);
-      for (size_t i = 0; i < tmp.vertices.size(); ++i) {
-        const Vertex& v = tmp.vertices[i];
-        writeVertex(vbytes.data() + i * ps.format.stride, ps.format, mesh.grid, v.position,
-                    v.normal, v.uv, v.tangent);
-      }
-    } else {
-      const glm::vec4 noTangent(1.0f, 0.0f, 0.0f, 1.0f);
-      for (size_t i = 0; i < s.corners.size(); ++i)
-        writeVertex(vbytes.data() + i * ps.format.stride, ps.format, mesh.grid,
-                    p.positions[size_t(s.corners[i].v)], normalOf(i), uvOf(s.corners[i]),
-                    noTangent);
+      withTangents.indices.assign(s.indices.begin(), s.indices.end());
+      generateTangents(withTangents);
     }
-    ps.indexCount = uint32_t(s.indices.size());
-    ps.indexSize = ps.vertexCount <= 65535 ? 2 : 4;
-    ByteBlob ibytes(size_t(ps.indexCount) * ps.indexSize);
-    if (ps.indexSize == 2) {
-      uint16_t* dst = reinterpret_cast<uint16_t*>(ibytes.data());
-      for (size_t i = 0; i < s.indices.size(); ++i) dst[i] = uint16_t(s.indices[i]);
-    } else {
-      std::memcpy(ibytes.data(), s.indices.data(), ibytes.size());
+    auto writeShapeVertex = [&](uint8_t* dst, uint32_t v) {
+      if (tangents) {
+        const Vertex& x = withTangents.vertices[v];
+        writeVertex(dst, format, mesh.grid, x.position, x.normal, x.uv, x.tangent);
+      } else {
+        writeVertex(dst, format, mesh.grid, positionOf(v), normalOf(v), uvOf(s.corners[v]),
+                    glm::vec4(1.0f, 0.0f, 0.0f, 1.0f));
+      }
+    };
+
+    // GPU pieces: at most 65535 vertices (so 16-bit indices, which WebGL2 draws without an
+    // extension and which halve the index memory) and at most chunkTriangles triangles, cut
+    // from the triangles in spatial order so each piece is compact and can be culled.
+    const int64_t chunkStart = monotonicNs();
+    const size_t triangles = s.indices.size() / 3;
+    const bool split = s.corners.size() > 65535 || triangles > options.chunkTriangles;
+    if (split) {
+      LargeVector<glm::vec3> vertexPositions(s.corners.size());
+      for (size_t i = 0; i < s.corners.size(); ++i) vertexPositions[i] = positionOf(uint32_t(i));
+      sortTrianglesSpatially(s.indices, vertexPositions);
+    }
+    chunkMs += msSince(chunkStart);
+    const uint32_t maxTriangles = std::max<uint32_t>(options.chunkTriangles, 1);
+    LargeVector<uint32_t> stamp(split ? s.corners.size() : 0, UINT32_MAX), local(stamp.size());
+    std::vector<uint32_t> pieceVertices;
+    std::vector<uint16_t> pieceIndices;
+    size_t t = 0;
+    for (uint32_t piece = 0; t < triangles; ++piece) {
+      pieceVertices.clear();
+      pieceIndices.clear();
+      if (!split) {
+        pieceVertices.resize(s.corners.size());
+        for (size_t i = 0; i < pieceVertices.size(); ++i) pieceVertices[i] = uint32_t(i);
+        pieceIndices.assign(s.indices.begin(), s.indices.end());
+        t = triangles;
+      } else {
+        for (const size_t first = t; t < triangles && t - first < maxTriangles; ++t) {
+          int fresh = 0;
+          for (int k = 0; k < 3; ++k) {
+            const uint32_t v = s.indices[3 * t + size_t(k)];
+            if (stamp[v] != piece) {
+              // Count each new vertex once even when a triangle repeats it.
+              bool seen = false;
+              for (int j = 0; j < k; ++j) seen = seen || s.indices[3 * t + size_t(j)] == v;
+              fresh += seen ? 0 : 1;
+            }
+          }
+          if (pieceVertices.size() + size_t(fresh) > 65535) break;
+          for (int k = 0; k < 3; ++k) {
+            const uint32_t v = s.indices[3 * t + size_t(k)];
+            if (stamp[v] != piece) {
+              stamp[v] = piece;
+              local[v] = uint32_t(pieceVertices.size());
+              pieceVertices.push_back(v);
+            }
+            pieceIndices.push_back(uint16_t(local[v]));
+          }
+        }
+      }
+      PackedShape ps;
+      ps.name = split && piece > 0 ? s.name + "#" + std::to_string(piece) : s.name;
+      ps.materialIndex = materialIndex;
+      ps.format = format;
+      ps.vertexCount = uint32_t(pieceVertices.size());
+      ByteBlob vbytes(size_t(ps.vertexCount) * format.stride);
+      for (size_t i = 0; i < pieceVertices.size(); ++i) {
+        writeShapeVertex(vbytes.data() + i * format.stride, pieceVertices[i]);
+        ps.bounds.expand(positionOf(pieceVertices[i]));
+      }
+      ps.indexSize = 2;
+      ps.indexCount = uint32_t(pieceIndices.size());
+      ByteBlob ibytes(pieceIndices.size() * 2);
+      std::memcpy(ibytes.data(), pieceIndices.data(), ibytes.size());
+      ps.chunks.push_back({0, ps.indexCount, ps.bounds});
+      ps.vertices = vbytes.data();
+      ps.indices = ibytes.data();
+      mesh.blobs.push_back(std::move(vbytes));
+      mesh.blobs.push_back(std::move(ibytes));
+      rep.vertices += ps.vertexCount;
+      rep.triangles += ps.triangleCount();
+      rep.chunks += ps.chunks.size();
+      mesh.shapes.push_back(std::move(ps));
     }
     // This shape's build data is no longer needed: free it now to keep the peak low.
-    s.corners = {};
-    s.indices = {};
-    s.normalSum = {};
-    ps.vertices = vbytes.data();
-    ps.indices = ibytes.data();
-    mesh.blobs.push_back(std::move(vbytes));
-    mesh.blobs.push_back(std::move(ibytes));
-    rep.vertices += ps.vertexCount;
-    rep.triangles += ps.triangleCount();
-    rep.chunks += ps.chunks.size();
-    mesh.shapes.push_back(std::move(ps));
+    releaseMemory(s.corners);
+    releaseMemory(s.indices);
+    releaseMemory(s.normalSum);
     progress.report("build", si + 1, p.shapes.size(), "shapes");
   }
   rep.chunkMs = chunkMs;

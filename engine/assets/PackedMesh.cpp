@@ -25,14 +25,18 @@ VertexFormat VertexFormat::make(VertexEncoding encoding, bool tangents, bool flo
     if (tangents) add(f.tangent, AttributeType::Float32, 4, false, 16);
   } else {
     f.floatUv = floatUv;
-    // Three uint16 read as float (not normalised: stored * step is exact), padded to 8 bytes.
-    add(f.position, AttributeType::Uint16, 3, false, 8);
-    add(f.normal, AttributeType::Int2_10_10_10, 4, true, 4);
-    if (floatUv)
+    // Offsets keep every attribute aligned to its component size (WebGL requires it).
+    if (floatUv) {
+      add(f.position, AttributeType::Uint16, 3, false, 8);  // three uint16 + padding
       add(f.uv, AttributeType::Float32, 2, false, 8);
-    else
+      add(f.normal, AttributeType::Int8, 3, true, 4);  // three snorm8 + padding
+    } else {
+      // uint16 steps read as float (not normalised: stored * step is exact).
+      add(f.position, AttributeType::Uint16, 3, false, 6);
+      add(f.normal, AttributeType::Int8, 3, true, 4);
       add(f.uv, AttributeType::Uint16, 2, true, 4);
-    if (tangents) add(f.tangent, AttributeType::Int2_10_10_10, 4, true, 4);
+    }
+    if (tangents) add(f.tangent, AttributeType::Int8, 4, true, 4);
   }
   f.stride = at;
   return f;
@@ -94,23 +98,11 @@ PositionGrid positionGridFor(const Bounds& bounds) {
 
 namespace {
 
-uint32_t packSnorm10(const glm::vec4& v, float w) {
-  auto q = [](float x, int bits) {
-    const float maxv = float((1 << (bits - 1)) - 1);
-    const float c = std::isfinite(x) ? std::clamp(x, -1.0f, 1.0f) : 0.0f;
-    return uint32_t(int32_t(std::lround(c * maxv))) & ((1u << bits) - 1u);
-  };
-  return q(v.x, 10) | (q(v.y, 10) << 10) | (q(v.z, 10) << 20) | (q(w, 2) << 30);
+int8_t snorm8(float x) {
+  const float c = std::isfinite(x) ? std::clamp(x, -1.0f, 1.0f) : 0.0f;
+  return int8_t(std::lround(c * 127.0f));
 }
-
-glm::vec4 unpackSnorm10(uint32_t p) {
-  auto s = [](uint32_t bitsValue, int bits) {
-    int32_t v = int32_t(bitsValue << (32 - bits)) >> (32 - bits);  // sign-extend
-    const float maxv = float((1 << (bits - 1)) - 1);
-    return std::max(float(v) / maxv, -1.0f);  // the GLES 3.0 conversion rule
-  };
-  return {s(p & 1023u, 10), s((p >> 10) & 1023u, 10), s((p >> 20) & 1023u, 10), s(p >> 30, 2)};
-}
+float fromSnorm8(int8_t v) { return std::max(float(v) / 127.0f, -1.0f); }  // the GLES rule
 
 uint16_t quantizeGrid(float x, float offset, float step) {
   const double q = std::nearbyint((double(x) - offset) / step);
@@ -132,9 +124,9 @@ void writeVertex(uint8_t* out, const VertexFormat& f, const PositionGrid& grid,
   const uint16_t p[4] = {quantizeGrid(position.x, grid.offset.x, grid.step),
                          quantizeGrid(position.y, grid.offset.y, grid.step),
                          quantizeGrid(position.z, grid.offset.z, grid.step), 0};
-  std::memcpy(out + f.position.offset, p, 8);
-  const uint32_t n = packSnorm10(glm::vec4(normal, 0.0f), 0.0f);
-  std::memcpy(out + f.normal.offset, &n, 4);
+  std::memcpy(out + f.position.offset, p, f.floatUv ? 8 : 6);
+  const int8_t n[4] = {snorm8(normal.x), snorm8(normal.y), snorm8(normal.z), 0};
+  std::memcpy(out + f.normal.offset, n, 4);
   if (f.floatUv) {
     std::memcpy(out + f.uv.offset, &uv, 8);
   } else {
@@ -143,8 +135,9 @@ void writeVertex(uint8_t* out, const VertexFormat& f, const PositionGrid& grid,
     std::memcpy(out + f.uv.offset, t, 4);
   }
   if (f.tangents) {
-    const uint32_t t = packSnorm10(tangent, tangent.w < 0.0f ? -1.0f : 1.0f);
-    std::memcpy(out + f.tangent.offset, &t, 4);
+    const int8_t t[4] = {snorm8(tangent.x), snorm8(tangent.y), snorm8(tangent.z),
+                         int8_t(tangent.w < 0.0f ? -127 : 127)};
+    std::memcpy(out + f.tangent.offset, t, 4);
   }
 }
 
@@ -157,12 +150,12 @@ void readVertex(const uint8_t* in, const VertexFormat& f, const PositionGrid& gr
     if (f.tangents) std::memcpy(&v.tangent, in + f.tangent.offset, 16);
     return;
   }
-  uint16_t p[4];
-  std::memcpy(p, in + f.position.offset, 8);
+  uint16_t p[3];
+  std::memcpy(p, in + f.position.offset, 6);
   v.position = grid.offset + grid.step * glm::vec3(p[0], p[1], p[2]);
-  uint32_t n;
-  std::memcpy(&n, in + f.normal.offset, 4);
-  v.normal = glm::vec3(unpackSnorm10(n));
+  int8_t n[4];
+  std::memcpy(n, in + f.normal.offset, 4);
+  v.normal = glm::vec3(fromSnorm8(n[0]), fromSnorm8(n[1]), fromSnorm8(n[2]));
   if (f.floatUv) {
     std::memcpy(&v.uv, in + f.uv.offset, 8);
   } else {
@@ -171,9 +164,9 @@ void readVertex(const uint8_t* in, const VertexFormat& f, const PositionGrid& gr
     v.uv = glm::vec2(t[0], t[1]) / 65535.0f;
   }
   if (f.tangents) {
-    uint32_t t;
-    std::memcpy(&t, in + f.tangent.offset, 4);
-    v.tangent = unpackSnorm10(t);
+    int8_t t[4];
+    std::memcpy(t, in + f.tangent.offset, 4);
+    v.tangent = glm::vec4(fromSnorm8(t[0]), fromSnorm8(t[1]), fromSnorm8(t[2]), fromSnorm8(t[3]));
   }
 }
 

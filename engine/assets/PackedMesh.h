@@ -13,15 +13,15 @@ namespace td {
 // How vertices are stored, on the GPU and in the cache (docs/mesh-cache.md states the error):
 // - Exact: float32 position, normal, uv (+ float32 tangent): 32 B (48 B), bit-exact.
 // - Compact: position as uint16 on the mesh's power-of-two grid (exact for models on a
-//   lattice coarser than the grid, like voxel worlds), normal (and tangent) as signed 10-bit
-//   (2_10_10_10), uv as unorm16 when it lies in [0,1] (else float32): 16 B (20 B). The
-//   renderer folds the grid's offset and step into the model matrix, so shaders never know.
+//   lattice coarser than the grid, like voxel worlds), normal (and tangent) as snorm8, uv as
+//   unorm16 when it lies in [0,1] (else float32): 14 B (18 B). The renderer folds the grid's
+//   offset and step into the model matrix, so shaders never know.
 enum class VertexEncoding : uint8_t { Exact = 0, Compact = 1 };
 const char* encodingName(VertexEncoding e);
 
 // One attribute of an interleaved vertex, as glVertexAttribPointer wants it (GpuMesh maps
 // the type to its GL enum).
-enum class AttributeType : uint8_t { None = 0, Float32 = 1, Uint16 = 2, Int2_10_10_10 = 3 };
+enum class AttributeType : uint8_t { None = 0, Float32 = 1, Uint16 = 2, Int8 = 3 };
 struct VertexAttribute {
   AttributeType type = AttributeType::None;
   uint8_t components = 0;

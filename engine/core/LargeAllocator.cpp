@@ -8,27 +8,34 @@ namespace td {
 
 namespace {
 constexpr size_t kHugePage = size_t(2) << 20;
-size_t roundUp(size_t bytes) { return (bytes + kHugePage - 1) / kHugePage * kHugePage; }
+// From this size blocks are mapped on their own, so freeing one really gives it back: malloc
+// keeps freed blocks of up to 32 MiB in its heap (its threshold adapts upwards), which would
+// keep a loader's freed working arrays resident next to the mesh it produced.
+constexpr size_t kOwnMapping = size_t(64) << 10;
+size_t mappedSize(size_t bytes) {
+  const size_t unit = bytes >= kHugePage ? kHugePage : size_t(4096);
+  return (bytes + unit - 1) / unit * unit;
+}
 }  // namespace
 
 void* allocateLarge(size_t bytes) {
-  if (bytes < kHugePage) return std::malloc(bytes ? bytes : 1);
-  void* p = mmap(nullptr, roundUp(bytes), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS,
+  if (bytes < kOwnMapping) return std::malloc(bytes ? bytes : 1);
+  void* p = mmap(nullptr, mappedSize(bytes), PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS,
                  -1, 0);
   if (p == MAP_FAILED) return nullptr;
 #ifdef MADV_HUGEPAGE
-  madvise(p, roundUp(bytes), MADV_HUGEPAGE);  // a hint: refused or unsupported is fine
+  if (bytes >= kHugePage) madvise(p, mappedSize(bytes), MADV_HUGEPAGE);  // a hint only
 #endif
   return p;
 }
 
 void freeLarge(void* p, size_t bytes) {
   if (!p) return;
-  if (bytes < kHugePage) {
+  if (bytes < kOwnMapping) {
     std::free(p);
     return;
   }
-  munmap(p, roundUp(bytes));
+  munmap(p, mappedSize(bytes));
 }
 
 }  // namespace td

@@ -8,8 +8,9 @@ namespace td {
 // Memory for big arrays (model loading: hundreds of MB). First touch of fresh memory costs a
 // page fault per 4 KiB page, which on virtual machines runs at ~0.3 GB/s; blocks of 2 MiB or
 // more are mapped on their own and offered to the kernel as transparent huge pages
-// (MADV_HUGEPAGE; works with THP set to "madvise" or "always"), one fault per 2 MiB. Smaller
-// blocks come from malloc as usual.
+// (MADV_HUGEPAGE; works with THP set to "madvise" or "always"), one fault per 2 MiB. Blocks
+// from 64 KiB are mapped on their own too, so freeing one returns it; smaller ones come
+// from malloc as usual.
 void* allocateLarge(size_t bytes);
 void freeLarge(void* p, size_t bytes);
 
@@ -42,6 +43,13 @@ struct LargeAllocator {
 
 template <typename T>
 using LargeVector = std::vector<T, LargeAllocator<T>>;
+
+// Empties a vector and gives its memory back (`v = {}` keeps the capacity: it picks the
+// initializer_list assignment).
+template <typename V>
+void releaseMemory(V& v) {
+  V().swap(v);
+}
 using ByteBlob = LargeVector<unsigned char>;
 
 }  // namespace td

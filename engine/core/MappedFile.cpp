@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
@@ -68,6 +69,13 @@ std::shared_ptr<const MappedFile> MappedFile::open(const std::string& path, std:
   ::close(fd);
   f->data_ = buffer;
   return f;
+}
+
+void MappedFile::releaseBefore(size_t offset) const {
+  if (!mapped_) return;
+  const size_t page = size_t(sysconf(_SC_PAGESIZE));
+  const size_t bytes = std::min(offset, size_) / page * page;
+  if (bytes) madvise(const_cast<uint8_t*>(data_), bytes, MADV_DONTNEED);
 }
 
 MappedFile::~MappedFile() {

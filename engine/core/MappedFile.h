@@ -20,6 +20,9 @@ class MappedFile {
   MappedFile& operator=(const MappedFile&) = delete;
 
   const uint8_t* data() const { return data_; }
+  // Tells the kernel the bytes before `offset` are not needed for now (a reader that goes
+  // front to back): their pages leave this process; touching them again reads them back.
+  void releaseBefore(size_t offset) const;
   size_t size() const { return size_; }
   bool mapped() const { return mapped_; }
   const std::string& path() const { return path_; }

@@ -11,7 +11,7 @@ GLenum glType(AttributeType t) {
   switch (t) {
     case AttributeType::Float32: return GL_FLOAT;
     case AttributeType::Uint16: return GL_UNSIGNED_SHORT;
-    case AttributeType::Int2_10_10_10: return GL_INT_2_10_10_10_REV;
+    case AttributeType::Int8: return GL_BYTE;
     case AttributeType::None: break;
   }
   return GL_FLOAT;

@@ -93,6 +93,11 @@ bool Material::validate(const Shader& program, std::string& error) const {
   return true;
 }
 
+void Material::releaseTextures() const {
+  for (const auto& [name, value] : params_)
+    if (const auto* t = std::get_if<std::shared_ptr<Texture>>(&value); t && *t) (*t)->releaseGpu();
+}
+
 bool Material::uploadTextures(const platform::Capabilities& caps, GpuMemory& memory,
                               std::string& error) const {
   for (const auto& [name, value] : params_) {

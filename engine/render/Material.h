@@ -44,6 +44,8 @@ class Material {
   // (all but the engine's td_* ones) is set. False with `error` explaining the first problem.
   bool validate(const Shader& program, std::string& error) const;
   // Uploads the material's textures to the GPU (once). False with `error` naming the texture.
+  // Drops the textures' GL objects; uploadTextures() makes them again.
+  void releaseTextures() const;
   bool uploadTextures(const platform::Capabilities& caps, GpuMemory& memory,
                       std::string& error) const;
   // Sets the parameters (textures on units from `firstUnit` on). Returns the number of

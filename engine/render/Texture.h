@@ -50,6 +50,8 @@ class Texture {
   bool upload(const platform::Capabilities& caps, GpuMemory& memory, std::string& error);
   bool uploaded() const { return id_ != 0; }
   void bind(unsigned unit) const;  // after upload()
+  // Drops the GL texture (after a lost context: the next upload() makes it again).
+  void releaseGpu() { release(); }
 
  private:
   bool uploadImage();

@@ -11,6 +11,12 @@ Scene::~Scene() {
   while (!objects_.empty()) objects_.pop_back();
 }
 
+void Scene::clear() {
+  cleanScripts();
+  while (!objects_.empty()) objects_.pop_back();
+  background = glm::vec3(0.0f);
+}
+
 GameObject& Scene::createObject(const std::string& name) {
   objects_.push_back(std::make_unique<GameObject>(name, this));
   return *objects_.back();

@@ -10,6 +10,7 @@
 namespace td {
 
 class Camera;
+class Input;
 class Light;
 
 // Owns the GameObjects of one world, in creation order (addresses stay stable), and runs
@@ -31,6 +32,15 @@ class Scene {
 
   glm::vec3 background{0.0f};  // clear colour, linear RGB
 
+  // The input of the engine running this scene (null for a scene on its own): for scripts
+  // made from data, such as a scene file's fps_controller.
+  Input* input() const { return input_; }
+  void setInput(Input* input) { input_ = input; }
+
+  // Removes every object (scripts that were set up get clean() first): for replacing the
+  // whole scene at run time, e.g. when a page loads another model.
+  void clear();
+
   // Script lifecycle, driven by the engine.
   void updateScripts(double deltaTime);  // setup() on first sight, then update()
   void cleanScripts();                   // clean() on every script that was set up
@@ -39,6 +49,7 @@ class Scene {
  private:
   std::vector<std::unique_ptr<GameObject>> objects_;
   double deltaTime_ = 0.0;
+  Input* input_ = nullptr;
 };
 
 }  // namespace td

@@ -199,23 +199,26 @@ bool buildModelScene(const std::string& objPath, Scene& scene, std::string& erro
                      ObjLoadReport* report, const ModelLoadOptions& load) {
   auto data = std::make_shared<PackedMesh>();
   if (!loadModel(objPath, load, *data, error, report)) return false;
+  buildMeshScene(std::move(data), scene);
+  return true;
+}
+
+void buildMeshScene(std::shared_ptr<const PackedMesh> data, Scene& scene) {
   const Bounds bounds = data->bounds();
-  const std::vector<ObjMaterial>& objMaterials = data->materials;
   scene.background = srgb(0.12f, 0.14f, 0.18f);
   // One material per shape: the shape's MTL material, or a neutral grey without one.
   std::vector<std::shared_ptr<Material>> fromFile;
-  for (const ObjMaterial& o : objMaterials) fromFile.push_back(fromObjMaterial(o));
+  for (const ObjMaterial& o : data->materials) fromFile.push_back(fromObjMaterial(o));
   const auto grey = Material::phong(srgb(0.78f, 0.78f, 0.75f), glm::vec3(0.3f), 32.0f);
   std::vector<std::shared_ptr<Material>> perShape;
   for (const PackedShape& s : data->shapes)
     perShape.push_back(s.materialIndex >= 0 ? fromFile[size_t(s.materialIndex)] : grey);
   GameObject& model = scene.createObject("model");
-  model.addComponent<Mesh>()->setData(std::shared_ptr<const PackedMesh>(std::move(data)));
+  model.addComponent<Mesh>()->setData(std::move(data));
   model.addComponent<Renderer>()->setMaterials(std::move(perShape));
   addKeyAndFill(scene);
   addCamera(scene);
   frameCamera(scene, bounds);
-  return true;
 }
 
 void addFrameTimeOverlay(Scene& scene) {
@@ -233,6 +236,16 @@ void placeCamera(Scene& scene, const glm::vec3& eye, const glm::vec3& target) {
   Transform& t = cam->owner().transform();
   t.setPosition(eye);
   t.lookAt(target);
+}
+
+void placeStreetCamera(Scene& scene, const Bounds& bounds) {
+  if (bounds.empty()) return;
+  const glm::vec3 size = bounds.max - bounds.min;
+  const glm::vec3 target(bounds.min.x + 0.5f * size.x, bounds.min.y + 0.45f * size.y,
+                         bounds.min.z + 0.5f * size.z);
+  const glm::vec3 eye = target + glm::vec3(-0.3f * size.x, 0.0f, 0.3f * size.z);
+  placeCamera(scene, eye, target);
+  fitClipPlanes(scene, bounds);
 }
 
 Bounds sceneBounds(Scene& scene) {

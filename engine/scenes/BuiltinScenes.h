@@ -10,6 +10,8 @@
 
 namespace td {
 
+class Material;
+
 // Names of the scenes built into the engine (for --scene NAME).
 std::vector<std::string> builtinSceneNames();
 
@@ -20,6 +22,13 @@ bool buildBuiltinScene(const std::string& name, Scene& scene, std::string& error
 bool buildModelScene(const std::string& objPath, Scene& scene, std::string& error,
                      ObjLoadReport* report = nullptr, const ModelLoadOptions& load = {});
 
+// An engine material for an MTL one: Phong with the file's colours (sRGB), Ns as the
+// shininess, map_Kd as the diffuse map (a missing texture shows the placeholder).
+std::shared_ptr<Material> fromObjMaterial(const ObjMaterial& o);
+
+// The same scene around a mesh that is already loaded (its materials become engine ones).
+void buildMeshScene(std::shared_ptr<const PackedMesh> mesh, Scene& scene);
+
 // Places the scene's current camera so that `bounds` fills the view (from the front-right,
 // slightly above) and sets near/far to enclose it.
 void frameCamera(Scene& scene, const Bounds& bounds);
@@ -29,6 +38,10 @@ void addFrameTimeOverlay(Scene& scene);
 
 // Puts the current camera at `eye`, looking at `target`.
 void placeCamera(Scene& scene, const glm::vec3& eye, const glm::vec3& target);
+
+// A walker's view of a town model: from inside one corner of `bounds`, at 45% of its height,
+// looking across it (the demo's start view; tests render the same view natively).
+void placeStreetCamera(Scene& scene, const Bounds& bounds);
 
 // The world-space bounds of every mesh in the scene.
 Bounds sceneBounds(Scene& scene);

@@ -28,17 +28,15 @@ async function openPage(query) {
   const logs = [];
   page.on("console", (m) => logs.push(m.text()));
   page.on("pageerror", (e) => logs.push("pageerror: " + e.message));
-  await page.goto(url + query);
+  await page.goto(url + "viewer.html" + query);
   return { page, logs };
 }
 
 // The frame the engine captured (the WebGL drawing buffer read back right after rendering).
 function readCapture(page) {
   return page.evaluate(() => {
-    const m = window.teardropModule;
-    const w = m._teardrop_capture_width(), h = m._teardrop_capture_height();
-    const ptr = m._teardrop_capture_pixels();
-    return { width: w, height: h, pixels: Array.from(m.HEAPU8.subarray(ptr, ptr + w * h * 4)) };
+    const c = window.viewer.heldCapture();
+    return { width: c.width, height: c.height, pixels: Array.from(c.pixels) };
   });
 }
 
@@ -60,8 +58,7 @@ test("the page renders the primitives scene and its pixels match the GLES golden
     const error = await page.evaluate(() => window.teardropError);
     assert.equal(error, undefined, `page error: ${error}\n${logs.join("\n")}`);
 
-    const stats = await page.evaluate(() => JSON.parse(
-      window.teardropModule.UTF8ToString(window.teardropModule._teardrop_stats_json())));
+    const stats = await page.evaluate(() => window.viewer.stats());
     assert.equal(stats.api, "webgl2");
     assert.deepEqual(stats.passes, ["forward"]);
     assert.equal(stats.draw_calls, 6);
@@ -120,8 +117,7 @@ for (const vis of ["lit", "ao"]) {
     try {
       await page.waitForFunction(() => window.teardropError || window.teardropFrames >= 4, null, { timeout: 60000 });
       assert.equal(await page.evaluate(() => window.teardropError), undefined, logs.join("\n"));
-      const stats = await page.evaluate(() => JSON.parse(
-        window.teardropModule.UTF8ToString(window.teardropModule._teardrop_stats_json())));
+      const stats = await page.evaluate(() => window.viewer.stats());
       assert.deepEqual(stats.passes, ["gbuffer", "ssao", "ssao-blur", "lighting"]);
       const captured = await readCapture(page);
       mkdirSync(outDir, { recursive: true });
@@ -152,11 +148,9 @@ test("an unknown scene shows a readable error in the page", async () => {
 // Reads the frame the engine captures next (after `teardrop_capture_next`).
 async function captureNext(page) {
   return page.evaluate(async () => {
-    const m = window.teardropModule;
-    const start = m._teardrop_frames();
-    m._teardrop_capture_next();
-    while (m._teardrop_frames() < start + 2) await new Promise((r) => requestAnimationFrame(r));
-  }).then(() => readCapture(page));
+    const c = await window.viewer.capture();
+    return { width: c.width, height: c.height, pixels: Array.from(c.pixels) };
+  });
 }
 
 function countPureGreen(image) {
@@ -177,14 +171,14 @@ test("shader hot reload in the page: an edit is used, a broken edit keeps the la
     const green = "layout(location = 0) out vec4 o_color;\nuniform vec3 color;\n" +
                   "#ifdef TD_DIFFUSE_MAP\nuniform sampler2D diffuseMap;\n#endif\n" +
                   "void main() { o_color = vec4(0.0, 1.0, 0.0, 1.0); }\n";
-    const ok = await page.evaluate((src) => window.teardropReloadShaders({ "basic.frag": src }), green);
+    const ok = await page.evaluate((src) => window.viewer.reloadShaders({ "basic.frag": src }), green);
     assert.ok(ok.replaced >= 2, `reloaded ${ok.replaced} programs`);  // basic and basic+TD_DIFFUSE_MAP
     assert.deepEqual(ok.errors, []);
     const afterEdit = countPureGreen(await captureNext(page));
     assert.ok(afterEdit > 200, `the cube and cylinder (basic material) turn green: ${afterEdit} pixels`);
 
     const broken = "layout(location = 0) out vec4 o_color;\nvoid main() {\n  o_color = vec4(colour, 1.0);\n}\n";
-    const bad = await page.evaluate((src) => window.teardropReloadShaders({ "basic.frag": src }), broken);
+    const bad = await page.evaluate((src) => window.viewer.reloadShaders({ "basic.frag": src }), broken);
     assert.ok(bad.errors.length >= 1);
     assert.match(bad.errors[0], /shader 'basic[^']*': fragment stage failed/);
     assert.match(bad.errors[0], /colour/);
@@ -205,8 +199,9 @@ test("a model fetched by the page loads with progress events and matches the GLE
   const { page, logs } = await openPage(
       "?model=test-models/cornell_box.obj&files=cornell_box.mtl&size=200x200&capture=2");
   try {
-    await page.waitForFunction(() => window.teardropError || window.teardropFrames >= 3, null,
-                               { timeout: 60000 });
+    await page.waitForFunction(() => window.teardropError ||
+                                     (window.viewer?.lastLoad && window.viewer.heldCapture().width > 0),
+                               null, { timeout: 60000 });
     assert.equal(await page.evaluate(() => window.teardropError), undefined, logs.join("\n"));
     const progress = await page.evaluate(() => window.teardropProgress);
     const stages = new Set(progress.map((e) => e.stage));
@@ -214,8 +209,7 @@ test("a model fetched by the page loads with progress events and matches the GLE
     assert.ok(stages.has("parse"), JSON.stringify([...stages]));
     const last = progress.filter((e) => e.stage === "parse").pop();
     assert.equal(last.done, last.total);
-    const load = await page.evaluate(() =>
-        JSON.parse(window.teardropModule.UTF8ToString(window.teardropModule._teardrop_load_json())));
+    const load = await page.evaluate(() => window.viewer.lastLoad);
     assert.equal(load.source, "obj");
     assert.ok(load.triangles > 0);
     assert.equal(load.materials, 5);

@@ -86,8 +86,10 @@ TEST(MeshCache, ExactRoundTripIsBitIdentical) {
     EXPECT_EQ(cacheReport.dropped(), objReport.dropped());
     for (size_t m = 0; m < fromObj.materials.size(); ++m)
       EXPECT_EQ(fromObj.materials[m], fromCache.materials[m]);
-    // The cache of these small models is no bigger than the GPU-ready data plus its tables.
-    EXPECT_LT(fs::file_size(cache), fromObj.gpuBytes() + 4096 + 128 * fromObj.chunkCount());
+    // The cache is the GPU-ready data plus its tables: a header and section table, a record
+    // per shape and chunk, and at most 64 bytes of alignment per vertex and index run.
+    EXPECT_LT(fs::file_size(cache),
+              fromObj.gpuBytes() + 4096 + (96 + 32 + 128) * fromObj.shapes.size());
   }
 }
 
@@ -107,11 +109,11 @@ TEST(MeshCache, CompactStaysWithinTheStatedBound) {
     ASSERT_TRUE(writeMeshCache(cache, compact, report, error)) << error;
     ASSERT_TRUE(readMeshCache(cache, cached, error)) << error;
     expectSameGeometry(compact, cached);
-    // The bound stated in docs/mesh-cache.md: half a grid step for positions, the snorm10
-    // rounding for normals (< 0.2 degrees), half a unorm16 step for uvs in [0,1].
+    // The bound stated in docs/mesh-cache.md: half a grid step for positions, the snorm8
+    // rounding for normals (< 0.5 degrees), half a unorm16 step for uvs in [0,1].
     const EncodingError e = encodingError(exact, cached);
     EXPECT_LE(e.position, 0.5 * cached.grid.step * std::sqrt(3.0) * 1.0001);
-    EXPECT_LE(e.normalDegrees, 0.2);
+    EXPECT_LE(e.normalDegrees, 0.5);
     EXPECT_LE(e.uv, 1.0 / 65535.0);
   }
 }

@@ -266,10 +266,10 @@ TEST(ObjLoaderMalformed, HugePolygonTriangulates) {
   EXPECT_EQ(mesh.triangleCount(), size_t(n - 2));
 }
 
-TEST(ObjLoaderMalformed, ChunksAreSpatialAndCoverEveryTriangle) {
-  // A 64x64 grid of quads in chunks of at most 512 triangles: the chunks tile the index
-  // list and each one's bounds are a small part of the whole.
-  std::string text;
+TEST(ObjLoaderMalformed, BigShapesSplitIntoSpatialPiecesThatCoverEveryTriangle) {
+  // A 64x64 grid of quads with pieces of at most 512 triangles: the pieces hold every
+  // triangle once, use 16-bit indices, and each one's bounds are a small part of the whole.
+  std::string text = "o grid\n";
   const int n = 64;
   for (int z = 0; z <= n; ++z)
     for (int x = 0; x <= n; ++x) text += "v " + std::to_string(x) + " 0 " + std::to_string(z) + "\n";
@@ -285,20 +285,46 @@ TEST(ObjLoaderMalformed, ChunksAreSpatialAndCoverEveryTriangle) {
   ObjLoadReport report;
   std::string error;
   ASSERT_TRUE(loadObjPacked(writeTemp("grid.obj", text), options, mesh, error, &report)) << error;
-  ASSERT_EQ(mesh.shapes.size(), 1u);
-  const PackedShape& s = mesh.shapes[0];
-  EXPECT_EQ(s.triangleCount(), size_t(2 * n * n));
-  EXPECT_GE(s.chunks.size(), size_t(2 * n * n / 512));
-  uint32_t next = 0;
-  for (const MeshChunk& c : s.chunks) {
-    EXPECT_EQ(c.firstIndex, next);
-    EXPECT_LE(c.indexCount / 3, 512u);
-    next += c.indexCount;
-    const glm::vec3 e = c.bounds.max - c.bounds.min;
-    EXPECT_LE(e.x * e.z, 0.1f * n * n);  // each chunk covers a small part of the grid
+  EXPECT_EQ(mesh.triangleCount(), size_t(2 * n * n));
+  EXPECT_EQ(mesh.shapes.size(), size_t(2 * n * n / 512));  // the Morton runs fill each piece
+  double area = 0;
+  for (const PackedShape& s : mesh.shapes) {
+    EXPECT_EQ(s.name.rfind("grid", 0), 0u) << s.name;
+    EXPECT_LE(s.triangleCount(), 512u);
+    EXPECT_EQ(s.indexSize, 2u);
+    ASSERT_EQ(s.chunks.size(), 1u);
+    EXPECT_EQ(s.chunks[0].indexCount, s.indexCount);
+    const glm::vec3 e = s.bounds.max - s.bounds.min;
+    EXPECT_LE(e.x * e.z, 0.1f * n * n);  // each piece covers a small part of the grid
+    area += double(e.x) * e.z;
   }
-  EXPECT_EQ(next, s.indexCount);
-  EXPECT_EQ(report.chunks, s.chunks.size());
+  EXPECT_NEAR(area, double(n) * n, 0.05 * n * n);  // compact pieces barely overlap
+  EXPECT_EQ(report.chunks, mesh.shapes.size());
+}
+
+TEST(ObjLoaderMalformed, PiecesStayUnder65536Vertices) {
+  // 40000 separate triangles (120000 unique vertices) in one shape: split so every piece's
+  // indices fit 16 bits.
+  std::string text;
+  for (int i = 0; i < 40000; ++i) {
+    const std::string x = std::to_string(i * 2);
+    text += "v " + x + " 0 0\nv " + x + " 1 0\nv " + x + " 0 1\n";
+  }
+  for (int i = 0; i < 40000; ++i)
+    text += "f " + std::to_string(3 * i + 1) + " " + std::to_string(3 * i + 2) + " " +
+            std::to_string(3 * i + 3) + "\n";
+  ObjLoadOptions options;
+  options.chunkTriangles = 1u << 30;
+  PackedMesh mesh;
+  std::string error;
+  ASSERT_TRUE(loadObjPacked(writeTemp("many.obj", text), options, mesh, error)) << error;
+  EXPECT_EQ(mesh.triangleCount(), 40000u);
+  EXPECT_EQ(mesh.vertexCount(), 120000u);
+  EXPECT_GE(mesh.shapes.size(), 2u);
+  for (const PackedShape& s : mesh.shapes) {
+    EXPECT_LE(s.vertexCount, 65535u);
+    EXPECT_EQ(s.indexSize, 2u);
+  }
 }
 
 }  // namespace

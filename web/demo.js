@@ -1,0 +1,122 @@
+// The demo page: the generated Rungholt-class city with an FPS camera and a panel. URL
+// options: ?scale=0.05 (a smaller city; the scales ./teardrop demo generated are listed in
+// city/scales.json), ?renderer=forward|deferred|ssao, ?vis=..., ?model=URL&files=a,b (any
+// other model, e.g. the real Rungholt), ?size=WxH, ?capture=N (tests: fixed time steps).
+// Once the first frame is drawn the viewer is window.teardropDemo.
+import { create } from "./teardrop.js";
+
+const params = new URLSearchParams(location.search);
+const $ = (id) => document.getElementById(id);
+const canvas = $("canvas"), loading = $("loading"), loadingText = $("loading-text");
+const progress = $("progress"), status = $("status");
+
+function showError(message) {
+  window.teardropError = message;
+  loading.hidden = false;
+  progress.hidden = true;
+  loadingText.className = "error";
+  loadingText.textContent = message;
+  status.className = "error";
+  status.textContent = message;
+}
+
+function hexToRgb(hex) {
+  const n = parseInt(hex.slice(1), 16);
+  return [(n >> 16 & 255) / 255, (n >> 8 & 255) / 255, (n & 255) / 255];
+}
+
+async function scales() {
+  try {
+    const r = await fetch("city/scales.json");
+    if (r.ok) return (await r.json()).scales;
+  } catch {}
+  return [];
+}
+
+async function main() {
+  const [w, h] = (params.get("size") ?? "1280x720").split("x").map(Number);
+  canvas.width = w;
+  canvas.height = h;
+  const renderer = params.get("renderer") ?? "forward";
+  const available = await scales();
+  const scale = params.get("scale") ?? (available.includes("1") ? "1" : available[0] ?? "1");
+  for (const s of available.length ? available : [scale]) {
+    const o = document.createElement("option");
+    o.value = o.textContent = s;
+    $("scale").append(o);
+  }
+  $("scale").value = scale;
+  $("renderer").value = renderer;
+  if (params.has("vis")) $("vis").value = params.get("vis");
+
+  const options = { renderer, overlay: false };
+  if (params.has("vis")) options.vis = params.get("vis");
+  if (params.has("capture")) options.capture = Number(params.get("capture"));
+  if (params.has("dt")) options.dt = Number(params.get("dt"));
+  const viewer = await create(canvas, options);
+  viewer.addEventListener("progress", ({ detail: p }) => {
+    progress.value = p.total > 0 ? p.done / p.total : 0;
+    const mb = (n) => (n / 1048576).toFixed(1);
+    loadingText.textContent = p.unit === "bytes"
+        ? `${p.stage}: ${mb(p.done)} / ${mb(p.total)} MiB (${Math.round(100 * progress.value)}%)`
+        : `${p.stage}: ${p.done} / ${p.total} ${p.unit}`;
+    (window.teardropProgress ??= []).push(p);
+  });
+  viewer.addEventListener("error", (e) => showError(e.detail.message));
+
+  const model = params.get("model") ?? `city/${scale}/city.tdmesh`;
+  const files = params.has("model") ? (params.get("files") ?? "").split(",").filter(Boolean)
+                                    : ["city_atlas.png"];
+  let report;
+  try {
+    report = await viewer.load(model, { files });
+  } catch (e) {
+    if (!params.has("model") && /HTTP 404/.test(e.message))
+      return showError(`${e.message}\nThis city scale was not generated: run ./teardrop demo --scales ${scale}`);
+    return showError(e.message);
+  }
+  loading.hidden = true;
+  // Street level, looking across the town (the loader's framing shows it from outside).
+  if (!params.has("model")) viewer.streetView();
+
+  const apply = () => {
+    viewer.setRenderer($("renderer").value);
+    viewer.setVis($("vis").value);
+    viewer.setSsao({ samples: Number($("ao-samples").value), radius: Number($("ao-radius").value) });
+  };
+  for (const id of ["renderer", "vis", "ao-samples", "ao-radius"]) $(id).addEventListener("input", apply);
+  for (const i of [0, 1])
+    $("light" + i).addEventListener("input", (e) => viewer.setLight(i, { color: hexToRgb(e.target.value) }));
+  $("scale").addEventListener("change", (e) => {
+    params.set("scale", e.target.value);
+    location.search = params.toString();
+  });
+  document.addEventListener("keydown", (e) => {
+    if (e.key === "h" || e.key === "H") $("help").hidden = !$("help").hidden;
+  });
+
+  let lastFrames = 0, lastTime = performance.now();
+  const tick = () => {
+    if (viewer.error) return showError(viewer.error);
+    const frames = viewer.frames;
+    if (frames > 0) {
+      const s = viewer.stats();
+      const now = performance.now();
+      const fps = (frames - lastFrames) / ((now - lastTime) / 1000);
+      lastFrames = frames;
+      lastTime = now;
+      $("stats").textContent =
+          `frame ${s.frame_ms.toFixed(1)} ms CPU  ${fps.toFixed(1)} fps\n` +
+          `triangles ${s.triangles.toLocaleString()}\n` +
+          `draw calls ${s.draw_calls}  chunks ${s.chunks_drawn}/${s.chunks_drawn + s.chunks_culled}\n` +
+          `passes ${s.passes.join(", ")}\n` +
+          `GPU ${(s.gpu_bytes / 1048576).toFixed(0)} MiB  (${s.api})`;
+      window.teardropDemo = viewer;
+      window.teardropFrames = frames;
+    }
+    setTimeout(tick, 500);
+  };
+  tick();
+}
+
+main().catch((e) => showError(e.message));
