@@ -45,6 +45,12 @@ void Engine::recreateGpuResources() {
       for (const auto& m : r->materials())
         if (m) m->releaseTextures();
   }
+  renderer_.reset();
+  // Deleting objects of the lost context raises errors (WebGL: "object does not belong to
+  // this context") that are not ours to report; drop them so the new renderer's checks see
+  // only its own (bounded: a context still lost keeps reporting).
+  for (int i = 0; i < 16 && glGetError() != GL_NO_ERROR; ++i) {
+  }
   createRenderer();  // programs, targets, uniform blocks, the text atlas: all made anew
 }
 

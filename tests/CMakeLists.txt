@@ -35,6 +35,7 @@ add_executable(teardrop_gl_tests
   gl/DeferredTest.cpp
   gl/GoldenTest.cpp
   gl/GuiTextTest.cpp
+  gl/CityTest.cpp
   gl/MaterialsTest.cpp
   gl/PackedMeshTest.cpp
   gl/RenderHardCasesTest.cpp

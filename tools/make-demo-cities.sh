@@ -11,7 +11,7 @@ for scale in "$@"; do
   if [ -s "$dir/city.tdmesh" ] && [ "$dir/city.tdmesh" -nt "$bin" ]; then continue; fi
   echo "teardrop: generating the city at scale $scale" >&2
   work=$(mktemp -d "$site/city/.work-XXXXXX")
-  "$bin" gen-city --quiet --scale "$scale" --out "$work"
+  "$bin" gen-city --quiet --scale "$scale" --out "$work" >/dev/null
   "$bin" convert --quiet --compact "$work/city.obj" "$work/city.tdmesh"
   rm -f "$work/city.obj" "$work/city.mtl"  # the page needs only the cache and the atlas
   rm -rf "$dir"

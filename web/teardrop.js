@@ -77,6 +77,13 @@ export class Viewer extends EventTarget {
       this._emit("contextlost", {});
     };
     this._onRestored = () => {
+      // A restored context has no extensions enabled (float colour targets, timer queries):
+      // enable them again the way the runtime did at creation, before the engine rebuilds.
+      const GL = this._core.GL;
+      if (GL?.currentContext) {
+        GL.currentContext.initExtensionsDone = false;
+        GL.initExtensions(GL.currentContext);
+      }
       this._core._teardrop_context_restored();
       this._emit("contextrestored", {});
     };

@@ -89,6 +89,10 @@ struct ObjParse {
   uint32_t objectSerial = 0;
   size_t objectFirstShape = 0;  // the first shape of the current object
   const MappedFile* mapping = nullptr;  // to give parsed pages back (null: bytes in memory)
+  struct SizeHint {
+    size_t corners = 0, indices = 0;
+  };
+  std::map<int, SizeHint> sizeHint;  // per material: the biggest finished shape
   size_t released = 0;
   int material = -1;
   int32_t current = -1;  // index into shapes, -1: pick on next face
@@ -149,6 +153,12 @@ struct ObjParse {
       ShapeBuild s;
       s.name = objectName;
       s.material = material;
+      // Tiled models repeat their objects' sizes: reserving what the biggest earlier shape
+      // of this material needed spares the growth copies (and their fresh pages).
+      if (const auto h = sizeHint.find(material); h != sizeHint.end()) {
+        s.corners.reserve(h->second.corners + h->second.corners / 8);
+        s.indices.reserve(h->second.indices + h->second.indices / 8);
+      }
       shapes.push_back(std::move(s));
     }
     current = int32_t(it->second);
@@ -158,8 +168,12 @@ struct ObjParse {
   // A new `o`/`g` starts: the finished object's vertices can never be shared again (its shapes
   // are keyed by its serial), so their links go; the dedup table stays as small as one object.
   void startObject(std::string name) {
-    for (size_t si = objectFirstShape; si < shapes.size(); ++si)
+    for (size_t si = objectFirstShape; si < shapes.size(); ++si) {
       for (const Corner& c : shapes[si].corners) head[size_t(c.v)] = -1;
+      SizeHint& h = sizeHint[shapes[si].material];
+      h.corners = std::max(h.corners, shapes[si].corners.size());
+      h.indices = std::max(h.indices, shapes[si].indices.size());
+    }
     links.clear();
     objectFirstShape = shapes.size();
     ++objectSerial;
@@ -326,6 +340,36 @@ class RecordingMaterialReader : public tinyobj::MaterialReader {
   tinyobj::MaterialFileReader inner_;
 };
 
+// Carves the GPU-ready bytes of all pieces out of a few big blobs: blocks this size get huge
+// pages, so writing the output costs one page fault per 2 MiB instead of one per 4 KiB (first
+// touch of fresh memory is what a load spends most of its system time on). The untouched
+// tail of the last blob is never made resident.
+class BlobArena {
+ public:
+  BlobArena(PackedMesh& mesh, size_t expected) : mesh_(mesh), next_(std::max<size_t>(expected, 1)) {}
+  uint8_t* take(size_t bytes, size_t align) {
+    used_ = (used_ + align - 1) / align * align;
+    if (blob_ == kNone || used_ + bytes > mesh_.blobs[blob_].size()) {
+      // By index, not pointer: the other arena appends to the same list. A moved blob keeps
+      // its bytes where they are, so pieces already pointing into it stay valid.
+      blob_ = mesh_.blobs.size();
+      mesh_.blobs.emplace_back();
+      mesh_.blobs.back().resize(std::max(next_, bytes));  // default-initialised: untouched
+      next_ = std::max(next_ / 4, size_t(1) << 20);  // a rare overflow: smaller blobs
+      used_ = 0;
+    }
+    uint8_t* p = mesh_.blobs[blob_].data() + used_;
+    used_ += bytes;
+    return p;
+  }
+
+ private:
+  static constexpr size_t kNone = size_t(-1);
+  PackedMesh& mesh_;
+  size_t blob_ = kNone;
+  size_t used_ = 0, next_;
+};
+
 ObjMaterial toObjMaterial(const tinyobj::material_t& t, const std::string& folder,
                           std::string& warnings, const std::string& mtlName) {
   ObjMaterial om;
@@ -397,10 +441,10 @@ bool loadObjBytes(const char* data, size_t size, const std::string& path,
   }
   ProgressThrottle progress(options.progress);
   p.progress = &progress;
-  // Rough reservations (a voxel-world OBJ spends ~80 bytes per position) keep reallocation
+  // Rough reservations (a voxel-world OBJ spends ~60 bytes per position) keep reallocation
   // copies out of the hot path without over-committing for small files.
-  p.positions.reserve(p.size / 80);
-  p.head.reserve(p.size / 80);
+  p.positions.reserve(p.size / 48);
+  p.head.reserve(p.size / 48);
 
   MemoryStreambuf buf(p.begin, p.size);
   p.buf = &buf;
@@ -456,6 +500,7 @@ bool loadObjBytes(const char* data, size_t size, const std::string& path,
   const int64_t parseStart = monotonicNs();
   tinyobj::LoadObjWithCallback(in, cb, &p, mtlReader, &warn, &err);
   p.report.parseMs = msSince(parseStart);
+  if (mapping) mapping->releaseBefore(size);  // the text is parsed: its pages can go
   if (!p.error.empty()) {
     error = p.error;
     return false;
@@ -506,6 +551,20 @@ bool loadObjBytes(const char* data, size_t size, const std::string& path,
 
   const int64_t packStart = monotonicNs();
   double chunkMs = 0;
+  // Blob sizes: every vertex at the widest stride the mesh can use, plus 2% for vertices
+  // duplicated where pieces meet; 16-bit indices.
+  size_t expectVertices = 0, expectIndices = 0, maxCorners = 0;
+  for (const ShapeBuild& s : p.shapes) {
+    expectVertices += s.corners.size();
+    expectIndices += s.indices.size();
+    maxCorners = std::max(maxCorners, s.corners.size());
+  }
+  BlobArena vertexArena(mesh, (expectVertices + expectVertices / 50 + 4096) *
+                                  VertexFormat::make(options.encoding, true, true).stride);
+  BlobArena indexArena(mesh, expectIndices * 2 + 4096);
+  TriangleSortScratch sortScratch;
+  LargeVector<uint32_t> stamp(maxCorners, UINT32_MAX), local(maxCorners);
+  uint32_t stampBase = 0;  // stamps of earlier shapes are below it: no reset between shapes
   for (size_t si = 0; si < p.shapes.size(); ++si) {
     ShapeBuild& s = p.shapes[si];
     if (s.indices.empty()) continue;
@@ -558,17 +617,19 @@ bool loadObjBytes(const char* data, size_t size, const std::string& path,
     const size_t triangles = s.indices.size() / 3;
     const bool split = s.corners.size() > 65535 || triangles > options.chunkTriangles;
     if (split) {
-      LargeVector<glm::vec3> vertexPositions(s.corners.size());
-      for (size_t i = 0; i < s.corners.size(); ++i) vertexPositions[i] = positionOf(uint32_t(i));
-      sortTrianglesSpatially(s.indices, vertexPositions);
+      sortScratch.centroids.resize(triangles);
+      for (size_t t = 0; t < triangles; ++t)
+        sortScratch.centroids[t] = (positionOf(s.indices[3 * t]) + positionOf(s.indices[3 * t + 1]) +
+                                    positionOf(s.indices[3 * t + 2])) / 3.0f;
+      sortTrianglesSpatially(s.indices, sortScratch);
     }
     chunkMs += msSince(chunkStart);
     const uint32_t maxTriangles = std::max<uint32_t>(options.chunkTriangles, 1);
-    LargeVector<uint32_t> stamp(split ? s.corners.size() : 0, UINT32_MAX), local(stamp.size());
     std::vector<uint32_t> pieceVertices;
     std::vector<uint16_t> pieceIndices;
     size_t t = 0;
-    for (uint32_t piece = 0; t < triangles; ++piece) {
+    for (uint32_t pieceNumber = 0; t < triangles; ++pieceNumber) {
+      const uint32_t piece = stampBase++;
       pieceVertices.clear();
       pieceIndices.clear();
       if (!split) {
@@ -601,24 +662,22 @@ bool loadObjBytes(const char* data, size_t size, const std::string& path,
         }
       }
       PackedShape ps;
-      ps.name = split && piece > 0 ? s.name + "#" + std::to_string(piece) : s.name;
+      ps.name = split && pieceNumber > 0 ? s.name + "#" + std::to_string(pieceNumber) : s.name;
       ps.materialIndex = materialIndex;
       ps.format = format;
       ps.vertexCount = uint32_t(pieceVertices.size());
-      ByteBlob vbytes(size_t(ps.vertexCount) * format.stride);
+      uint8_t* vbytes = vertexArena.take(size_t(ps.vertexCount) * format.stride, 16);
       for (size_t i = 0; i < pieceVertices.size(); ++i) {
-        writeShapeVertex(vbytes.data() + i * format.stride, pieceVertices[i]);
+        writeShapeVertex(vbytes + i * format.stride, pieceVertices[i]);
         ps.bounds.expand(positionOf(pieceVertices[i]));
       }
       ps.indexSize = 2;
       ps.indexCount = uint32_t(pieceIndices.size());
-      ByteBlob ibytes(pieceIndices.size() * 2);
-      std::memcpy(ibytes.data(), pieceIndices.data(), ibytes.size());
+      uint8_t* ibytes = indexArena.take(pieceIndices.size() * 2, 4);
+      std::memcpy(ibytes, pieceIndices.data(), pieceIndices.size() * 2);
       ps.chunks.push_back({0, ps.indexCount, ps.bounds});
-      ps.vertices = vbytes.data();
-      ps.indices = ibytes.data();
-      mesh.blobs.push_back(std::move(vbytes));
-      mesh.blobs.push_back(std::move(ibytes));
+      ps.vertices = vbytes;
+      ps.indices = ibytes;
       rep.vertices += ps.vertexCount;
       rep.triangles += ps.triangleCount();
       rep.chunks += ps.chunks.size();

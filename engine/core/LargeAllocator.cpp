@@ -12,8 +12,11 @@ constexpr size_t kHugePage = size_t(2) << 20;
 // keeps freed blocks of up to 32 MiB in its heap (its threshold adapts upwards), which would
 // keep a loader's freed working arrays resident next to the mesh it produced.
 constexpr size_t kOwnMapping = size_t(64) << 10;
+// From here a block is rounded up to whole huge pages: up to half a block more resident
+// memory, for one page fault per 2 MiB instead of 512.
+constexpr size_t kHugeFrom = size_t(2) << 20;
 size_t mappedSize(size_t bytes) {
-  const size_t unit = bytes >= kHugePage ? kHugePage : size_t(4096);
+  const size_t unit = bytes >= kHugeFrom ? kHugePage : size_t(4096);
   return (bytes + unit - 1) / unit * unit;
 }
 }  // namespace
@@ -24,7 +27,7 @@ void* allocateLarge(size_t bytes) {
                  -1, 0);
   if (p == MAP_FAILED) return nullptr;
 #ifdef MADV_HUGEPAGE
-  if (bytes >= kHugePage) madvise(p, mappedSize(bytes), MADV_HUGEPAGE);  // a hint only
+  if (bytes >= kHugeFrom) madvise(p, mappedSize(bytes), MADV_HUGEPAGE);  // a hint only
 #endif
   return p;
 }
