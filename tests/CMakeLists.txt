@@ -44,6 +44,7 @@ add_executable(teardrop_gl_tests
 target_link_libraries(teardrop_gl_tests PRIVATE teardrop_engine GTest::gtest_main)
 target_compile_definitions(teardrop_gl_tests PRIVATE
   TEARDROP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/goldens"
+  TEARDROP_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes"
   TEARDROP_TESTDATA_DIR="${CMAKE_SOURCE_DIR}/../shared/testdata"
   TEARDROP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 foreach(api gl gles)

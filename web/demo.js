@@ -37,7 +37,7 @@ async function main() {
   const [w, h] = (params.get("size") ?? "1280x720").split("x").map(Number);
   canvas.width = w;
   canvas.height = h;
-  const renderer = params.get("renderer") ?? "forward";
+  const renderer = params.get("renderer") ?? "ssao";  // the scene file's choice
   const available = await scales();
   const scale = params.get("scale") ?? (available.includes("1") ? "1" : available[0] ?? "1");
   for (const s of available.length ? available : [scale]) {
@@ -64,20 +64,27 @@ async function main() {
   });
   viewer.addEventListener("error", (e) => showError(e.detail.message));
 
-  const model = params.get("model") ?? `city/${scale}/city.tdmesh`;
-  const files = params.has("model") ? (params.get("files") ?? "").split(",").filter(Boolean)
-                                    : ["city_atlas.png"];
-  let report;
+  // The city is a scene file (scenes/demo-city.json, copied beside each generated scale):
+  // its lights, camera and walking controller come from data. Another model (?model=) is
+  // shown with the viewer's default lights and an orbit-framed walking camera.
   try {
-    report = await viewer.load(model, { files });
+    if (params.has("model")) {
+      await viewer.load(params.get("model"),
+                        { files: (params.get("files") ?? "").split(",").filter(Boolean) });
+    } else {
+      await viewer.loadScene(`city/${scale}/scene.json`, { files: ["city.tdmesh", "city_atlas.png"] });
+      // The file's camera stands in a street of the full-scale town; other scales have other
+      // streets, so they start from the generic street view.
+      if (scale !== "1") viewer.streetView();
+    }
   } catch (e) {
     if (!params.has("model") && /HTTP 404/.test(e.message))
       return showError(`${e.message}\nThis city scale was not generated: run ./teardrop demo --scales ${scale}`);
     return showError(e.message);
   }
+  if (params.has("renderer")) viewer.setRenderer(renderer);
+  if (params.has("vis")) viewer.setVis(params.get("vis"));
   loading.hidden = true;
-  // Street level, looking across the town (the loader's framing shows it from outside).
-  if (!params.has("model")) viewer.streetView();
 
   const apply = () => {
     viewer.setRenderer($("renderer").value);

@@ -29,6 +29,7 @@
 #include "scene/FPSController.h"
 #include "scene/Light.h"
 #include "scenes/BuiltinScenes.h"
+#include "scenes/SceneFile.h"
 
 namespace {
 
@@ -181,6 +182,39 @@ EMSCRIPTEN_KEEPALIVE int teardrop_load_buffer(uint8_t* data, uint32_t size, cons
     walk->maxSpeed = std::clamp(bounds.radius() / 40.0f, 2.0f, 50.0f);
     walk->acceleration = 4.0f * walk->maxSpeed;
   }
+  web()->restartCapture();
+  return 1;
+}
+
+// Replaces the scene with a scene file's (`text`, named `name` in errors); its model and
+// texture paths are relative to `base`, where the page fetched them. The file's renderer
+// settings apply at once. Returns 1, or 0 with teardrop_error() set (the scene is then empty).
+EMSCRIPTEN_KEEPALIVE int teardrop_load_scene(const char* text, const char* name, const char* base) {
+  if (!web()) return 0;
+  td::Scene& scene = web()->scene();
+  scene.clear();
+  td::SceneFileSettings settings;
+  std::string error;
+  td::ModelLoadOptions load;
+  load.cache = td::CachePolicy::Read;  // nothing is written into the page's file system
+  if (!td::loadSceneText(text, name, base, scene, settings, error, load)) {
+    state.error = error;
+    return 0;
+  }
+  state.error.clear();
+  for (const auto& w : settings.warnings) td::log::warning() << w;
+  if (web()->renderer()) td::applySceneFileSettings(settings, web()->options(), *web()->renderer());
+  state.loadJson = settings.models.empty() ? "null" : settings.models[0].toJson();
+  const td::Bounds b = td::sceneBounds(scene);
+  if (!b.empty() && state.loadJson != "null") {
+    td::JsonWriter j;
+    j.beginArray();
+    for (const glm::vec3& v : {b.min, b.max})
+      j.beginArray().value(double(v.x)).value(double(v.y)).value(double(v.z)).endArray();
+    j.endArray();
+    state.loadJson.insert(state.loadJson.size() - 1, ",\"bounds\":" + j.str());
+  }
+  if (web()->overlay()) td::addFrameTimeOverlay(scene);
   web()->restartCapture();
   return 1;
 }

@@ -170,6 +170,39 @@ export class Viewer extends EventTarget {
     }
   }
 
+  // Loads a scene file (JSON, docs/scene-files.md) from `url`, after fetching `files` (the
+  // models and textures it names, relative to the file's folder) into the same folder; the
+  // file's objects, lights, camera, scripts and renderer settings replace the current scene.
+  async loadScene(url, { files = [] } = {}) {
+    this._check();
+    const serial = ++this._loadSerial;
+    const folder = "/scenes/" + serial + "/";
+    const core = this._core;
+    try {
+      for (const f of files) {
+        const bytes = await fetchBytes(baseOf(url) + f, (done, total) =>
+          this._emit("progress", { stage: "download " + f, unit: "bytes", done, total }));
+        this._check();
+        const path = folder + f;
+        core.FS.mkdirTree(path.slice(0, path.lastIndexOf("/")));
+        core.FS.writeFile(path, bytes);
+      }
+      const text = new TextDecoder().decode(await fetchBytes(url, () => {}));
+      this._check();
+      const ok = this._withString(text, (t) => this._withString(nameOf(url), (n) =>
+        this._withString(folder, (b) => core._teardrop_load_scene(t, n, b))));
+      if (!ok) throw new Error(this.error);
+      const report = JSON.parse(this._string(core._teardrop_load_json()));
+      this.lastLoad = report;
+      this._emit("load", report);
+      return report;
+    } catch (e) {
+      const message = e instanceof Error ? e.message : String(e);
+      this._emit("error", { message });
+      throw new Error(message);
+    }
+  }
+
   setRenderer(name, { vis } = {}) {
     this._check();
     if (!RENDERERS.includes(name)) throw new Error(`unknown renderer '${name}' (${RENDERERS.join(", ")})`);

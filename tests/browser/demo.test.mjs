@@ -70,7 +70,7 @@ for (const renderer of ["forward", "deferred", "ssao"]) {
     try {
       await waitForDemo(page, logs);
       const progress = await page.evaluate(() => window.teardropProgress ?? []);
-      assert.ok(progress.some((p) => p.stage === "download" && p.done === p.total && p.total > 0),
+      assert.ok(progress.some((p) => p.stage.startsWith("download") && p.done === p.total && p.total > 0),
                 "a download progress event reached 100%");
       const stats = await page.evaluate(() => window.teardropDemo.stats());
       assert.equal(stats.renderer, renderer);

@@ -1,5 +1,6 @@
-// The generated city on the GPU, as the demo page shows it: the compact cache of a small town
-// from the demo's street view, per renderer. Its goldens are what the browser test compares the
+// The generated city on the GPU, as the demo page shows it: the demo's scene file
+// (scenes/demo-city.json) around the compact cache of a small town, from the street view,
+// per renderer. Its goldens are what the browser test compares the
 // demo page against (tests/browser/demo.test.mjs), so the page is checked against the native
 // GLES rendering of the very same data and camera.
 #include <unistd.h>
@@ -10,11 +11,13 @@
 
 #include "GlTestSupport.h"
 #include "assets/CityGenerator.h"
+#include "assets/MeshCache.h"
 #include "assets/ObjLoader.h"
 #include "scene/Camera.h"
 #include "scene/FPSController.h"
 #include "scene/Input.h"
 #include "scenes/BuiltinScenes.h"
+#include "scenes/SceneFile.h"
 
 namespace td {
 namespace {
@@ -24,19 +27,24 @@ namespace fs = std::filesystem;
 // The scale the browser test's demo uses (tools/make-demo-cities.sh makes the same files).
 constexpr double kScale = 0.02;
 
-std::shared_ptr<const PackedMesh> smallCity() {
-  static std::shared_ptr<const PackedMesh> mesh = [] {
+// The folder the page's files come from: city.tdmesh (compact, as `convert --compact`
+// writes it), city_atlas.png and scene.json, as tools/make-demo-cities.sh lays them out.
+std::string smallCityScene() {
+  static const std::string scene = [] {
     const fs::path dir = fs::temp_directory_path() / ("teardrop-city-gl-" + std::to_string(getpid()));
     std::string error;
     EXPECT_TRUE(generateCity({kScale, 1}, dir.string(), nullptr, error)) << error;
     ObjLoadOptions options;
-    options.encoding = VertexEncoding::Compact;  // what `convert --compact` writes for the page
-    auto m = std::make_shared<PackedMesh>();
-    EXPECT_TRUE(loadObjPacked((dir / "city.obj").string(), options, *m, error)) << error;
-    // Textures are loaded when the scene is built: keep the folder until the process ends.
-    return std::shared_ptr<const PackedMesh>(std::move(m));
+    options.encoding = VertexEncoding::Compact;
+    PackedMesh mesh;
+    ObjLoadReport report;
+    EXPECT_TRUE(loadObjPacked((dir / "city.obj").string(), options, mesh, error, &report)) << error;
+    EXPECT_TRUE(writeMeshCache((dir / "city.tdmesh").string(), mesh, report, error)) << error;
+    fs::copy_file(std::string(TEARDROP_SCENES_DIR) + "/demo-city.json", dir / "scene.json",
+                  fs::copy_options::overwrite_existing);
+    return (dir / "scene.json").string();
   }();
-  return mesh;
+  return scene;
 }
 
 class CityGolden : public ::testing::TestWithParam<const char*> {};
@@ -44,12 +52,22 @@ class CityGolden : public ::testing::TestWithParam<const char*> {};
 TEST_P(CityGolden, StreetViewMatchesItsGolden) {
   const std::string renderer = GetParam();
   EngineOptions o = test::optionsUnderTest(320, 180, 3);
+  // As the page does: the file's settings, then the renderer the URL asks for.
+  {
+    Scene probe;
+    Input input;
+    probe.setInput(&input);
+    SceneFileSettings settings;
+    std::string error;
+    ASSERT_TRUE(loadSceneFile(smallCityScene(), probe, settings, error)) << error;
+    applySceneFileSettings(settings, o);
+  }
   ASSERT_TRUE(parseRenderPath(renderer, o.renderPath));
-  Input input;  // as in the page: the walking camera, with nobody pressing anything
   const test::Capture c = test::runHeadless(o, [&](Scene& s) {
-    buildMeshScene(smallCity(), s);
+    SceneFileSettings settings;
+    std::string error;
+    ASSERT_TRUE(loadSceneFile(smallCityScene(), s, settings, error)) << error;
     ASSERT_NE(s.currentCamera(), nullptr);
-    s.currentCamera()->owner().addComponent<FPSController>(input);
     placeStreetCamera(s, sceneBounds(s));
   });
   ASSERT_EQ(c.exitCode, 0) << c.error;
