@@ -297,3 +297,43 @@ test("a missing or truncated model shows an error naming it in the demo page", {
     await page.close();
   }
 });
+
+test("<teardrop-view> loads its src, draws, and removing it destroys the viewer", { timeout: 120000 }, async () => {
+  const { page, logs } = await openPage("viewer.html?scene=empty&size=32x32");
+  try {
+    await page.waitForFunction(() => window.teardropError || window.viewer, null, { timeout: 60000 });
+    const result = await page.evaluate(async (scale) => {
+      await import("./teardrop.js");  // defines the element
+      const el = document.createElement("teardrop-view");
+      el.setAttribute("src", `city/${scale}/city.tdmesh`);
+      el.setAttribute("files", "city_atlas.png");
+      el.setAttribute("renderer", "deferred");
+      el.setAttribute("width", "160");
+      el.setAttribute("height", "90");
+      const loaded = new Promise((resolve, reject) => {
+        el.addEventListener("load", (e) => resolve(e.detail));
+        el.addEventListener("error", (e) => reject(new Error(e.detail.message)));
+      });
+      document.body.append(el);
+      const report = await loaded;
+      const viewer = el.viewer;
+      while (viewer.frames < 3) await new Promise((r) => requestAnimationFrame(r));
+      const passes = viewer.stats().passes;
+      el.setAttribute("renderer", "forward");  // attributes stay live
+      await viewer.capture();
+      const after = viewer.stats().passes;
+      let destroyed = false;
+      viewer.addEventListener("destroyed", () => { destroyed = true; });
+      el.remove();
+      return { triangles: report.triangles, passes, after, destroyed, nulled: el.viewer === null };
+    }, kScale);
+    assert.ok(result.triangles > 0);
+    assert.deepEqual(result.passes, ["gbuffer", "lighting"]);
+    assert.deepEqual(result.after, ["forward"]);
+    assert.ok(result.destroyed && result.nulled, "removing the element destroyed its viewer");
+  } catch (e) {
+    throw new Error(e.message + "\n" + logs.join("\n"));
+  } finally {
+    await page.close();
+  }
+});
