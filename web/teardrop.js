@@ -164,7 +164,7 @@ export class Viewer extends EventTarget {
       this._emit("load", report);
       return report;
     } catch (e) {
-      const message = e instanceof Error ? e.message : String(e);
+      const message = this._describeFailure(url, e);
       this._emit("error", { message });
       throw new Error(message);
     }
@@ -197,10 +197,20 @@ export class Viewer extends EventTarget {
       this._emit("load", report);
       return report;
     } catch (e) {
-      const message = e instanceof Error ? e.message : String(e);
+      const message = this._describeFailure(url, e);
       this._emit("error", { message });
       throw new Error(message);
     }
+  }
+
+  // A WebAssembly abort while loading is almost always memory running out (the module cannot
+  // grow past what the browser grants): say so, naming the file, instead of "Aborted()".
+  _describeFailure(url, e) {
+    const message = e instanceof Error ? e.message : String(e);
+    if (/Aborted|RuntimeError|out of memory|Cannot enlarge memory/i.test(message))
+      return `${url}: the engine stopped while loading it, most likely out of memory ` +
+             `(${message}); try a smaller scale or the compact encoding`;
+    return message;
   }
 
   setRenderer(name, { vis } = {}) {
