@@ -100,6 +100,17 @@ class WebApp final : public td::Engine {
 
 WebApp* web() { return static_cast<WebApp*>(td::web::app); }
 
+// Adds "bounds": [[min], [max]] to a load report (the page frames its views with it).
+void addBounds(std::string& reportJson, const td::Bounds& b) {
+  if (b.empty() || reportJson.size() < 2) return;
+  td::JsonWriter j;
+  j.beginArray();
+  for (const glm::vec3& v : {b.min, b.max})
+    j.beginArray().value(double(v.x)).value(double(v.y)).value(double(v.z)).endArray();
+  j.endArray();
+  reportJson.insert(reportJson.size() - 1, ",\"bounds\":" + j.str());
+}
+
 bool endsWith(const std::string& s, const char* suffix) {
   const size_t n = std::strlen(suffix);
   return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
@@ -160,15 +171,7 @@ EMSCRIPTEN_KEEPALIVE int teardrop_load_buffer(uint8_t* data, uint32_t size, cons
   }
   state.error.clear();
   state.loadJson = report.toJson();
-  const td::Bounds b = mesh->bounds();
-  if (!b.empty()) {
-    td::JsonWriter j;
-    j.beginArray();
-    for (const glm::vec3& v : {b.min, b.max})
-      j.beginArray().value(double(v.x)).value(double(v.y)).value(double(v.z)).endArray();
-    j.endArray();
-    state.loadJson.insert(state.loadJson.size() - 1, ",\"bounds\":" + j.str());
-  }
+  addBounds(state.loadJson, mesh->bounds());
   td::log::info() << "loaded " << report.summary();
   td::Scene& scene = web()->scene();
   scene.clear();
@@ -205,15 +208,7 @@ EMSCRIPTEN_KEEPALIVE int teardrop_load_scene(const char* text, const char* name,
   for (const auto& w : settings.warnings) td::log::warning() << w;
   if (web()->renderer()) td::applySceneFileSettings(settings, web()->options(), *web()->renderer());
   state.loadJson = settings.models.empty() ? "null" : settings.models[0].toJson();
-  const td::Bounds b = td::sceneBounds(scene);
-  if (!b.empty() && state.loadJson != "null") {
-    td::JsonWriter j;
-    j.beginArray();
-    for (const glm::vec3& v : {b.min, b.max})
-      j.beginArray().value(double(v.x)).value(double(v.y)).value(double(v.z)).endArray();
-    j.endArray();
-    state.loadJson.insert(state.loadJson.size() - 1, ",\"bounds\":" + j.str());
-  }
+  if (state.loadJson != "null") addBounds(state.loadJson, td::sceneBounds(scene));
   if (web()->overlay()) td::addFrameTimeOverlay(scene);
   web()->restartCapture();
   return 1;

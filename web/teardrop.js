@@ -137,18 +137,9 @@ export class Viewer extends EventTarget {
   // into the same folder first) and shows it instead of the current scene. Progress events:
   // { stage, unit, done, total } for the downloads, then the engine's own stages.
   async load(url, { files = [] } = {}) {
-    this._check();
-    const serial = ++this._loadSerial;
-    const folder = "/models/" + serial + "/";
-    const core = this._core;
-    try {
-      core.FS.mkdirTree(folder);
-      for (const f of files) {
-        const bytes = await fetchBytes(baseOf(url) + f, (done, total) =>
-          this._emit("progress", { stage: "download " + f, unit: "bytes", done, total }));
-        this._check();
-        core.FS.writeFile(folder + nameOf(f), bytes);
-      }
+    return this._loading(url, async (folder) => {
+      const core = this._core;
+      await this._fetchFiles(url, files, folder);
       const bytes = await fetchBytes(url, (done, total) =>
         this._emit("progress", { stage: "download", unit: "bytes", done, total }));
       this._check();
@@ -156,10 +147,34 @@ export class Viewer extends EventTarget {
       const ptr = core._malloc(bytes.length || 1);
       if (!ptr) throw new Error(`${url}: not enough memory for ${bytes.length} bytes`);
       core.HEAPU8.set(bytes, ptr);
-      const ok = this._withString(folder + nameOf(url), (name) =>
+      return this._withString(folder + nameOf(url), (name) =>
         core._teardrop_load_buffer(ptr, bytes.length, name));
-      if (!ok) throw new Error(this.error);
-      const report = JSON.parse(this._string(core._teardrop_load_json()));
+    });
+  }
+
+  // Loads a scene file (JSON, docs/scene-files.md) from `url`, after fetching `files` (the
+  // models and textures it names, relative to the file's folder) into the same folder; the
+  // file's objects, lights, camera, scripts and renderer settings replace the current scene.
+  async loadScene(url, { files = [] } = {}) {
+    return this._loading(url, async (folder) => {
+      await this._fetchFiles(url, files, folder);
+      const text = new TextDecoder().decode(await fetchBytes(url, () => {}));
+      this._check();
+      return this._withString(text, (t) => this._withString(nameOf(url), (n) =>
+        this._withString(folder, (b) => this._core._teardrop_load_scene(t, n, b))));
+    });
+  }
+
+  // Runs one load in a fresh folder of the engine's file system: `start(folder)` returns the
+  // engine's 1/0; the report becomes lastLoad and a "load" event, a failure an "error" event
+  // and a rejection with the same message.
+  async _loading(url, start) {
+    this._check();
+    const folder = "/models/" + ++this._loadSerial + "/";
+    try {
+      this._core.FS.mkdirTree(folder);
+      if (!(await start(folder))) throw new Error(this.error);
+      const report = JSON.parse(this._string(this._core._teardrop_load_json()));
       this.lastLoad = report;
       this._emit("load", report);
       return report;
@@ -170,36 +185,15 @@ export class Viewer extends EventTarget {
     }
   }
 
-  // Loads a scene file (JSON, docs/scene-files.md) from `url`, after fetching `files` (the
-  // models and textures it names, relative to the file's folder) into the same folder; the
-  // file's objects, lights, camera, scripts and renderer settings replace the current scene.
-  async loadScene(url, { files = [] } = {}) {
-    this._check();
-    const serial = ++this._loadSerial;
-    const folder = "/scenes/" + serial + "/";
-    const core = this._core;
-    try {
-      for (const f of files) {
-        const bytes = await fetchBytes(baseOf(url) + f, (done, total) =>
-          this._emit("progress", { stage: "download " + f, unit: "bytes", done, total }));
-        this._check();
-        const path = folder + f;
-        core.FS.mkdirTree(path.slice(0, path.lastIndexOf("/")));
-        core.FS.writeFile(path, bytes);
-      }
-      const text = new TextDecoder().decode(await fetchBytes(url, () => {}));
+  // Fetches `files` (paths relative to `url`'s folder) into `folder`, with progress.
+  async _fetchFiles(url, files, folder) {
+    for (const f of files) {
+      const bytes = await fetchBytes(baseOf(url) + f, (done, total) =>
+        this._emit("progress", { stage: "download " + f, unit: "bytes", done, total }));
       this._check();
-      const ok = this._withString(text, (t) => this._withString(nameOf(url), (n) =>
-        this._withString(folder, (b) => core._teardrop_load_scene(t, n, b))));
-      if (!ok) throw new Error(this.error);
-      const report = JSON.parse(this._string(core._teardrop_load_json()));
-      this.lastLoad = report;
-      this._emit("load", report);
-      return report;
-    } catch (e) {
-      const message = this._describeFailure(url, e);
-      this._emit("error", { message });
-      throw new Error(message);
+      const path = folder + f;
+      this._core.FS.mkdirTree(path.slice(0, path.lastIndexOf("/")));
+      this._core.FS.writeFile(path, bytes);
     }
   }
 
