@@ -58,6 +58,11 @@ void deriveFeatures(Capabilities& caps) {
     caps.gpuTimerQuery = {false, "no timer query extension; CPU timing only"};
   }
 
+  caps.frameErrorChecks =
+      caps.api == Api::WebGL2
+          ? Capabilities::Feature{false, "WebGL: getError() waits for the GPU process; checked on resource changes"}
+          : Capabilities::Feature{true, "native: glGetError() reads driver state"};
+
   if (caps.has("EXT_texture_filter_anisotropic") || caps.has("ARB_texture_filter_anisotropic")) {
     caps.textureFilterAnisotropic = {true, "EXT/ARB_texture_filter_anisotropic"};
   } else {
@@ -101,7 +106,8 @@ static std::string getString(GLenum e) {
   return s ? reinterpret_cast<const char*>(s) : "";
 }
 
-Capabilities queryCapabilities(Api api, const std::vector<std::string>& disabled) {
+Capabilities queryCapabilities(Api api, const std::vector<std::string>& disabled,
+                               ErrorChecks errorChecks) {
   Capabilities caps;
   caps.api = api;
   for (const auto& d : disabled) caps.disabledExtensions.push_back(canonicalExtensionName(d));
@@ -139,6 +145,10 @@ Capabilities queryCapabilities(Api api, const std::vector<std::string>& disabled
   while (glGetError() != GL_NO_ERROR) {
   }  // a limit unknown to this flavour must not leak an error into the first frame
   deriveFeatures(caps);
+  if (errorChecks == ErrorChecks::EveryFrame)
+    caps.frameErrorChecks = {true, "forced by TEARDROP_GL_ERROR_CHECKS=every-frame"};
+  else if (errorChecks == ErrorChecks::OnChange)
+    caps.frameErrorChecks = {false, "forced by TEARDROP_GL_ERROR_CHECKS=on-change"};
   return caps;
 }
 
@@ -166,6 +176,8 @@ std::string Capabilities::describe() const {
     << colorBufferFloat.reason << ")\n"
     << "  gpu timer: " << (gpuTimerQuery.available ? "yes" : "no") << " (" << gpuTimerQuery.reason
     << ")\n"
+    << "  gl errors checked every frame: " << (frameErrorChecks.available ? "yes" : "no") << " ("
+    << frameErrorChecks.reason << ")\n"
     << "  formats: output " << formats.outputColor << ", depth " << formats.depth
     << ", gbuffer packed " << formats.gbufferPacked << ", gbuffer position "
     << formats.gbufferPosition << "\n"
@@ -206,6 +218,8 @@ std::string Capabilities::toJson() const {
   feature("texture_s3tc", textureS3tc);
   o << ",";
   feature("texture_s3tc_srgb", textureS3tcSrgb);
+  o << ",";
+  feature("frame_error_checks", frameErrorChecks);
   o << "},\"formats\":{\"output_color\":\"" << formats.outputColor << "\",\"depth\":\""
     << formats.depth << "\",\"gbuffer_packed\":\"" << formats.gbufferPacked
     << "\",\"gbuffer_position\":\"" << formats.gbufferPosition << "\"},\"extensions\":[";

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "Api.h"
+#include "ContextOptions.h"
 
 namespace td::platform {
 
@@ -43,6 +44,12 @@ struct Capabilities {
   Feature textureFilterAnisotropic;
   Feature textureS3tc;      // BC1-3 (DXT1/3/5) compressed textures
   Feature textureS3tcSrgb;  // their sRGB variants
+  // Whether the renderer calls glGetError() after every frame. Natively it reads driver
+  // state; in a browser it is a synchronous round trip to the GPU process that waits for
+  // every queued command (at the city's scale, seconds per frame under SwiftShader). Where
+  // it is off, errors are checked after frames that created or resized GPU resources and
+  // every kErrorCheckInterval frames. TEARDROP_GL_ERROR_CHECKS forces either way.
+  Feature frameErrorChecks;
 
   // Formats chosen for render targets, by spec name (see chooseFormats()).
   struct Formats {
@@ -63,7 +70,8 @@ struct Capabilities {
 std::string canonicalExtensionName(std::string name);
 
 // Reads the current context. `disabled` names extensions to treat as absent.
-Capabilities queryCapabilities(Api api, const std::vector<std::string>& disabled);
+Capabilities queryCapabilities(Api api, const std::vector<std::string>& disabled,
+                               ErrorChecks errorChecks = ErrorChecks::Auto);
 
 // Derives features and formats from api + extensions; separate from the GL queries so the
 // decision logic is unit-tested without a context.

@@ -37,6 +37,16 @@ bool applyPlatformOptions(ContextOptions& o, std::vector<std::string>& args, std
   if (const char* env = std::getenv("TEARDROP_DISABLE_EXTENSIONS"); env && *env) {
     o.disabledExtensions = splitList(env);
   }
+  if (const char* env = std::getenv("TEARDROP_GL_ERROR_CHECKS"); env && *env) {
+    const std::string v = env;
+    if (v == "auto") o.errorChecks = ErrorChecks::Auto;
+    else if (v == "every-frame") o.errorChecks = ErrorChecks::EveryFrame;
+    else if (v == "on-change") o.errorChecks = ErrorChecks::OnChange;
+    else {
+      error = "TEARDROP_GL_ERROR_CHECKS: unknown value '" + v + "' (expected auto, every-frame or on-change)";
+      return false;
+    }
+  }
   std::vector<std::string> rest;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];

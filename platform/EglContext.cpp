@@ -77,7 +77,7 @@ class EglContext final : public Context {
     if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
       return fail("eglMakeCurrent(EGL_NO_SURFACE)");
 
-    caps_ = queryCapabilities(o.api, o.disabledExtensions);
+    caps_ = queryCapabilities(o.api, o.disabledExtensions, o.errorChecks);
     caps_.formats.outputColor = "RGBA8";
     if (o.floatOutput) {
       if (caps_.colorBufferFloat.available) {

@@ -92,7 +92,7 @@ class GlfwContext final : public Context {
     glfwMakeContextCurrent(window_);
     glfwSwapInterval(1);
     listenForInput();
-    caps_ = queryCapabilities(api, o.disabledExtensions);
+    caps_ = queryCapabilities(api, o.disabledExtensions, o.errorChecks);
     return true;
   }
 

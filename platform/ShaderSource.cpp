@@ -20,7 +20,12 @@ std::string assembleShader(Api api, ShaderStage stage, const std::vector<std::st
         "precision highp sampler2D;\nprecision highp usampler2D;\n#define TD_GLES 1\n";
   }
   s += stage == ShaderStage::Vertex ? "#define TD_VERTEX 1\n" : "#define TD_FRAGMENT 1\n";
-  for (const auto& d : defines) s += "#define " + d + " 1\n";
+  // "NAME" defines NAME as 1; "NAME=VALUE" gives it a value (a light count, a sample count).
+  for (const auto& d : defines) {
+    const size_t eq = d.find('=');
+    s += eq == std::string::npos ? "#define " + d + " 1\n"
+                                 : "#define " + d.substr(0, eq) + " " + d.substr(eq + 1) + "\n";
+  }
   s += "#line 1\n";
   s += body;
   return s;

@@ -32,23 +32,43 @@ void td_accumulateLight(TdSurface s, TdLight light, inout vec3 ambient, inout ve
   direct += attenuation * (light.diffuse.rgb * s.albedo * nl + light.specular.rgb * s.specular * spec);
 }
 
-// Forward: the lights the renderer found in range of this object.
+// Forward: the lights the renderer found in range of this object. The renderer picks a
+// variant by their number: with TD_LIGHT_COUNT=N the loop has a constant bound and unrolls
+// (a loop bounded by a uniform, with a break, keeps compilers from unrolling and is costly on
+// software rasterisers such as SwiftShader, which run it masked); with TD_LIGHTS_IN_ORDER
+// the object's lights are the frame's first N and are read without the index list. Without
+// TD_LIGHT_COUNT (more lights than the renderer makes variants for): the general loop.
 vec3 td_shade(TdSurface s) {
   vec3 ambient = vec3(0.0), direct = vec3(0.0);
+#ifdef TD_LIGHT_COUNT
+  for (int k = 0; k < TD_LIGHT_COUNT; ++k) {
+#ifdef TD_LIGHTS_IN_ORDER
+    td_accumulateLight(s, td_lights[k], ambient, direct);
+#else
+    td_accumulateLight(s, td_lights[td_objectLights[k / 4][k % 4]], ambient, direct);
+#endif
+  }
+#else
   for (int k = 0; k < TD_MAX_LIGHTS; ++k) {
     if (k >= td_objectLightCount) break;
     td_accumulateLight(s, td_lights[td_objectLights[k / 4][k % 4]], ambient, direct);
   }
+#endif
   return ambient + direct;
 }
 
 // Deferred: every light of the frame, skipping per pixel the point lights out of range; the
-// ambient part apart, for ambient occlusion.
+// ambient part apart, for ambient occlusion. TD_FRAME_LIGHT_COUNT=N: the frame's light count
+// as a constant, as for td_shade.
 void td_shadeAllSplit(TdSurface s, out vec3 ambient, out vec3 direct) {
   ambient = vec3(0.0);
   direct = vec3(0.0);
+#ifdef TD_FRAME_LIGHT_COUNT
+  for (int k = 0; k < TD_FRAME_LIGHT_COUNT; ++k) {
+#else
   for (int k = 0; k < TD_MAX_LIGHTS; ++k) {
     if (k >= td_lightCount.x) break;
+#endif
     TdLight light = td_lights[k];
     if (light.position.w > 0.5 && distance(light.position.xyz, s.position) > light.diffuse.a) continue;
     td_accumulateLight(s, light, ambient, direct);

@@ -32,12 +32,21 @@ void main() {
 
   float radius = td_ssaoParams.x;
   float planeBias = td_ssaoParams.y * radius;
+#ifdef TD_SSAO_SAMPLES
+  // The renderer's variant for this sample count: a constant bound (see td_shade).
+  const int count = TD_SSAO_SAMPLES;
+#else
   int count = int(td_ssaoParams.w);
+#endif
   float depth = td_viewDepth(P);
   ivec2 size = textureSize(td_gbufferPacked, 0);
   float occlusion = 0.0;
+#ifdef TD_SSAO_SAMPLES
+  for (int i = 0; i < TD_SSAO_SAMPLES; ++i) {
+#else
   for (int i = 0; i < 256; ++i) {
     if (i >= count) break;
+#endif
     vec3 k = td_ssaoSamples[i].xyz;
     vec3 S = P + (T * k.x + B * k.y + N * k.z) * radius;
     vec4 clip = td_viewProjection * vec4(S, 1.0);

@@ -33,6 +33,7 @@ gtest_discover_tests(teardrop_unit_tests DISCOVERY_TIMEOUT 60)
 add_executable(teardrop_gl_tests
   gl/GlTestSupport.cpp
   gl/DeferredTest.cpp
+  gl/FrameWorkTest.cpp
   gl/GoldenTest.cpp
   gl/GuiTextTest.cpp
   gl/CityTest.cpp

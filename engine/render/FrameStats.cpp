@@ -37,6 +37,8 @@ std::string RunStats::toJson() const {
   j.endObject();
   j.key("uniform_uploads").beginObject().field("frame_block", f.frameBlockUploads);
   j.field("per_draw_calls", f.uniformCalls).endObject();
+  j.key("gl_error_checks").beginObject().field("this_frame", f.glErrorChecked);
+  j.field("so_far", int64_t(f.glErrorChecks)).endObject();
   j.field("gpu_bytes", f.memory.total());
   j.key("gpu_bytes_by_kind").beginObject();
   j.field("buffers", f.memory.bufferBytes).field("textures", f.memory.textureBytes);

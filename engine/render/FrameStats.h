@@ -36,6 +36,8 @@ struct FrameStats {
   int lightObjectPairsCulled = 0;  // (light, object) pairs not evaluated: out of range
   int frameBlockUploads = 0;       // per-frame uniform block uploads (1 when anything drew)
   int uniformCalls = 0;            // per-draw glUniform* calls
+  bool glErrorChecked = false;     // this frame ended with a glGetError() (see Capabilities)
+  uint64_t glErrorChecks = 0;      // ... how many frames of this renderer did so far
   std::vector<RenderTargetStat> renderTargets;
   int gbufferBytesPerPixel = 0;  // 0 when the frame has no G-buffer
   int ssaoSamples = 0;           // 0 when no AO ran

@@ -8,7 +8,8 @@
 
 namespace td {
 
-PassTimer::PassTimer(const platform::Capabilities& caps) : gpu_(caps.gpuTimerQuery.available) {}
+PassTimer::PassTimer(const platform::Capabilities& caps)
+    : gpu_(caps.gpuTimerQuery.available), hasDisjointFlag_(caps.isEs()) {}
 
 PassTimer::~PassTimer() {
   for (const Query& q : pending_) glDeleteQueries(1, &q.id);
@@ -31,6 +32,14 @@ void PassTimer::begin(const std::string& pass) {
     id = free_.back();
     free_.pop_back();
   }
+  if (probed_) {
+    glBeginQuery(GL_TIME_ELAPSED, id);
+    active_ = id;
+    return;
+  }
+  // The first query finds out whether the context really takes them; after that, no error
+  // checks (each is a round trip to the GPU process in a browser).
+  probed_ = true;
   while (glGetError() != GL_NO_ERROR) {
   }
   glBeginQuery(GL_TIME_ELAPSED, id);
@@ -55,10 +64,8 @@ void PassTimer::end() {
 std::vector<PassTime> PassTimer::latest() {
   if (!gpu_) return cpu_;
   // Collect every frame whose queries have all completed, oldest first.
-  GLint disjoint = 0;
-  if (glGetError() == GL_NO_ERROR) glGetIntegerv(GL_GPU_DISJOINT_EXT, &disjoint);
-  while (glGetError() != GL_NO_ERROR) {
-  }  // desktop GL has no disjoint flag
+  GLint disjoint = 0;  // desktop GL has no disjoint flag; the ES/WebGL extensions do
+  if (hasDisjointFlag_) glGetIntegerv(GL_GPU_DISJOINT_EXT, &disjoint);
   while (!pending_.empty()) {
     const uint64_t frame = pending_.front().frame;
     size_t n = 0;

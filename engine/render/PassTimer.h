@@ -30,6 +30,8 @@ class PassTimer {
     uint64_t frame = 0;
   };
   bool gpu_;
+  bool hasDisjointFlag_;  // GL_GPU_DISJOINT_EXT exists (EXT_disjoint_timer_query, ES only)
+  bool probed_ = false;   // the first query was checked for errors
   uint64_t frame_ = 0;
   std::vector<Query> pending_;
   std::vector<unsigned> free_;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
@@ -82,13 +83,52 @@ SceneRenderer::~SceneRenderer() {
 }
 
 
-Shader* SceneRenderer::programFor(const Material& m, bool gbuffer, std::string& error) {
+bool SceneRenderer::hasDrawable(Scene& scene) {
+  if (!scene.currentCamera()) return false;
+  for (const auto& object : scene.objects()) {
+    if (!object->active()) continue;
+    const Mesh* mesh = object->getComponent<Mesh>();
+    const Renderer* renderer = object->getComponent<Renderer>();
+    if (mesh && renderer && renderer->enabled() && mesh->enabled() && mesh->data()) return true;
+  }
+  return false;
+}
+
+void SceneRenderer::clearOutput(Scene& scene, const RenderTarget& target) {
+  // What every path shows where nothing was drawn: the background when lit; the deferred
+  // visualisations' "no data" (white for AO, black for the others).
+  glm::vec3 c = scene.background;
+  if (path_ != RenderPath::Forward && vis_ != VisMode::Lit) c = glm::vec3(vis_ == VisMode::Ao ? 1.0f : 0.0f);
+  if (!linearOutput_) c = {linearToSrgb(c.r), linearToSrgb(c.g), linearToSrgb(c.b)};
+  glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
+  glViewport(0, 0, target.width, target.height);
+  glDepthMask(GL_TRUE);
+  glClearColor(c.r, c.g, c.b, 1.0f);
+  glClearDepthf(1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+}
+
+std::vector<std::string> SceneRenderer::lightDefines(int count, bool inFrameOrder) {
+  // Constant-count variants for 1..kLightVariants lights; past that one general program
+  // serves all counts, so a scene with many point lights does not compile a program per
+  // count. No lights also takes the general loop: a constant 0 would let the compiler drop
+  // the material's lighting uniforms, and validation would stop reporting them unset.
+  if (count < 1 || count > kLightVariants) return {};
+  std::vector<std::string> d{"TD_LIGHT_COUNT=" + std::to_string(count)};
+  if (inFrameOrder) d.push_back("TD_LIGHTS_IN_ORDER");
+  return d;
+}
+
+Shader* SceneRenderer::programFor(const Material& m, bool gbuffer,
+                                  const std::vector<std::string>& lightVariant, std::string& error) {
   std::vector<std::string> defines = m.defines();
   if (gbuffer) {
     defines.push_back("TD_GBUFFER");
     for (const auto& d : gbufferDefines()) defines.push_back(d);
-  } else if (linearOutput_) {
-    defines.push_back("TD_LINEAR_OUTPUT");
+  } else {
+    if (linearOutput_) defines.push_back("TD_LINEAR_OUTPUT");
+    if (shaders_.fragmentIncludes(m.shader(), "lighting.glsl"))
+      defines.insert(defines.end(), lightVariant.begin(), lightVariant.end());
   }
   return shaders_.get(m.shader(), defines, error);
 }
@@ -114,7 +154,12 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
   RenderGraph graph;
   const RenderGraph::Resource output = graph.importOutput();
   bool ok = true;
-  if (path_ == RenderPath::Forward) {
+  if (!hasDrawable(scene)) {
+    // Nothing to draw (an empty scene, one still loading its model): the frame is a clear.
+    // No G-buffer, no AO, no targets: they exist only while there is something to shade.
+    graph.addPass("clear", [&](RenderGraph::PassBuilder& b) { b.write(output); },
+                  [&] { clearOutput(scene, target); });
+  } else if (path_ == RenderPath::Forward) {
     graph.addPass("forward", [&](RenderGraph::PassBuilder& b) { b.write(output); },
                   [&] { ok = ok && drawScene(scene, target, stats, error, false); });
   } else {
@@ -150,7 +195,7 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
                       ssaoKernel_->update(ssao_);
                       ok = ok && drawToTarget("ssao", "ao.raw",
                                                 {{"td_gbufferPacked", "gbuffer.packed"}, positionInput()},
-                                                target, error);
+                                                target, error, ssaoDefines());
                     });
       graph.addPass("ssao-blur",
                     [&](RenderGraph::PassBuilder& b) {
@@ -219,9 +264,33 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
   stats.memory = memory_;
   stats.programs = shaders_.programNames();
   if (!ok) return false;
+  const uint64_t checksBefore = errorChecks_;
+  const bool clean = checkGlErrors(error);
+  stats.glErrorChecked = errorChecks_ != checksBefore;
+  stats.glErrorChecks = errorChecks_;
+  return clean;
+}
+
+bool SceneRenderer::checkGlErrors(std::string& error) {
+  // Errors come from making resources (an allocation the driver refuses, a format it lacks),
+  // so where a check is a round trip (the browser), frames that made, resized or released
+  // none are not checked, except one in every kErrorCheckInterval.
+  const uint64_t epoch = uint64_t(memory_.bufferBytes) * 0x9E3779B97F4A7C15ull ^
+                         uint64_t(memory_.textureBytes) * 0xC2B2AE3D27D4EB4Full ^
+                         uint64_t(memory_.renderTargetBytes) * 0x165667B19E3779F9ull ^
+                         (shaders_.generation() << 20) ^ shaders_.programCount();
+  const bool check = caps_.frameErrorChecks.available || epoch != checkedEpoch_ ||
+                     ++framesSinceCheck_ >= kErrorCheckInterval;
+  if (!check) return true;
+  checkedEpoch_ = epoch;
+  framesSinceCheck_ = 0;
+  ++errorChecks_;
   const GLenum glError = glGetError();
   if (glError != GL_NO_ERROR) {
-    error = "frame: GL error 0x" + std::to_string(glError);
+    char hex[16];
+    std::snprintf(hex, sizeof hex, "0x%X", unsigned(glError));
+    error = std::string("frame: GL error ") + hex +
+            (caps_.frameErrorChecks.available ? "" : " (raised during this frame or one of the previous ones)");
     return false;
   }
   return true;
@@ -248,10 +317,22 @@ std::pair<std::string, std::string> SceneRenderer::positionInput() const {
   return {"td_gbufferPosition", "gbuffer.position"};
 }
 
+std::vector<std::string> SceneRenderer::ssaoDefines() const {
+  // A constant-count variant for the usual counts (the panel's steps); any other count runs
+  // the general loop, so dragging a slider over 1..256 does not compile 256 programs.
+  const int n = std::clamp(ssao_.samples, 1, kMaxSsaoSamples);
+  if (n <= 64 && (n % 8 == 0 || n == 1 || n == 2 || n == 4))
+    return {"TD_SSAO_SAMPLES=" + std::to_string(n)};
+  return {};
+}
+
 bool SceneRenderer::drawToTarget(const std::string& shader, const std::string& output,
                                  const std::vector<std::pair<std::string, std::string>>& inputs,
-                                 const RenderTarget& target, std::string& error) {
-  Shader* program = shaders_.get(shader, gbufferDefines(), error);
+                                 const RenderTarget& target, std::string& error,
+                                 const std::vector<std::string>& extraDefines) {
+  std::vector<std::string> defines = gbufferDefines();
+  defines.insert(defines.end(), extraDefines.begin(), extraDefines.end());
+  Shader* program = shaders_.get(shader, defines, error);
   if (!program) return false;
   const unsigned fbo = targets_.framebuffer({output}, "", error);
   if (!fbo) return false;
@@ -287,6 +368,7 @@ bool SceneRenderer::drawLighting(Scene& scene, const RenderTarget& target, bool 
   std::vector<std::string> defines = gbufferDefines();
   if (linearOutput_) defines.push_back("TD_LINEAR_OUTPUT");
   if (withAo) defines.push_back("TD_SSAO");
+  if (frameLights_ <= kLightVariants) defines.push_back("TD_FRAME_LIGHT_COUNT=" + std::to_string(frameLights_));
   Shader* program = shaders_.get("deferred", defines, error);
   if (!program) return false;
   std::vector<std::pair<std::string, std::string>> inputs = {{"td_gbufferPacked", "gbuffer.packed"},
@@ -353,6 +435,7 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
       block.lights[count++] = toGpu(*l);
     }
     stats.lights = count;
+    frameLights_ = count;
     if (int(lights.size()) > kMaxLights) {
       stats.lightsDropped = int(lights.size()) - kMaxLights;
       log::warning() << "the scene has " << lights.size() << " lights; the first " << kMaxLights
@@ -388,22 +471,25 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
       // Only the lights whose range reaches the object are evaluated for it.
       glm::ivec4 lightIndex[kMaxLights / 4] = {};
       int objectLights = 0;
+      bool inFrameOrder = true;  // the object's lights are exactly the frame's first ones
       for (int i = 0; i < count; ++i) {
         if (!reaches(block.lights[i], worldBounds)) {
           ++stats.lightObjectPairsCulled;
           continue;
         }
+        inFrameOrder = inFrameOrder && objectLights == i;
         lightIndex[objectLights / 4][objectLights % 4] = i;
         ++objectLights;
         lightUsed[size_t(i)] = true;
       }
       ++stats.objectsDrawn;
+      const std::vector<std::string> lightVariant = lightDefines(objectLights, inFrameOrder);
       for (size_t s = 0; s < gpu.shapes().size(); ++s) {
         const auto& shape = gpu.shapes()[s];
         if (shape.indexCount == 0) continue;
         const Material* m = renderer->materialFor(s);
         if (!m) m = defaultMaterial_.get();
-        Shader* program = programFor(*m, gbuffer, error);
+        Shader* program = programFor(*m, gbuffer, lightVariant, error);
         if (!program) return false;
         auto key = std::make_tuple(m, m->revision(), static_cast<const Shader*>(program));
         if (!validated_.count(key)) {
@@ -416,7 +502,7 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
                                          rejected + "')");
             log::error() << stats.shaderErrors.back();
             error.clear();
-            program = programFor(*m, gbuffer, error);
+            program = programFor(*m, gbuffer, lightVariant, error);
             if (!program || !m->validate(*program, error)) return false;
             key = std::make_tuple(m, m->revision(), static_cast<const Shader*>(program));
           }

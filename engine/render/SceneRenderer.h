@@ -52,7 +52,14 @@ class SceneRenderer {
   ShaderLibrary& shaders() { return shaders_; }
 
  private:
-  Shader* programFor(const Material& m, bool gbuffer, std::string& error);
+  // Forward programs come in variants by the number of lights an object receives (a constant
+  // loop bound; see td_shade in lighting.glsl), up to this many lights.
+  static constexpr int kLightVariants = 8;
+  static bool hasDrawable(Scene& scene);  // a camera and at least one mesh it could draw
+  void clearOutput(Scene& scene, const RenderTarget& target);
+  static std::vector<std::string> lightDefines(int count, bool inFrameOrder);
+  Shader* programFor(const Material& m, bool gbuffer, const std::vector<std::string>& lightVariant,
+                     std::string& error);
   bool drawScene(Scene& scene, const RenderTarget& target, FrameStats& stats, std::string& error,
                  bool gbuffer);
   bool drawGBuffer(Scene& scene, const RenderTarget& target, FrameStats& stats, std::string& error);
@@ -60,7 +67,9 @@ class SceneRenderer {
   // A full-screen pass of `shader` (G-buffer variant) into the graph target `output`.
   bool drawToTarget(const std::string& shader, const std::string& output,
                     const std::vector<std::pair<std::string, std::string>>& inputs,
-                    const RenderTarget& target, std::string& error);
+                    const RenderTarget& target, std::string& error,
+                    const std::vector<std::string>& extraDefines = {});
+  std::vector<std::string> ssaoDefines() const;  // the SSAO program's sample-count variant
   // One full-screen triangle with `program` into `target`; inputs are (sampler, graph target).
   void drawFullScreen(const Shader& program, const RenderTarget& target,
                       const std::vector<std::pair<std::string, std::string>>& inputs,
@@ -86,6 +95,14 @@ class SceneRenderer {
   std::map<std::tuple<const Material*, uint64_t, const Shader*>, bool> validated_;
   uint64_t validatedGeneration_ = 0;
   bool linearOutput_ = false;
+  int frameLights_ = 0;  // lights in this frame's block (the deferred program's variant)
+  // glGetError() policy (Capabilities::frameErrorChecks): the resources last checked, frames
+  // since, and how many checks ran (frame statistics).
+  static constexpr int kErrorCheckInterval = 120;
+  bool checkGlErrors(std::string& error);
+  uint64_t checkedEpoch_ = ~0ull;
+  int framesSinceCheck_ = 0;
+  uint64_t errorChecks_ = 0;
 };
 
 }  // namespace td

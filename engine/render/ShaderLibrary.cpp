@@ -1,5 +1,9 @@
 #include "ShaderLibrary.h"
 
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+
 #include "core/Log.h"
 
 namespace td {
@@ -56,7 +60,22 @@ bool ShaderLibrary::rebuild(Entry& e, std::vector<std::string>& errors) {
   return true;
 }
 
+bool ShaderLibrary::fragmentIncludes(const std::string& name, const std::string& file) {
+  const std::string key = name + "|" + file;
+  if (auto it = includes_.find(key); it != includes_.end()) return it->second;
+  std::ifstream in(directory_ + "/" + name + ".frag", std::ios::binary);
+  std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string expanded, error;
+  std::vector<std::string> files;
+  // A file that cannot be read or expanded answers false; compiling it reports the error.
+  const bool found = in && expandIncludes(directory_, name + ".frag", body, expanded, files, error) &&
+                     std::find(files.begin(), files.end(), file) != files.end();
+  includes_[key] = found;
+  return found;
+}
+
 int ShaderLibrary::reloadChanged(std::vector<std::string>& errors) {
+  includes_.clear();  // an edit may add or drop an include
   int replaced = 0;
   for (auto& [key, e] : entries_) {
     bool changed = false;
@@ -67,6 +86,7 @@ int ShaderLibrary::reloadChanged(std::vector<std::string>& errors) {
 }
 
 int ShaderLibrary::reloadAll(std::vector<std::string>& errors) {
+  includes_.clear();
   int replaced = 0;
   for (auto& [key, e] : entries_)
     if (rebuild(e, errors)) ++replaced;

@@ -33,7 +33,13 @@ class ShaderLibrary {
   // it): the program it replaced comes back. False when there is nothing to go back to.
   bool revert(const Shader* program);
 
+  // Whether NAME.frag includes `file` (directly or not), read from disk and cached until the
+  // next reload: the renderer gives light-count variants only to shaders that include
+  // lighting.glsl.
+  bool fragmentIncludes(const std::string& name, const std::string& file);
+
   std::vector<std::string> programNames() const;  // "phong+TD_DIFFUSE_MAP", ...
+  size_t programCount() const { return entries_.size(); }
   uint64_t generation() const { return generation_; }  // bumps whenever a program is replaced
   const std::string& directory() const { return directory_; }
 
@@ -51,6 +57,7 @@ class ShaderLibrary {
   platform::Api api_;
   std::string directory_;
   std::map<std::string, Entry> entries_;
+  std::map<std::string, bool> includes_;  // "name|file" -> fragmentIncludes()
   uint64_t generation_ = 0;
 };
 

@@ -33,7 +33,8 @@ TEST(GuiText, SizesAndColoursMatchTheGolden) {
       },
       240, 140);
   ASSERT_EQ(c.exitCode, 0) << c.error;
-  EXPECT_EQ(c.stats.lastFrame.passes, (std::vector<std::string>{"forward", "gui"}));
+  // No meshes: the frame is a clear, then the text.
+  EXPECT_EQ(c.stats.lastFrame.passes, (std::vector<std::string>{"clear", "gui"}));
   EXPECT_EQ(c.stats.lastFrame.drawCalls, 1);  // one font, one draw
   EXPECT_TRUE(test::matchesGolden(c.image, "guitext_" + test::apiUnderTest(), kTextTolerance));
 }
@@ -42,7 +43,7 @@ TEST(GuiText, NoTextNoGuiPass) {
   const test::Capture c = test::renderHeadless(
       [](Scene& s) { s.createObject("camera").addComponent<Camera>(); }, 16, 16);
   ASSERT_EQ(c.exitCode, 0) << c.error;
-  EXPECT_EQ(c.stats.lastFrame.passes, std::vector<std::string>{"forward"});
+  EXPECT_EQ(c.stats.lastFrame.passes, std::vector<std::string>{"clear"});
 }
 
 TEST(GuiText, FrameTimeOverlayShowsTheFixedStep) {
@@ -53,7 +54,7 @@ TEST(GuiText, FrameTimeOverlayShowsTheFixedStep) {
       },
       200, 40, 3);
   ASSERT_EQ(c.exitCode, 0) << c.error;
-  EXPECT_EQ(c.stats.lastFrame.passes, (std::vector<std::string>{"forward", "gui"}));
+  EXPECT_EQ(c.stats.lastFrame.passes, (std::vector<std::string>{"clear", "gui"}));
   int bright = 0;  // some text pixels were drawn in the top-left corner
   for (int y = 0; y < 30; ++y)
     for (int x = 0; x < 120; ++x) bright += c.image.at(x, y)[0] > 128 ? 1 : 0;

@@ -159,9 +159,12 @@ TEST(EngineLoop, StatisticsCountGpuMemoryAndTargets) {
   ASSERT_EQ(f.renderTargets.size(), 2u);
   EXPECT_EQ(f.renderTargets[0].format, "RGBA8");
   EXPECT_EQ(f.renderTargets[0].width, 64);
-  // Only the variants the scene uses were compiled.
-  EXPECT_EQ(f.programs, (std::vector<std::string>{"basic", "basic+TD_DIFFUSE_MAP", "phong",
-                                                   "phong+TD_DIFFUSE_MAP"}));
+  // Only the variants the scene uses were compiled: the lit ones for its three lights (all
+  // reach every object, so they are read in frame order); basic has no light loop.
+  EXPECT_EQ(f.programs, (std::vector<std::string>{
+                            "basic", "basic+TD_DIFFUSE_MAP",
+                            "phong+TD_DIFFUSE_MAP+TD_LIGHT_COUNT=3+TD_LIGHTS_IN_ORDER",
+                            "phong+TD_LIGHT_COUNT=3+TD_LIGHTS_IN_ORDER"}));
 }
 
 // An engine app that resizes its headless output between frames.

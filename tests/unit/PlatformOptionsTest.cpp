@@ -13,10 +13,12 @@ struct CleanEnv {
   CleanEnv() {
     unsetenv("TEARDROP_API");
     unsetenv("TEARDROP_DISABLE_EXTENSIONS");
+    unsetenv("TEARDROP_GL_ERROR_CHECKS");
   }
   ~CleanEnv() {
     unsetenv("TEARDROP_API");
     unsetenv("TEARDROP_DISABLE_EXTENSIONS");
+    unsetenv("TEARDROP_GL_ERROR_CHECKS");
   }
 };
 
@@ -62,6 +64,36 @@ TEST(PlatformOptions, BadValuesAreErrorsNamingTheSource) {
   std::vector<std::string> none;
   EXPECT_FALSE(applyPlatformOptions(o, none, error));
   EXPECT_NE(error.find("TEARDROP_API"), std::string::npos) << error;
+}
+
+TEST(PlatformOptions, GlErrorCheckPolicyComesFromTheEnvironment) {
+  CleanEnv env;
+  ContextOptions o;
+  std::vector<std::string> none;
+  std::string error;
+  ASSERT_TRUE(applyPlatformOptions(o, none, error)) << error;
+  EXPECT_EQ(o.errorChecks, ErrorChecks::Auto);
+  setenv("TEARDROP_GL_ERROR_CHECKS", "on-change", 1);
+  ASSERT_TRUE(applyPlatformOptions(o, none, error)) << error;
+  EXPECT_EQ(o.errorChecks, ErrorChecks::OnChange);
+  setenv("TEARDROP_GL_ERROR_CHECKS", "every-frame", 1);
+  ASSERT_TRUE(applyPlatformOptions(o, none, error)) << error;
+  EXPECT_EQ(o.errorChecks, ErrorChecks::EveryFrame);
+  setenv("TEARDROP_GL_ERROR_CHECKS", "sometimes", 1);
+  EXPECT_FALSE(applyPlatformOptions(o, none, error));
+  EXPECT_NE(error.find("TEARDROP_GL_ERROR_CHECKS"), std::string::npos) << error;
+  EXPECT_NE(error.find("sometimes"), std::string::npos) << error;
+}
+
+TEST(Capabilities, GlErrorsAreCheckedEveryFrameNativelyOnly) {
+  // In a browser getError() waits for the GPU process: not after every frame there.
+  for (Api api : {Api::GL, Api::GLES, Api::WebGL2}) {
+    Capabilities caps;
+    caps.api = api;
+    deriveFeatures(caps);
+    EXPECT_EQ(caps.frameErrorChecks.available, api != Api::WebGL2) << apiName(api);
+    EXPECT_FALSE(caps.frameErrorChecks.reason.empty());
+  }
 }
 
 TEST(Capabilities, ExtensionNamesAreCanonical) {

@@ -22,6 +22,13 @@ TEST(ShaderSource, DesktopPrologueIsVersion420Core) {
   EXPECT_NE(s.find("#line 1\nvoid main() {}\n"), std::string::npos);
 }
 
+TEST(ShaderSource, DefinesWithAValueKeepTheValue) {
+  const std::string s = platform::assembleShader(Api::GLES, ShaderStage::Fragment,
+                                                 {"TD_LIGHT_COUNT=3", "TD_SSAO"}, "void main() {}\n");
+  EXPECT_NE(s.find("#define TD_LIGHT_COUNT 3\n"), std::string::npos) << s;
+  EXPECT_NE(s.find("#define TD_SSAO 1\n"), std::string::npos) << s;
+}
+
 TEST(ShaderSource, EsPrologueIsVersion300EsWithHighPrecision) {
   for (Api api : {Api::GLES, Api::WebGL2}) {
     const std::string s = platform::assembleShader(api, ShaderStage::Vertex, {}, "x\n");

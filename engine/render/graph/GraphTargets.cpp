@@ -90,7 +90,8 @@ bool GraphTargets::realize(const RenderGraph& graph, const RenderGraph::Plan& pl
     it = targets_.erase(it);
     changed = true;
   }
-  if (changed) dropFramebuffers();
+  if (!changed) return true;  // nothing made: no GL error to look for (and no round trip)
+  dropFramebuffers();
   glBindTexture(GL_TEXTURE_2D, 0);
   return glGetError() == GL_NO_ERROR || (error = "allocating render targets failed", false);
 }

@@ -1,0 +1,189 @@
+// Only the work a scene calls for: an empty scene is one clear on every path; forward and
+// deferred programs are compiled per light count without changing a pixel; GL errors are
+// still caught where the renderer does not check after every frame.
+#include <gtest/gtest.h>
+
+#include "GlTestSupport.h"
+#include "assets/Primitives.h"
+#include "platform/gl.h"
+#include "render/Renderer.h"
+#include "scene/Camera.h"
+#include "scene/Light.h"
+#include "scene/Mesh.h"
+#include "scenes/BuiltinScenes.h"
+
+namespace td {
+namespace {
+
+EngineOptions onPath(RenderPath path, VisMode vis, int w, int h, int frames) {
+  EngineOptions o = test::optionsUnderTest(w, h, frames);
+  o.renderPath = path;
+  o.visMode = vis;
+  return o;
+}
+
+bool hasTarget(const FrameStats& f, const std::string& prefix) {
+  for (const auto& t : f.renderTargets)
+    if (t.name.rfind(prefix, 0) == 0) return true;
+  return false;
+}
+
+TEST(FrameWork, EmptySceneIsOneClearOnEveryPath) {
+  struct Case {
+    RenderPath path;
+    VisMode vis;
+    uint8_t r, g, b;  // background sRGB(0.12, 0.14, 0.18); AO view: white; others: black
+  };
+  const Case cases[] = {{RenderPath::Forward, VisMode::Lit, 31, 36, 46},
+                        {RenderPath::Deferred, VisMode::Lit, 31, 36, 46},
+                        {RenderPath::Deferred, VisMode::Normals, 0, 0, 0},
+                        {RenderPath::DeferredSsao, VisMode::Lit, 31, 36, 46},
+                        {RenderPath::DeferredSsao, VisMode::Ao, 255, 255, 255}};
+  for (const Case& k : cases) {
+    SCOPED_TRACE(std::string(renderPathName(k.path)) + " " + visModeName(k.vis));
+    const test::Capture c = test::runHeadless(onPath(k.path, k.vis, 16, 8, 2), [](Scene& s) {
+      std::string error;
+      ASSERT_TRUE(buildBuiltinScene("empty", s, error)) << error;
+    });
+    ASSERT_EQ(c.exitCode, 0) << c.error;
+    const FrameStats& f = c.stats.lastFrame;
+    EXPECT_EQ(f.passes, std::vector<std::string>{"clear"});
+    EXPECT_EQ(f.drawCalls, 0);
+    EXPECT_FALSE(hasTarget(f, "gbuffer."));
+    EXPECT_FALSE(hasTarget(f, "ao."));
+    EXPECT_EQ(f.ssaoSamples, 0);
+    for (size_t i = 0; i < c.image.pixels.size(); i += 4) {
+      ASSERT_NEAR(c.image.pixels[i], k.r, 1) << i;
+      ASSERT_NEAR(c.image.pixels[i + 1], k.g, 1) << i;
+      ASSERT_NEAR(c.image.pixels[i + 2], k.b, 1) << i;
+    }
+  }
+}
+
+// Two spheres, a sun and a lamp whose range reaches only the right sphere. With the lamp
+// first in the scene the left sphere's list is [1] (an indexed variant) and the right one's
+// [0, 1]; with the sun first the lists are [0] and [0, 1] (both in frame order). The
+// general loop (more lights than variants) gets the same lights plus eight dark ones.
+void twoSpheres(Scene& s, bool lampFirst, int darkLights) {
+  auto addLamp = [&] {
+    GameObject& lamp = s.createObject("lamp");
+    Light* l = lamp.addComponent<Light>();
+    l->type = Light::Type::Point;
+    l->range = 1.2f;
+    l->intensity = 3.0f;
+    lamp.transform().setPosition(1.6f, 0.6f, 1.0f);
+  };
+  auto addSun = [&] {
+    GameObject& sun = s.createObject("sun");
+    sun.addComponent<Light>()->ambient = glm::vec3(0.05f);
+    sun.transform().lookAt({-0.5f, -0.6f, -1.0f});
+  };
+  if (lampFirst) addLamp();
+  addSun();
+  if (!lampFirst) addLamp();
+  for (int i = 0; i < darkLights; ++i) {
+    GameObject& o = s.createObject("dark" + std::to_string(i));
+    Light* l = o.addComponent<Light>();
+    l->intensity = 0.0f;  // reaches everything, adds nothing
+  }
+  const float x[2] = {-1.1f, 1.1f};
+  for (int i = 0; i < 2; ++i) {
+    GameObject& o = s.createObject("sphere" + std::to_string(i));
+    o.addComponent<Mesh>()->setData(primitives::single(primitives::uvSphere(0.8f, 32, 16)));
+    o.addComponent<Renderer>()->setMaterial(Material::phong(srgb(0.8f, 0.5f, 0.3f), glm::vec3(0.5f), 24.0f));
+    o.transform().setPosition(x[i], 0, 0);
+  }
+  s.createObject("camera").addComponent<Camera>();
+  placeCamera(s, {0, 0.4f, 4.5f}, {0, 0, 0});
+}
+
+bool hasProgram(const FrameStats& f, const std::string& name) {
+  return std::find(f.programs.begin(), f.programs.end(), name) != f.programs.end();
+}
+
+TEST(FrameWork, LightCountVariantsShadeLikeTheGeneralLoop) {
+  const EngineOptions o = test::optionsUnderTest(160, 80, 1);
+  const test::Capture indexed = test::runHeadless(o, [](Scene& s) { twoSpheres(s, true, 0); });
+  const test::Capture ordered = test::runHeadless(o, [](Scene& s) { twoSpheres(s, false, 0); });
+  const test::Capture general = test::runHeadless(o, [](Scene& s) { twoSpheres(s, false, 8); });
+  ASSERT_EQ(indexed.exitCode, 0) << indexed.error;
+  ASSERT_EQ(ordered.exitCode, 0) << ordered.error;
+  ASSERT_EQ(general.exitCode, 0) << general.error;
+  EXPECT_TRUE(hasProgram(indexed.stats.lastFrame, "phong+TD_LIGHT_COUNT=1"));
+  EXPECT_TRUE(hasProgram(indexed.stats.lastFrame, "phong+TD_LIGHT_COUNT=2+TD_LIGHTS_IN_ORDER"));
+  EXPECT_TRUE(hasProgram(ordered.stats.lastFrame, "phong+TD_LIGHT_COUNT=1+TD_LIGHTS_IN_ORDER"));
+  EXPECT_EQ(general.stats.lastFrame.programs, std::vector<std::string>{"phong"});
+  // The lamp lights the right sphere only: it is brighter than the left one somewhere.
+  const Image& img = ordered.image;
+  int left = 0, right = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) (x < img.width / 2 ? left : right) += img.at(x, y)[0];
+  EXPECT_GT(right, left);
+  // Summation order differs (lamp + sun, sun + lamp): the last bit, nothing more.
+  const ImageTolerance t{1, 0.0};
+  const ImageComparison a = compareImages(indexed.image, ordered.image, t);
+  EXPECT_TRUE(a.passes(t)) << a.describe();
+  const ImageComparison b = compareImages(general.image, ordered.image, t);
+  EXPECT_TRUE(b.passes(t)) << b.describe();
+}
+
+TEST(FrameWork, DeferredLightingHasAVariantPerFrameLightCount) {
+  const test::Capture c = test::runHeadless(onPath(RenderPath::Deferred, VisMode::Lit, 160, 80, 1),
+                                            [](Scene& s) { twoSpheres(s, false, 0); });
+  const test::Capture many = test::runHeadless(onPath(RenderPath::Deferred, VisMode::Lit, 160, 80, 1),
+                                               [](Scene& s) { twoSpheres(s, false, 8); });
+  ASSERT_EQ(c.exitCode, 0) << c.error;
+  ASSERT_EQ(many.exitCode, 0) << many.error;
+  bool variant = false, general = false;
+  for (const auto& p : c.stats.lastFrame.programs)
+    variant = variant || (p.rfind("deferred", 0) == 0 && p.find("TD_FRAME_LIGHT_COUNT=2") != std::string::npos);
+  for (const auto& p : many.stats.lastFrame.programs)
+    general = general || (p.rfind("deferred", 0) == 0 && p.find("TD_FRAME_LIGHT_COUNT") == std::string::npos);
+  EXPECT_TRUE(variant);
+  EXPECT_TRUE(general);
+  const ImageTolerance t{1, 0.0};
+  const ImageComparison cmp = compareImages(c.image, many.image, t);
+  EXPECT_TRUE(cmp.passes(t)) << cmp.describe();
+}
+
+// A GL error raised between frames (standing in for a failure inside one) is reported by
+// the next frame when every frame is checked, and within the check interval when only
+// resource changes are: late, never lost.
+int framesUntilError(platform::ErrorChecks policy, int frames) {
+  EngineOptions o = test::optionsUnderTest(8, 8, frames);
+  o.context.errorChecks = policy;
+  int completed = 0;  // frames that rendered; the one after them failed
+  const test::Capture c = test::runHeadless(
+      o, [](Scene& s) { twoSpheres(s, false, 0); },
+      [&](Engine&, int frame) {
+        if (frame == 2) glEnable(GLenum(0x7fff));  // GL_INVALID_ENUM
+        completed = frame + 1;
+      });
+  EXPECT_EQ(c.exitCode, 1);
+  EXPECT_NE(c.error.find("GL error 0x500"), std::string::npos) << c.error;
+  return completed - 2;  // frames after the injection, the failing one included
+}
+
+TEST(FrameWork, GlErrorsAreCaughtWhetherOrNotEveryFrameIsChecked) {
+  const int everyFrame = framesUntilError(platform::ErrorChecks::EveryFrame, 10);
+  EXPECT_EQ(everyFrame, 1);
+  const int onChange = framesUntilError(platform::ErrorChecks::OnChange, 200);
+  EXPECT_GE(onChange, 1);
+  EXPECT_LE(onChange, 121);
+}
+
+TEST(FrameWork, SteadyFramesAreNotCheckedWhenChecksAreOnChange) {
+  EngineOptions o = test::optionsUnderTest(8, 8, 6);
+  o.context.errorChecks = platform::ErrorChecks::OnChange;
+  std::vector<bool> checked;
+  const test::Capture c = test::runHeadless(
+      o, [](Scene& s) { twoSpheres(s, false, 0); },
+      [&](Engine& e, int) { checked.push_back(e.stats().lastFrame.glErrorChecked); });
+  ASSERT_EQ(c.exitCode, 0) << c.error;
+  ASSERT_EQ(checked.size(), 6u);
+  EXPECT_TRUE(checked[0]);  // the first frame made every resource
+  for (size_t i = 2; i < checked.size(); ++i) EXPECT_FALSE(checked[i]) << i;
+}
+
+}  // namespace
+}  // namespace td
