@@ -616,7 +616,8 @@ bool loadObjBytes(const char* data, size_t size, const std::string& path,
     const int64_t chunkStart = monotonicNs();
     const size_t triangles = s.indices.size() / 3;
     const bool split = s.corners.size() > 65535 || triangles > options.chunkTriangles;
-    if (split) {
+    const uint32_t cullTriangles = std::max<uint32_t>(options.cullTriangles, 1);
+    if (split || triangles > cullTriangles) {
       sortScratch.centroids.resize(triangles);
       for (size_t t = 0; t < triangles; ++t)
         sortScratch.centroids[t] = (positionOf(s.indices[3 * t]) + positionOf(s.indices[3 * t + 1]) +
@@ -675,7 +676,19 @@ bool loadObjBytes(const char* data, size_t size, const std::string& path,
       ps.indexCount = uint32_t(pieceIndices.size());
       uint8_t* ibytes = indexArena.take(pieceIndices.size() * 2, 4);
       std::memcpy(ibytes, pieceIndices.data(), pieceIndices.size() * 2);
-      ps.chunks.push_back({0, ps.indexCount, ps.bounds});
+      // Culling chunks: runs of the piece's triangles, in spatial order, so each is compact.
+      const size_t pieceTriangles = pieceIndices.size() / 3;
+      if (pieceTriangles <= cullTriangles) {
+        ps.chunks.push_back({0, ps.indexCount, ps.bounds});
+      } else {
+        for (size_t first = 0; first < pieceTriangles; first += cullTriangles) {
+          const size_t n = std::min<size_t>(cullTriangles, pieceTriangles - first);
+          MeshChunk c{uint32_t(3 * first), uint32_t(3 * n), {}};
+          for (size_t i = 3 * first; i < 3 * (first + n); ++i)
+            c.bounds.expand(positionOf(pieceVertices[pieceIndices[i]]));
+          ps.chunks.push_back(c);
+        }
+      }
       ps.vertices = vbytes;
       ps.indices = ibytes;
       rep.vertices += ps.vertexCount;
@@ -713,6 +726,7 @@ bool loadObj(const std::string& path, MeshData& out, std::string& error, ObjLoad
   ObjLoadOptions options;
   options.tangentsForAll = true;
   options.chunkTriangles = UINT32_MAX;
+  options.cullTriangles = UINT32_MAX;  // unpacked: the file's triangle order, one chunk per shape
   PackedMesh packed;
   if (!loadObjPacked(path, options, packed, error, report)) return false;
   out = unpackMesh(packed);

@@ -14,6 +14,11 @@ struct ObjLoadOptions {
   // Shapes with more triangles are split into spatial chunks of at most this many, each with
   // its bounds, so the renderer can cull them.
   uint32_t chunkTriangles = 16384;
+  // Each piece is cut again into culling chunks of at most this many triangles (consecutive
+  // in spatial order, so compact): the renderer culls them against the frustum and draws
+  // them front to back. Smaller chunks cull closer to the view and order depth better, at
+  // the price of more draw calls (see docs/web-peers.md for the measured trade).
+  uint32_t cullTriangles = 2048;
   // Tangents cost 16 B (4 B compact) per vertex: by default only shapes whose material has a
   // bump map get them.
   bool tangentsForAll = false;

@@ -447,100 +447,153 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
 
     std::vector<bool> lightUsed(size_t(count), false);
     const Frustum frustum(block.viewProjection);
+    const glm::vec3 eye(block.cameraPosition);
+    // Squared distance from the eye to a box (0 inside): the drawing order.
+    auto distance2 = [&](const Bounds& b) {
+      const glm::vec3 d = glm::max(glm::max(b.min - eye, eye - b.max), glm::vec3(0.0f));
+      return glm::dot(d, d);
+    };
+    // First what is visible, per object and shape, with its distance; then the draws, front
+    // to back: shapes by their nearest visible chunk, chunks by distance within a shape. Near
+    // surfaces fill the depth buffer first, so the fragments they hide fail the depth test
+    // before shading (early-z) instead of being shaded and overwritten.
+    struct ObjectDraw {
+      glm::mat4 model, drawModel;
+      glm::mat3 drawNormalMatrix;
+      glm::ivec4 lightIndex[kMaxLights / 4];
+      int lights = 0;
+      std::vector<std::string> lightVariant;
+      const Renderer* renderer = nullptr;
+      const GpuMesh* gpu = nullptr;
+      const PackedMesh* packed = nullptr;
+    };
+    struct ShapeDraw {
+      size_t object, shape;
+      float distance2;
+      size_t firstChunk, chunkCount;  // in `visible`
+    };
+    struct ChunkDraw {
+      float distance2;
+      uint32_t chunk;
+    };
+    std::vector<ObjectDraw> objects;
+    std::vector<ShapeDraw> shapes;
+    std::vector<ChunkDraw> visible;
     for (const auto& object : scene.objects()) {
       if (!object->active()) continue;
       Mesh* mesh = object->getComponent<Mesh>();
       Renderer* renderer = object->getComponent<Renderer>();
       if (!mesh || !renderer || !renderer->enabled() || !mesh->enabled() || !mesh->data())
         continue;
-      const GpuMesh& gpu = mesh->gpu(memory_);
-      const glm::mat4 model = object->transform().worldMatrix();
+      ObjectDraw o{};
+      o.gpu = &mesh->gpu(memory_);
+      o.packed = mesh->data();
+      o.renderer = renderer;
+      o.model = object->transform().worldMatrix();
       // Inverse-transpose keeps normals perpendicular under non-uniform scale.
-      const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(model)));
-      const PackedMesh& packed = *mesh->data();
+      const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(o.model)));
+      const PackedMesh& packed = *o.packed;
       // Compact positions are grid steps: the grid's offset and (uniform, power-of-two) step
       // join the model matrix, so shaders read them as ordinary positions.
-      const glm::mat4 drawModel =
-          packed.encoding == VertexEncoding::Compact
-              ? model * glm::translate(glm::mat4(1.0f), packed.grid.offset) *
-                    glm::scale(glm::mat4(1.0f), glm::vec3(packed.grid.step))
-              : model;
-      const glm::mat3 drawNormalMatrix =
+      o.drawModel = packed.encoding == VertexEncoding::Compact
+                        ? o.model * glm::translate(glm::mat4(1.0f), packed.grid.offset) *
+                              glm::scale(glm::mat4(1.0f), glm::vec3(packed.grid.step))
+                        : o.model;
+      o.drawNormalMatrix =
           packed.encoding == VertexEncoding::Compact ? normalMatrix / packed.grid.step : normalMatrix;
-      const Bounds worldBounds = transformBounds(packed.bounds(), model);
+      const Bounds worldBounds = transformBounds(packed.bounds(), o.model);
       // Only the lights whose range reaches the object are evaluated for it.
-      glm::ivec4 lightIndex[kMaxLights / 4] = {};
-      int objectLights = 0;
       bool inFrameOrder = true;  // the object's lights are exactly the frame's first ones
       for (int i = 0; i < count; ++i) {
         if (!reaches(block.lights[i], worldBounds)) {
           ++stats.lightObjectPairsCulled;
           continue;
         }
-        inFrameOrder = inFrameOrder && objectLights == i;
-        lightIndex[objectLights / 4][objectLights % 4] = i;
-        ++objectLights;
+        inFrameOrder = inFrameOrder && o.lights == i;
+        o.lightIndex[o.lights / 4][o.lights % 4] = i;
+        ++o.lights;
         lightUsed[size_t(i)] = true;
       }
+      o.lightVariant = lightDefines(o.lights, inFrameOrder);
       ++stats.objectsDrawn;
-      const std::vector<std::string> lightVariant = lightDefines(objectLights, inFrameOrder);
-      for (size_t s = 0; s < gpu.shapes().size(); ++s) {
-        const auto& shape = gpu.shapes()[s];
-        if (shape.indexCount == 0) continue;
-        const Material* m = renderer->materialFor(s);
-        if (!m) m = defaultMaterial_.get();
-        Shader* program = programFor(*m, gbuffer, lightVariant, error);
-        if (!program) return false;
-        auto key = std::make_tuple(m, m->revision(), static_cast<const Shader*>(program));
-        if (!validated_.count(key)) {
-          if (!m->validate(*program, error)) {
-            // A hot-reloaded program that compiles but no longer fits its material is a
-            // failing edit too: report it and go back to the last good program.
-            const std::string rejected = program->name();
-            if (!shaders_.revert(program)) return false;  // `program` is gone from here on
-            stats.shaderErrors.push_back(error + "\n(hot reload: keeping the last good program '" +
-                                         rejected + "')");
-            log::error() << stats.shaderErrors.back();
-            error.clear();
-            program = programFor(*m, gbuffer, lightVariant, error);
-            if (!program || !m->validate(*program, error)) return false;
-            key = std::make_tuple(m, m->revision(), static_cast<const Shader*>(program));
-          }
-          if (!m->uploadTextures(caps_, memory_, error)) return false;
-          validated_[key] = true;
-        }
-        glUseProgram(program->program());
-        glUniformMatrix4fv(program->uniform("td_model"), 1, GL_FALSE, glm::value_ptr(drawModel));
-        glUniformMatrix3fv(program->uniform("td_normalMatrix"), 1, GL_FALSE,
-                           glm::value_ptr(drawNormalMatrix));
-        glUniform1i(program->uniform("td_objectLightCount"), objectLights);
-        glUniform4iv(program->uniform("td_objectLights"), kMaxLights / 4, &lightIndex[0].x);
-        stats.uniformCalls += 4 + m->apply(*program, 0);
-        glBindVertexArray(shape.vao);
-        // One draw per visible chunk; neighbouring visible chunks are contiguous index
-        // ranges, so they merge into one draw.
-        const auto& chunks = packed.shapes[s].chunks;
-        size_t runStart = 0, runCount = 0;
-        auto flush = [&] {
-          if (runCount == 0) return;
-          glDrawElements(GL_TRIANGLES, GLsizei(runCount), shape.indexType,
-                         reinterpret_cast<const void*>(runStart * shape.indexSize));
-          ++stats.drawCalls;
-          stats.triangles += int64_t(runCount / 3);
-          runCount = 0;
-        };
-        for (const MeshChunk& c : chunks) {
-          if (!frustum.mayContain(transformBounds(c.bounds, model))) {
+      for (size_t sh = 0; sh < o.gpu->shapes().size(); ++sh) {
+        if (o.gpu->shapes()[sh].indexCount == 0) continue;
+        const auto& chunks = packed.shapes[sh].chunks;
+        const size_t first = visible.size();
+        float nearest = INFINITY;
+        for (size_t c = 0; c < chunks.size(); ++c) {
+          const Bounds box = transformBounds(chunks[c].bounds, o.model);
+          if (!frustum.mayContain(box)) {
             ++stats.chunksCulled;
-            flush();
             continue;
           }
           ++stats.chunksDrawn;
-          if (runCount == 0) runStart = c.firstIndex;
-          runCount += c.indexCount;
+          visible.push_back({distance2(box), uint32_t(c)});
+          nearest = std::min(nearest, visible.back().distance2);
         }
-        flush();
+        if (visible.size() > first)
+          shapes.push_back({objects.size(), sh, nearest, first, visible.size() - first});
       }
+      objects.push_back(std::move(o));
+    }
+    std::stable_sort(shapes.begin(), shapes.end(),
+                     [](const ShapeDraw& a, const ShapeDraw& b) { return a.distance2 < b.distance2; });
+
+    for (const ShapeDraw& d : shapes) {
+      const ObjectDraw& o = objects[d.object];
+      const auto& shape = o.gpu->shapes()[d.shape];
+      const Material* m = o.renderer->materialFor(d.shape);
+      if (!m) m = defaultMaterial_.get();
+      Shader* program = programFor(*m, gbuffer, o.lightVariant, error);
+      if (!program) return false;
+      auto key = std::make_tuple(m, m->revision(), static_cast<const Shader*>(program));
+      if (!validated_.count(key)) {
+        if (!m->validate(*program, error)) {
+          // A hot-reloaded program that compiles but no longer fits its material is a
+          // failing edit too: report it and go back to the last good program.
+          const std::string rejected = program->name();
+          if (!shaders_.revert(program)) return false;  // `program` is gone from here on
+          stats.shaderErrors.push_back(error + "\n(hot reload: keeping the last good program '" +
+                                       rejected + "')");
+          log::error() << stats.shaderErrors.back();
+          error.clear();
+          program = programFor(*m, gbuffer, o.lightVariant, error);
+          if (!program || !m->validate(*program, error)) return false;
+          key = std::make_tuple(m, m->revision(), static_cast<const Shader*>(program));
+        }
+        if (!m->uploadTextures(caps_, memory_, error)) return false;
+        validated_[key] = true;
+      }
+      glUseProgram(program->program());
+      glUniformMatrix4fv(program->uniform("td_model"), 1, GL_FALSE, glm::value_ptr(o.drawModel));
+      glUniformMatrix3fv(program->uniform("td_normalMatrix"), 1, GL_FALSE,
+                         glm::value_ptr(o.drawNormalMatrix));
+      glUniform1i(program->uniform("td_objectLightCount"), o.lights);
+      glUniform4iv(program->uniform("td_objectLights"), kMaxLights / 4, &o.lightIndex[0].x);
+      stats.uniformCalls += 4 + m->apply(*program, 0);
+      glBindVertexArray(shape.vao);
+      // Chunks near to far; a chunk that follows the previous one in the index buffer joins
+      // its draw.
+      auto begin = visible.begin() + long(d.firstChunk), end = begin + long(d.chunkCount);
+      std::stable_sort(begin, end,
+                       [](const ChunkDraw& a, const ChunkDraw& b) { return a.distance2 < b.distance2; });
+      const auto& chunks = o.packed->shapes[d.shape].chunks;
+      size_t runStart = 0, runCount = 0;
+      auto flush = [&] {
+        if (runCount == 0) return;
+        glDrawElements(GL_TRIANGLES, GLsizei(runCount), shape.indexType,
+                       reinterpret_cast<const void*>(runStart * shape.indexSize));
+        ++stats.drawCalls;
+        stats.triangles += int64_t(runCount / 3);
+        runCount = 0;
+      };
+      for (auto it = begin; it != end; ++it) {
+        const MeshChunk& c = chunks[it->chunk];
+        if (runCount > 0 && runStart + runCount != c.firstIndex) flush();
+        if (runCount == 0) runStart = c.firstIndex;
+        runCount += c.indexCount;
+      }
+      flush();
     }
     for (bool used : lightUsed) stats.lightsSkipped += used ? 0 : 1;
     glBindVertexArray(0);
