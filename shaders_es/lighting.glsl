@@ -18,10 +18,9 @@ float td_attenuation(float d, float range) {
   return window * window / (1.0 + d * d);
 }
 
-void td_accumulateLight(TdSurface s, TdLight light, inout vec3 ambient, inout vec3 direct) {
-  vec3 toLight = light.position.xyz - s.position * light.position.w;
-  float attenuation = light.position.w > 0.5 ? td_attenuation(length(toLight), light.diffuse.a) : 1.0;
-  vec3 L = td_safeNormalize(toLight, s.normal);
+// One light's terms, given the unit vector towards it and its attenuation.
+void td_addLight(TdSurface s, TdLight light, vec3 L, float attenuation, inout vec3 ambient,
+                 inout vec3 direct) {
   vec3 H = td_safeNormalize(L + s.toEye, s.normal);
   float nl = max(dot(s.normal, L), 0.0);
   float nh = max(dot(s.normal, H), 0.0);
@@ -32,22 +31,109 @@ void td_accumulateLight(TdSurface s, TdLight light, inout vec3 ambient, inout ve
   direct += attenuation * (light.diffuse.rgb * s.albedo * nl + light.specular.rgb * s.specular * spec);
 }
 
-// Forward: the lights the renderer found in range of this object. The renderer picks a
-// variant by their number: with TD_LIGHT_COUNT=N the loop has a constant bound and unrolls
-// (a loop bounded by a uniform, with a break, keeps compilers from unrolling and is costly on
-// software rasterisers such as SwiftShader, which run it masked); with TD_LIGHTS_IN_ORDER
-// the object's lights are the frame's first N and are read without the index list. Without
-// TD_LIGHT_COUNT (more lights than the renderer makes variants for): the general loop.
+void td_accumulateDirectional(TdSurface s, TdLight light, inout vec3 ambient, inout vec3 direct) {
+  td_addLight(s, light, td_safeNormalize(light.position.xyz, s.normal), 1.0, ambient, direct);
+}
+
+void td_accumulatePoint(TdSurface s, TdLight light, inout vec3 ambient, inout vec3 direct) {
+  vec3 toLight = light.position.xyz - s.position;
+  td_addLight(s, light, td_safeNormalize(toLight, s.normal),
+              td_attenuation(length(toLight), light.diffuse.a), ambient, direct);
+}
+
+// A light of either kind (the general loop): the kind is read per light.
+void td_accumulateLight(TdSurface s, TdLight light, inout vec3 ambient, inout vec3 direct) {
+  if (light.position.w > 0.5) td_accumulatePoint(s, light, ambient, direct);
+  else td_accumulateDirectional(s, light, ambient, direct);
+}
+
+// The renderer's variants for a known list of lights (up to 8), written out light by light:
+//   TD_LIGHT_COUNT=N        how many;
+//   TD_LIGHT_POINT_MASK=M   bit k set: light k is a point light (else directional);
+//   TD_LIGHTS_IN_ORDER      light k is td_lights[k] (else td_lights[td_objectLights[k]]);
+//   TD_PER_PIXEL_RANGE      point lights are skipped where the pixel is out of their range.
+// Constant indices and kinds matter on software rasterisers such as SwiftShader: an index
+// from a loop counter is gathered lane by lane and both kinds would be evaluated; GPUs
+// compile the same code to fewer instructions too.
+#ifdef TD_LIGHT_COUNT
+#ifdef TD_LIGHTS_IN_ORDER
+#define TD_LIGHT(k) td_lights[k]
+#else
+#define TD_LIGHT(k) td_lights[td_objectLights[(k) / 4][(k) % 4]]
+#endif
+#define TD_DIRECTIONAL(k) td_accumulateDirectional(s, TD_LIGHT(k), ambient, direct)
+#ifdef TD_PER_PIXEL_RANGE
+#define TD_POINT(k) \
+  if (distance(TD_LIGHT(k).position.xyz, s.position) <= TD_LIGHT(k).diffuse.a) \
+  td_accumulatePoint(s, TD_LIGHT(k), ambient, direct)
+#else
+#define TD_POINT(k) td_accumulatePoint(s, TD_LIGHT(k), ambient, direct)
+#endif
+void td_shadeListed(TdSurface s, inout vec3 ambient, inout vec3 direct) {
+#if TD_LIGHT_COUNT > 0
+#if (TD_LIGHT_POINT_MASK & 1) != 0
+  TD_POINT(0);
+#else
+  TD_DIRECTIONAL(0);
+#endif
+#endif
+#if TD_LIGHT_COUNT > 1
+#if (TD_LIGHT_POINT_MASK & 2) != 0
+  TD_POINT(1);
+#else
+  TD_DIRECTIONAL(1);
+#endif
+#endif
+#if TD_LIGHT_COUNT > 2
+#if (TD_LIGHT_POINT_MASK & 4) != 0
+  TD_POINT(2);
+#else
+  TD_DIRECTIONAL(2);
+#endif
+#endif
+#if TD_LIGHT_COUNT > 3
+#if (TD_LIGHT_POINT_MASK & 8) != 0
+  TD_POINT(3);
+#else
+  TD_DIRECTIONAL(3);
+#endif
+#endif
+#if TD_LIGHT_COUNT > 4
+#if (TD_LIGHT_POINT_MASK & 16) != 0
+  TD_POINT(4);
+#else
+  TD_DIRECTIONAL(4);
+#endif
+#endif
+#if TD_LIGHT_COUNT > 5
+#if (TD_LIGHT_POINT_MASK & 32) != 0
+  TD_POINT(5);
+#else
+  TD_DIRECTIONAL(5);
+#endif
+#endif
+#if TD_LIGHT_COUNT > 6
+#if (TD_LIGHT_POINT_MASK & 64) != 0
+  TD_POINT(6);
+#else
+  TD_DIRECTIONAL(6);
+#endif
+#endif
+#if TD_LIGHT_COUNT > 7
+#if (TD_LIGHT_POINT_MASK & 128) != 0
+  TD_POINT(7);
+#else
+  TD_DIRECTIONAL(7);
+#endif
+#endif
+}
+#endif
+
+// Forward: the lights the renderer found in range of this object.
 vec3 td_shade(TdSurface s) {
   vec3 ambient = vec3(0.0), direct = vec3(0.0);
 #ifdef TD_LIGHT_COUNT
-  for (int k = 0; k < TD_LIGHT_COUNT; ++k) {
-#ifdef TD_LIGHTS_IN_ORDER
-    td_accumulateLight(s, td_lights[k], ambient, direct);
-#else
-    td_accumulateLight(s, td_lights[td_objectLights[k / 4][k % 4]], ambient, direct);
-#endif
-  }
+  td_shadeListed(s, ambient, direct);
 #else
   for (int k = 0; k < TD_MAX_LIGHTS; ++k) {
     if (k >= td_objectLightCount) break;
@@ -58,19 +144,18 @@ vec3 td_shade(TdSurface s) {
 }
 
 // Deferred: every light of the frame, skipping per pixel the point lights out of range; the
-// ambient part apart, for ambient occlusion. TD_FRAME_LIGHT_COUNT=N: the frame's light count
-// as a constant, as for td_shade.
+// ambient part apart, for ambient occlusion.
 void td_shadeAllSplit(TdSurface s, out vec3 ambient, out vec3 direct) {
   ambient = vec3(0.0);
   direct = vec3(0.0);
-#ifdef TD_FRAME_LIGHT_COUNT
-  for (int k = 0; k < TD_FRAME_LIGHT_COUNT; ++k) {
+#ifdef TD_LIGHT_COUNT
+  td_shadeListed(s, ambient, direct);
 #else
   for (int k = 0; k < TD_MAX_LIGHTS; ++k) {
     if (k >= td_lightCount.x) break;
-#endif
     TdLight light = td_lights[k];
     if (light.position.w > 0.5 && distance(light.position.xyz, s.position) > light.diffuse.a) continue;
     td_accumulateLight(s, light, ambient, direct);
   }
+#endif
 }

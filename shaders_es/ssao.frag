@@ -15,6 +15,25 @@ layout(std140) uniform TdSsao {
 
 float td_viewDepth(vec3 world) { return -(td_view * vec4(world, 1.0)).z; }
 
+// One kernel point `k` (tangent space) around P: how much it is occluded, 0..1.
+float td_sampleOcclusion(vec3 k, vec3 P, vec3 N, vec3 T, vec3 B, float radius, float planeBias,
+                         ivec2 size) {
+  vec3 S = P + (T * k.x + B * k.y + N * k.z) * radius;
+  vec4 clip = td_viewProjection * vec4(S, 1.0);
+  if (clip.w <= 1e-6) return 0.0;
+  vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
+  if (any(lessThan(uv, vec2(0.0))) || any(greaterThanEqual(uv, vec2(1.0)))) return 0.0;
+  TdGSample q = td_readGBuffer(ivec2(uv * vec2(size)));
+  if (q.model == TD_MODEL_BACKGROUND) return 0.0;
+  vec3 Q = q.position.xyz;
+  // In front of the sample point, and above the tangent plane: a flat or convex surface can
+  // never occlude itself, whatever the angle or the depth precision (the RGBA16F fallback).
+  bool inFront = td_viewDepth(Q) < clip.w - planeBias;
+  bool abovePlane = dot(Q - P, N) > planeBias;
+  float range = smoothstep(0.0, 1.0, radius / max(distance(Q, P), 1e-6));
+  return (inFront && abovePlane) ? range : 0.0;
+}
+
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
   TdGSample g = td_readGBuffer(p);
@@ -32,37 +51,53 @@ void main() {
 
   float radius = td_ssaoParams.x;
   float planeBias = td_ssaoParams.y * radius;
-#ifdef TD_SSAO_SAMPLES
-  // The renderer's variant for this sample count: a constant bound (see td_shade).
-  const int count = TD_SSAO_SAMPLES;
-#else
-  int count = int(td_ssaoParams.w);
-#endif
-  float depth = td_viewDepth(P);
   ivec2 size = textureSize(td_gbufferPacked, 0);
   float occlusion = 0.0;
 #ifdef TD_SSAO_SAMPLES
-  for (int i = 0; i < TD_SSAO_SAMPLES; ++i) {
+  // The renderer's variant for this sample count (1, 2, 4 or a multiple of 8 up to 64),
+  // written out sample by sample: constant kernel indices (see td_shadeListed).
+  const int count = TD_SSAO_SAMPLES;
+#define TD_AO(i) occlusion += td_sampleOcclusion(td_ssaoSamples[i].xyz, P, N, T, B, radius, planeBias, size)
+#define TD_AO8(i) TD_AO(i); TD_AO(i + 1); TD_AO(i + 2); TD_AO(i + 3); TD_AO(i + 4); TD_AO(i + 5); TD_AO(i + 6); TD_AO(i + 7)
+#if TD_SSAO_SAMPLES == 1
+  TD_AO(0);
+#elif TD_SSAO_SAMPLES == 2
+  TD_AO(0); TD_AO(1);
+#elif TD_SSAO_SAMPLES == 4
+  TD_AO(0); TD_AO(1); TD_AO(2); TD_AO(3);
 #else
+#if TD_SSAO_SAMPLES >= 8
+  TD_AO8(0);
+#endif
+#if TD_SSAO_SAMPLES >= 16
+  TD_AO8(8);
+#endif
+#if TD_SSAO_SAMPLES >= 24
+  TD_AO8(16);
+#endif
+#if TD_SSAO_SAMPLES >= 32
+  TD_AO8(24);
+#endif
+#if TD_SSAO_SAMPLES >= 40
+  TD_AO8(32);
+#endif
+#if TD_SSAO_SAMPLES >= 48
+  TD_AO8(40);
+#endif
+#if TD_SSAO_SAMPLES >= 56
+  TD_AO8(48);
+#endif
+#if TD_SSAO_SAMPLES >= 64
+  TD_AO8(56);
+#endif
+#endif
+#else
+  int count = int(td_ssaoParams.w);
   for (int i = 0; i < 256; ++i) {
     if (i >= count) break;
-#endif
-    vec3 k = td_ssaoSamples[i].xyz;
-    vec3 S = P + (T * k.x + B * k.y + N * k.z) * radius;
-    vec4 clip = td_viewProjection * vec4(S, 1.0);
-    if (clip.w <= 1e-6) continue;
-    vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
-    if (any(lessThan(uv, vec2(0.0))) || any(greaterThanEqual(uv, vec2(1.0)))) continue;
-    TdGSample q = td_readGBuffer(ivec2(uv * vec2(size)));
-    if (q.model == TD_MODEL_BACKGROUND) continue;
-    vec3 Q = q.position.xyz;
-    // In front of the sample point, and above the tangent plane: a flat or convex surface can
-    // never occlude itself, whatever the angle or the depth precision (the RGBA16F fallback).
-    bool inFront = td_viewDepth(Q) < clip.w - planeBias;
-    bool abovePlane = dot(Q - P, N) > planeBias;
-    float range = smoothstep(0.0, 1.0, radius / max(distance(Q, P), 1e-6));
-    occlusion += (inFront && abovePlane) ? range : 0.0;
+    occlusion += td_sampleOcclusion(td_ssaoSamples[i].xyz, P, N, T, B, radius, planeBias, size);
   }
+#endif
   float ao = 1.0 - td_ssaoParams.z * occlusion / float(max(count, 1));
   o_color = vec4(clamp(ao, 0.0, 1.0), 0.0, 0.0, 1.0);
 }

@@ -108,13 +108,15 @@ void SceneRenderer::clearOutput(Scene& scene, const RenderTarget& target) {
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
-std::vector<std::string> SceneRenderer::lightDefines(int count, bool inFrameOrder) {
+std::vector<std::string> SceneRenderer::lightDefines(int count, bool inFrameOrder,
+                                                    unsigned pointMask) {
   // Constant-count variants for 1..kLightVariants lights; past that one general program
   // serves all counts, so a scene with many point lights does not compile a program per
   // count. No lights also takes the general loop: a constant 0 would let the compiler drop
   // the material's lighting uniforms, and validation would stop reporting them unset.
   if (count < 1 || count > kLightVariants) return {};
-  std::vector<std::string> d{"TD_LIGHT_COUNT=" + std::to_string(count)};
+  std::vector<std::string> d{"TD_LIGHT_COUNT=" + std::to_string(count),
+                             "TD_LIGHT_POINT_MASK=" + std::to_string(pointMask)};
   if (inFrameOrder) d.push_back("TD_LIGHTS_IN_ORDER");
   return d;
 }
@@ -368,7 +370,9 @@ bool SceneRenderer::drawLighting(Scene& scene, const RenderTarget& target, bool 
   std::vector<std::string> defines = gbufferDefines();
   if (linearOutput_) defines.push_back("TD_LINEAR_OUTPUT");
   if (withAo) defines.push_back("TD_SSAO");
-  if (frameLights_ <= kLightVariants) defines.push_back("TD_FRAME_LIGHT_COUNT=" + std::to_string(frameLights_));
+  // Every light of the frame, in order, each skipped per pixel out of its range.
+  for (const auto& d : lightDefines(frameLights_, true, framePointMask_)) defines.push_back(d);
+  if (frameLights_ >= 1 && frameLights_ <= kLightVariants) defines.push_back("TD_PER_PIXEL_RANGE");
   Shader* program = shaders_.get("deferred", defines, error);
   if (!program) return false;
   std::vector<std::pair<std::string, std::string>> inputs = {{"td_gbufferPacked", "gbuffer.packed"},
@@ -436,6 +440,9 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
     }
     stats.lights = count;
     frameLights_ = count;
+    framePointMask_ = 0;
+    for (int i = 0; i < std::min(count, kLightVariants); ++i)
+      framePointMask_ |= block.lights[i].position.w > 0.5f ? 1u << i : 0u;
     if (int(lights.size()) > kMaxLights) {
       stats.lightsDropped = int(lights.size()) - kMaxLights;
       log::warning() << "the scene has " << lights.size() << " lights; the first " << kMaxLights
@@ -504,17 +511,19 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
       const Bounds worldBounds = transformBounds(packed.bounds(), o.model);
       // Only the lights whose range reaches the object are evaluated for it.
       bool inFrameOrder = true;  // the object's lights are exactly the frame's first ones
+      unsigned pointMask = 0;    // bit k: the object's k-th light is a point light
       for (int i = 0; i < count; ++i) {
         if (!reaches(block.lights[i], worldBounds)) {
           ++stats.lightObjectPairsCulled;
           continue;
         }
         inFrameOrder = inFrameOrder && o.lights == i;
+        if (block.lights[i].position.w > 0.5f && o.lights < kLightVariants) pointMask |= 1u << o.lights;
         o.lightIndex[o.lights / 4][o.lights % 4] = i;
         ++o.lights;
         lightUsed[size_t(i)] = true;
       }
-      o.lightVariant = lightDefines(o.lights, inFrameOrder);
+      o.lightVariant = lightDefines(o.lights, inFrameOrder, pointMask);
       ++stats.objectsDrawn;
       for (size_t sh = 0; sh < o.gpu->shapes().size(); ++sh) {
         if (o.gpu->shapes()[sh].indexCount == 0) continue;

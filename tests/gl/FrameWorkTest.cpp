@@ -109,9 +109,15 @@ TEST(FrameWork, LightCountVariantsShadeLikeTheGeneralLoop) {
   ASSERT_EQ(indexed.exitCode, 0) << indexed.error;
   ASSERT_EQ(ordered.exitCode, 0) << ordered.error;
   ASSERT_EQ(general.exitCode, 0) << general.error;
-  EXPECT_TRUE(hasProgram(indexed.stats.lastFrame, "phong+TD_LIGHT_COUNT=1"));
-  EXPECT_TRUE(hasProgram(indexed.stats.lastFrame, "phong+TD_LIGHT_COUNT=2+TD_LIGHTS_IN_ORDER"));
-  EXPECT_TRUE(hasProgram(ordered.stats.lastFrame, "phong+TD_LIGHT_COUNT=1+TD_LIGHTS_IN_ORDER"));
+  // Lamp first: the left sphere gets [sun] (indexed), the right [lamp, sun] (point, then
+  // directional: mask 1). Sun first: [sun] and [sun, lamp] (mask 2), both in order.
+  EXPECT_TRUE(hasProgram(indexed.stats.lastFrame, "phong+TD_LIGHT_COUNT=1+TD_LIGHT_POINT_MASK=0"));
+  EXPECT_TRUE(hasProgram(indexed.stats.lastFrame,
+                         "phong+TD_LIGHT_COUNT=2+TD_LIGHT_POINT_MASK=1+TD_LIGHTS_IN_ORDER"));
+  EXPECT_TRUE(hasProgram(ordered.stats.lastFrame,
+                         "phong+TD_LIGHT_COUNT=1+TD_LIGHT_POINT_MASK=0+TD_LIGHTS_IN_ORDER"));
+  EXPECT_TRUE(hasProgram(ordered.stats.lastFrame,
+                         "phong+TD_LIGHT_COUNT=2+TD_LIGHT_POINT_MASK=2+TD_LIGHTS_IN_ORDER"));
   EXPECT_EQ(general.stats.lastFrame.programs, std::vector<std::string>{"phong"});
   // The lamp lights the right sphere only: it is brighter than the left one somewhere.
   const Image& img = ordered.image;
@@ -136,9 +142,11 @@ TEST(FrameWork, DeferredLightingHasAVariantPerFrameLightCount) {
   ASSERT_EQ(many.exitCode, 0) << many.error;
   bool variant = false, general = false;
   for (const auto& p : c.stats.lastFrame.programs)
-    variant = variant || (p.rfind("deferred", 0) == 0 && p.find("TD_FRAME_LIGHT_COUNT=2") != std::string::npos);
+    variant = variant || (p.rfind("deferred", 0) == 0 &&
+                          p.find("TD_LIGHT_COUNT=2+TD_LIGHT_POINT_MASK=2+TD_LIGHTS_IN_ORDER+TD_PER_PIXEL_RANGE") !=
+                              std::string::npos);
   for (const auto& p : many.stats.lastFrame.programs)
-    general = general || (p.rfind("deferred", 0) == 0 && p.find("TD_FRAME_LIGHT_COUNT") == std::string::npos);
+    general = general || (p.rfind("deferred", 0) == 0 && p.find("TD_LIGHT_COUNT") == std::string::npos);
   EXPECT_TRUE(variant);
   EXPECT_TRUE(general);
   const ImageTolerance t{1, 0.0};

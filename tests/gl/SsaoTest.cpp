@@ -90,6 +90,43 @@ TEST(Ssao, FlatFloorHasNoSelfOcclusionAtAnyAngle) {
   }
 }
 
+// Counts the renderer writes out (1, 2, 4, multiples of 8 to 64) get their own program; any
+// other count runs the general loop. Both measure the same occlusion: by a wall, the mean
+// occlusion of 24 and 20 samples agrees within 10% of itself.
+TEST(Ssao, UnrolledAndGeneralSampleCountsAgree) {
+  double mean[2] = {0, 0};
+  const int counts[2] = {24, 20};
+  for (int i = 0; i < 2; ++i) {
+    EngineOptions o = ssao(VisMode::Ao, 160, 80);
+    o.ssao.samples = counts[i];
+    o.ssao.radius = 1.0f;
+    const test::Capture c = test::runHeadless(o, [](Scene& s) {
+      addPlane(s, 40.0f);
+      GameObject& wall = s.createObject("wall");
+      wall.addComponent<Mesh>()->setData(primitives::single(primitives::cube(1.0f)));
+      wall.addComponent<Renderer>()->setMaterial(Material::phong({0.7f, 0.7f, 0.7f}));
+      wall.transform().setScale({4.0f, 1.0f, 20.0f});
+      wall.transform().setPosition(2.0f, 0.5f, 0.0f);
+      s.createObject("camera").addComponent<Camera>();
+      placeCamera(s, {-1.0f, 3.0f, 3.0f}, {0.5f, 0.0f, 0.0f});
+    });
+    ASSERT_EQ(c.exitCode, 0) << c.error;
+    EXPECT_EQ(c.stats.lastFrame.ssaoSamples, counts[i]);
+    bool unrolled = false, general = false;
+    for (const auto& p : c.stats.lastFrame.programs) {
+      if (p.rfind("ssao+", 0) != 0 && p != "ssao") continue;
+      unrolled = unrolled || p.find("TD_SSAO_SAMPLES=24") != std::string::npos;
+      general = general || p.find("TD_SSAO_SAMPLES") == std::string::npos;
+    }
+    EXPECT_EQ(unrolled, i == 0);
+    EXPECT_EQ(general, i == 1);
+    for (size_t k = 0; k < c.image.pixels.size(); k += 4) mean[i] += 1.0 - c.image.pixels[k] / 255.0;
+    mean[i] /= double(c.image.pixels.size() / 4);
+  }
+  EXPECT_GT(mean[0], 0.01);  // there is occlusion to compare
+  EXPECT_NEAR(mean[0], mean[1], 0.1 * mean[0]);
+}
+
 // The floor in front of a wall: AO falls monotonically towards the crease (no banding), and is
 // clearly below 1 there. Seen from above, so screen x is floor x.
 TEST(Ssao, OcclusionFallsMonotonicallyTowardsACrease) {
