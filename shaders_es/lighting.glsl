@@ -31,6 +31,25 @@ void td_addLight(TdSurface s, TdLight light, vec3 L, float attenuation, inout ve
   direct += attenuation * (light.diffuse.rgb * s.albedo * nl + light.specular.rgb * s.specular * spec);
 }
 
+// The same without the specular term, for lights whose specular colour is black (the
+// variants know): the half vector and the pow() are most of a light's cost.
+void td_addDiffuse(TdSurface s, TdLight light, vec3 L, float attenuation, inout vec3 ambient,
+                   inout vec3 direct) {
+  float nl = max(dot(s.normal, L), 0.0);
+  ambient += light.ambient.rgb * s.ambient * s.albedo;
+  direct += attenuation * (light.diffuse.rgb * s.albedo * nl);
+}
+
+void td_directionalDiffuse(TdSurface s, TdLight light, inout vec3 ambient, inout vec3 direct) {
+  td_addDiffuse(s, light, td_safeNormalize(light.position.xyz, s.normal), 1.0, ambient, direct);
+}
+
+void td_pointDiffuse(TdSurface s, TdLight light, inout vec3 ambient, inout vec3 direct) {
+  vec3 toLight = light.position.xyz - s.position;
+  td_addDiffuse(s, light, td_safeNormalize(toLight, s.normal),
+                td_attenuation(length(toLight), light.diffuse.a), ambient, direct);
+}
+
 void td_accumulateDirectional(TdSurface s, TdLight light, inout vec3 ambient, inout vec3 direct) {
   td_addLight(s, light, td_safeNormalize(light.position.xyz, s.normal), 1.0, ambient, direct);
 }
@@ -50,6 +69,7 @@ void td_accumulateLight(TdSurface s, TdLight light, inout vec3 ambient, inout ve
 // The renderer's variants for a known list of lights (up to 8), written out light by light:
 //   TD_LIGHT_COUNT=N        how many;
 //   TD_LIGHT_POINT_MASK=M   bit k set: light k is a point light (else directional);
+//   TD_LIGHT_SPECULAR_MASK=M  bit k set: light k has a specular colour (else black: skipped);
 //   TD_LIGHTS_IN_ORDER      light k is td_lights[k] (else td_lights[td_objectLights[k]]);
 //   TD_PER_PIXEL_RANGE      point lights are skipped where the pixel is out of their range.
 // Constant indices and kinds matter on software rasterisers such as SwiftShader: an index
@@ -61,69 +81,100 @@ void td_accumulateLight(TdSurface s, TdLight light, inout vec3 ambient, inout ve
 #else
 #define TD_LIGHT(k) td_lights[td_objectLights[(k) / 4][(k) % 4]]
 #endif
-#define TD_DIRECTIONAL(k) td_accumulateDirectional(s, TD_LIGHT(k), ambient, direct)
+#define TD_DIRECTIONAL(k, f) f(s, TD_LIGHT(k), ambient, direct)
 #ifdef TD_PER_PIXEL_RANGE
-#define TD_POINT(k) \
-  if (distance(TD_LIGHT(k).position.xyz, s.position) <= TD_LIGHT(k).diffuse.a) \
-  td_accumulatePoint(s, TD_LIGHT(k), ambient, direct)
+#define TD_POINT(k, f) \
+  if (distance(TD_LIGHT(k).position.xyz, s.position) <= TD_LIGHT(k).diffuse.a) f(s, TD_LIGHT(k), ambient, direct)
 #else
-#define TD_POINT(k) td_accumulatePoint(s, TD_LIGHT(k), ambient, direct)
+#define TD_POINT(k, f) f(s, TD_LIGHT(k), ambient, direct)
 #endif
 void td_shadeListed(TdSurface s, inout vec3 ambient, inout vec3 direct) {
 #if TD_LIGHT_COUNT > 0
-#if (TD_LIGHT_POINT_MASK & 1) != 0
-  TD_POINT(0);
+#if (TD_LIGHT_POINT_MASK & 1) != 0 && (TD_LIGHT_SPECULAR_MASK & 1) != 0
+  TD_POINT(0, td_accumulatePoint);
+#elif (TD_LIGHT_POINT_MASK & 1) != 0
+  TD_POINT(0, td_pointDiffuse);
+#elif (TD_LIGHT_SPECULAR_MASK & 1) != 0
+  TD_DIRECTIONAL(0, td_accumulateDirectional);
 #else
-  TD_DIRECTIONAL(0);
+  TD_DIRECTIONAL(0, td_directionalDiffuse);
 #endif
 #endif
 #if TD_LIGHT_COUNT > 1
-#if (TD_LIGHT_POINT_MASK & 2) != 0
-  TD_POINT(1);
+#if (TD_LIGHT_POINT_MASK & 2) != 0 && (TD_LIGHT_SPECULAR_MASK & 2) != 0
+  TD_POINT(1, td_accumulatePoint);
+#elif (TD_LIGHT_POINT_MASK & 2) != 0
+  TD_POINT(1, td_pointDiffuse);
+#elif (TD_LIGHT_SPECULAR_MASK & 2) != 0
+  TD_DIRECTIONAL(1, td_accumulateDirectional);
 #else
-  TD_DIRECTIONAL(1);
+  TD_DIRECTIONAL(1, td_directionalDiffuse);
 #endif
 #endif
 #if TD_LIGHT_COUNT > 2
-#if (TD_LIGHT_POINT_MASK & 4) != 0
-  TD_POINT(2);
+#if (TD_LIGHT_POINT_MASK & 4) != 0 && (TD_LIGHT_SPECULAR_MASK & 4) != 0
+  TD_POINT(2, td_accumulatePoint);
+#elif (TD_LIGHT_POINT_MASK & 4) != 0
+  TD_POINT(2, td_pointDiffuse);
+#elif (TD_LIGHT_SPECULAR_MASK & 4) != 0
+  TD_DIRECTIONAL(2, td_accumulateDirectional);
 #else
-  TD_DIRECTIONAL(2);
+  TD_DIRECTIONAL(2, td_directionalDiffuse);
 #endif
 #endif
 #if TD_LIGHT_COUNT > 3
-#if (TD_LIGHT_POINT_MASK & 8) != 0
-  TD_POINT(3);
+#if (TD_LIGHT_POINT_MASK & 8) != 0 && (TD_LIGHT_SPECULAR_MASK & 8) != 0
+  TD_POINT(3, td_accumulatePoint);
+#elif (TD_LIGHT_POINT_MASK & 8) != 0
+  TD_POINT(3, td_pointDiffuse);
+#elif (TD_LIGHT_SPECULAR_MASK & 8) != 0
+  TD_DIRECTIONAL(3, td_accumulateDirectional);
 #else
-  TD_DIRECTIONAL(3);
+  TD_DIRECTIONAL(3, td_directionalDiffuse);
 #endif
 #endif
 #if TD_LIGHT_COUNT > 4
-#if (TD_LIGHT_POINT_MASK & 16) != 0
-  TD_POINT(4);
+#if (TD_LIGHT_POINT_MASK & 16) != 0 && (TD_LIGHT_SPECULAR_MASK & 16) != 0
+  TD_POINT(4, td_accumulatePoint);
+#elif (TD_LIGHT_POINT_MASK & 16) != 0
+  TD_POINT(4, td_pointDiffuse);
+#elif (TD_LIGHT_SPECULAR_MASK & 16) != 0
+  TD_DIRECTIONAL(4, td_accumulateDirectional);
 #else
-  TD_DIRECTIONAL(4);
+  TD_DIRECTIONAL(4, td_directionalDiffuse);
 #endif
 #endif
 #if TD_LIGHT_COUNT > 5
-#if (TD_LIGHT_POINT_MASK & 32) != 0
-  TD_POINT(5);
+#if (TD_LIGHT_POINT_MASK & 32) != 0 && (TD_LIGHT_SPECULAR_MASK & 32) != 0
+  TD_POINT(5, td_accumulatePoint);
+#elif (TD_LIGHT_POINT_MASK & 32) != 0
+  TD_POINT(5, td_pointDiffuse);
+#elif (TD_LIGHT_SPECULAR_MASK & 32) != 0
+  TD_DIRECTIONAL(5, td_accumulateDirectional);
 #else
-  TD_DIRECTIONAL(5);
+  TD_DIRECTIONAL(5, td_directionalDiffuse);
 #endif
 #endif
 #if TD_LIGHT_COUNT > 6
-#if (TD_LIGHT_POINT_MASK & 64) != 0
-  TD_POINT(6);
+#if (TD_LIGHT_POINT_MASK & 64) != 0 && (TD_LIGHT_SPECULAR_MASK & 64) != 0
+  TD_POINT(6, td_accumulatePoint);
+#elif (TD_LIGHT_POINT_MASK & 64) != 0
+  TD_POINT(6, td_pointDiffuse);
+#elif (TD_LIGHT_SPECULAR_MASK & 64) != 0
+  TD_DIRECTIONAL(6, td_accumulateDirectional);
 #else
-  TD_DIRECTIONAL(6);
+  TD_DIRECTIONAL(6, td_directionalDiffuse);
 #endif
 #endif
 #if TD_LIGHT_COUNT > 7
-#if (TD_LIGHT_POINT_MASK & 128) != 0
-  TD_POINT(7);
+#if (TD_LIGHT_POINT_MASK & 128) != 0 && (TD_LIGHT_SPECULAR_MASK & 128) != 0
+  TD_POINT(7, td_accumulatePoint);
+#elif (TD_LIGHT_POINT_MASK & 128) != 0
+  TD_POINT(7, td_pointDiffuse);
+#elif (TD_LIGHT_SPECULAR_MASK & 128) != 0
+  TD_DIRECTIONAL(7, td_accumulateDirectional);
 #else
-  TD_DIRECTIONAL(7);
+  TD_DIRECTIONAL(7, td_directionalDiffuse);
 #endif
 #endif
 }

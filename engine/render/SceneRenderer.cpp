@@ -49,6 +49,10 @@ bool reaches(const GpuLight& light, const Bounds& box) {
   return glm::dot(closest - p, closest - p) <= range * range;
 }
 
+bool isPoint(const GpuLight& l) { return l.position.w > 0.5f; }
+// A black specular colour adds exactly nothing: its variants leave the term out.
+bool hasSpecular(const GpuLight& l) { return l.specular.r != 0.0f || l.specular.g != 0.0f || l.specular.b != 0.0f; }
+
 GpuLight toGpu(const Light& l) {
   GpuLight g{};
   const glm::mat4 w = l.owner().transform().worldMatrix();
@@ -109,14 +113,15 @@ void SceneRenderer::clearOutput(Scene& scene, const RenderTarget& target) {
 }
 
 std::vector<std::string> SceneRenderer::lightDefines(int count, bool inFrameOrder,
-                                                    unsigned pointMask) {
+                                                    unsigned pointMask, unsigned specularMask) {
   // Constant-count variants for 1..kLightVariants lights; past that one general program
   // serves all counts, so a scene with many point lights does not compile a program per
   // count. No lights also takes the general loop: a constant 0 would let the compiler drop
   // the material's lighting uniforms, and validation would stop reporting them unset.
   if (count < 1 || count > kLightVariants) return {};
   std::vector<std::string> d{"TD_LIGHT_COUNT=" + std::to_string(count),
-                             "TD_LIGHT_POINT_MASK=" + std::to_string(pointMask)};
+                             "TD_LIGHT_POINT_MASK=" + std::to_string(pointMask),
+                             "TD_LIGHT_SPECULAR_MASK=" + std::to_string(specularMask)};
   if (inFrameOrder) d.push_back("TD_LIGHTS_IN_ORDER");
   return d;
 }
@@ -371,7 +376,8 @@ bool SceneRenderer::drawLighting(Scene& scene, const RenderTarget& target, bool 
   if (linearOutput_) defines.push_back("TD_LINEAR_OUTPUT");
   if (withAo) defines.push_back("TD_SSAO");
   // Every light of the frame, in order, each skipped per pixel out of its range.
-  for (const auto& d : lightDefines(frameLights_, true, framePointMask_)) defines.push_back(d);
+  for (const auto& d : lightDefines(frameLights_, true, framePointMask_, frameSpecularMask_))
+    defines.push_back(d);
   if (frameLights_ >= 1 && frameLights_ <= kLightVariants) defines.push_back("TD_PER_PIXEL_RANGE");
   Shader* program = shaders_.get("deferred", defines, error);
   if (!program) return false;
@@ -440,9 +446,11 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
     }
     stats.lights = count;
     frameLights_ = count;
-    framePointMask_ = 0;
-    for (int i = 0; i < std::min(count, kLightVariants); ++i)
-      framePointMask_ |= block.lights[i].position.w > 0.5f ? 1u << i : 0u;
+    framePointMask_ = frameSpecularMask_ = 0;
+    for (int i = 0; i < std::min(count, kLightVariants); ++i) {
+      framePointMask_ |= isPoint(block.lights[i]) ? 1u << i : 0u;
+      frameSpecularMask_ |= hasSpecular(block.lights[i]) ? 1u << i : 0u;
+    }
     if (int(lights.size()) > kMaxLights) {
       stats.lightsDropped = int(lights.size()) - kMaxLights;
       log::warning() << "the scene has " << lights.size() << " lights; the first " << kMaxLights
@@ -512,18 +520,22 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
       // Only the lights whose range reaches the object are evaluated for it.
       bool inFrameOrder = true;  // the object's lights are exactly the frame's first ones
       unsigned pointMask = 0;    // bit k: the object's k-th light is a point light
+      unsigned specularMask = 0;  // ... has a specular colour
       for (int i = 0; i < count; ++i) {
         if (!reaches(block.lights[i], worldBounds)) {
           ++stats.lightObjectPairsCulled;
           continue;
         }
         inFrameOrder = inFrameOrder && o.lights == i;
-        if (block.lights[i].position.w > 0.5f && o.lights < kLightVariants) pointMask |= 1u << o.lights;
+        if (o.lights < kLightVariants) {
+          pointMask |= isPoint(block.lights[i]) ? 1u << o.lights : 0u;
+          specularMask |= hasSpecular(block.lights[i]) ? 1u << o.lights : 0u;
+        }
         o.lightIndex[o.lights / 4][o.lights % 4] = i;
         ++o.lights;
         lightUsed[size_t(i)] = true;
       }
-      o.lightVariant = lightDefines(o.lights, inFrameOrder, pointMask);
+      o.lightVariant = lightDefines(o.lights, inFrameOrder, pointMask, specularMask);
       ++stats.objectsDrawn;
       for (size_t sh = 0; sh < o.gpu->shapes().size(); ++sh) {
         if (o.gpu->shapes()[sh].indexCount == 0) continue;

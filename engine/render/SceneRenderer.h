@@ -57,7 +57,8 @@ class SceneRenderer {
   static constexpr int kLightVariants = 8;
   static bool hasDrawable(Scene& scene);  // a camera and at least one mesh it could draw
   void clearOutput(Scene& scene, const RenderTarget& target);
-  static std::vector<std::string> lightDefines(int count, bool inFrameOrder, unsigned pointMask);
+  static std::vector<std::string> lightDefines(int count, bool inFrameOrder, unsigned pointMask,
+                                               unsigned specularMask);
   Shader* programFor(const Material& m, bool gbuffer, const std::vector<std::string>& lightVariant,
                      std::string& error);
   bool drawScene(Scene& scene, const RenderTarget& target, FrameStats& stats, std::string& error,
@@ -96,7 +97,8 @@ class SceneRenderer {
   uint64_t validatedGeneration_ = 0;
   bool linearOutput_ = false;
   int frameLights_ = 0;  // lights in this frame's block (the deferred program's variant)
-  unsigned framePointMask_ = 0;  // ... bit k: light k is a point light
+  unsigned framePointMask_ = 0;     // ... bit k: light k is a point light
+  unsigned frameSpecularMask_ = 0;  // ... bit k: light k has a specular colour
   // glGetError() policy (Capabilities::frameErrorChecks): the resources last checked, frames
   // since, and how many checks ran (frame statistics).
   static constexpr int kErrorCheckInterval = 120;

@@ -63,7 +63,8 @@ TEST(FrameWork, EmptySceneIsOneClearOnEveryPath) {
 // Two spheres, a sun and a lamp whose range reaches only the right sphere. With the lamp
 // first in the scene the left sphere's list is [1] (an indexed variant) and the right one's
 // [0, 1]; with the sun first the lists are [0] and [0, 1] (both in frame order). The
-// general loop (more lights than variants) gets the same lights plus eight dark ones.
+// general loop (more lights than variants) gets the same lights plus eight dark ones. The
+// lamp has no specular colour: the variants skip its specular term, the general loop not.
 void twoSpheres(Scene& s, bool lampFirst, int darkLights) {
   auto addLamp = [&] {
     GameObject& lamp = s.createObject("lamp");
@@ -71,6 +72,7 @@ void twoSpheres(Scene& s, bool lampFirst, int darkLights) {
     l->type = Light::Type::Point;
     l->range = 1.2f;
     l->intensity = 3.0f;
+    l->specular = glm::vec3(0.0f);  // its variants leave the specular term out
     lamp.transform().setPosition(1.6f, 0.6f, 1.0f);
   };
   auto addSun = [&] {
@@ -109,15 +111,17 @@ TEST(FrameWork, LightCountVariantsShadeLikeTheGeneralLoop) {
   ASSERT_EQ(indexed.exitCode, 0) << indexed.error;
   ASSERT_EQ(ordered.exitCode, 0) << ordered.error;
   ASSERT_EQ(general.exitCode, 0) << general.error;
-  // Lamp first: the left sphere gets [sun] (indexed), the right [lamp, sun] (point, then
-  // directional: mask 1). Sun first: [sun] and [sun, lamp] (mask 2), both in order.
-  EXPECT_TRUE(hasProgram(indexed.stats.lastFrame, "phong+TD_LIGHT_COUNT=1+TD_LIGHT_POINT_MASK=0"));
+  // Lamp first: the left sphere gets [sun] (indexed), the right [lamp, sun] (point without
+  // specular, then directional: point mask 1, specular mask 2). Sun first: [sun] and
+  // [sun, lamp] (point mask 2, specular mask 1), both in order.
+  const std::string n = "phong+TD_LIGHT_COUNT=";
+  EXPECT_TRUE(hasProgram(indexed.stats.lastFrame, n + "1+TD_LIGHT_POINT_MASK=0+TD_LIGHT_SPECULAR_MASK=1"));
   EXPECT_TRUE(hasProgram(indexed.stats.lastFrame,
-                         "phong+TD_LIGHT_COUNT=2+TD_LIGHT_POINT_MASK=1+TD_LIGHTS_IN_ORDER"));
+                         n + "2+TD_LIGHT_POINT_MASK=1+TD_LIGHT_SPECULAR_MASK=2+TD_LIGHTS_IN_ORDER"));
   EXPECT_TRUE(hasProgram(ordered.stats.lastFrame,
-                         "phong+TD_LIGHT_COUNT=1+TD_LIGHT_POINT_MASK=0+TD_LIGHTS_IN_ORDER"));
+                         n + "1+TD_LIGHT_POINT_MASK=0+TD_LIGHT_SPECULAR_MASK=1+TD_LIGHTS_IN_ORDER"));
   EXPECT_TRUE(hasProgram(ordered.stats.lastFrame,
-                         "phong+TD_LIGHT_COUNT=2+TD_LIGHT_POINT_MASK=2+TD_LIGHTS_IN_ORDER"));
+                         n + "2+TD_LIGHT_POINT_MASK=2+TD_LIGHT_SPECULAR_MASK=1+TD_LIGHTS_IN_ORDER"));
   EXPECT_EQ(general.stats.lastFrame.programs, std::vector<std::string>{"phong"});
   // The lamp lights the right sphere only: it is brighter than the left one somewhere.
   const Image& img = ordered.image;
@@ -143,7 +147,7 @@ TEST(FrameWork, DeferredLightingHasAVariantPerFrameLightCount) {
   bool variant = false, general = false;
   for (const auto& p : c.stats.lastFrame.programs)
     variant = variant || (p.rfind("deferred", 0) == 0 &&
-                          p.find("TD_LIGHT_COUNT=2+TD_LIGHT_POINT_MASK=2+TD_LIGHTS_IN_ORDER+TD_PER_PIXEL_RANGE") !=
+                          p.find("TD_LIGHT_COUNT=2+TD_LIGHT_POINT_MASK=2+TD_LIGHT_SPECULAR_MASK=1+TD_LIGHTS_IN_ORDER+TD_PER_PIXEL_RANGE") !=
                               std::string::npos);
   for (const auto& p : many.stats.lastFrame.programs)
     general = general || (p.rfind("deferred", 0) == 0 && p.find("TD_LIGHT_COUNT") == std::string::npos);

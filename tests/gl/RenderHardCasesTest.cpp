@@ -161,11 +161,11 @@ TEST(EngineLoop, StatisticsCountGpuMemoryAndTargets) {
   EXPECT_EQ(f.renderTargets[0].width, 64);
   // Only the variants the scene uses were compiled: the lit ones for its three lights (all
   // reach every object, so they are read in frame order; the first is the point lamp: mask
-  // 1); basic has no light loop.
+  // 1; the fill light has no specular: mask 3); basic has no light loop.
   EXPECT_EQ(f.programs, (std::vector<std::string>{
                             "basic", "basic+TD_DIFFUSE_MAP",
-                            "phong+TD_DIFFUSE_MAP+TD_LIGHT_COUNT=3+TD_LIGHT_POINT_MASK=1+TD_LIGHTS_IN_ORDER",
-                            "phong+TD_LIGHT_COUNT=3+TD_LIGHT_POINT_MASK=1+TD_LIGHTS_IN_ORDER"}));
+                            "phong+TD_DIFFUSE_MAP+TD_LIGHT_COUNT=3+TD_LIGHT_POINT_MASK=1+TD_LIGHT_SPECULAR_MASK=3+TD_LIGHTS_IN_ORDER",
+                            "phong+TD_LIGHT_COUNT=3+TD_LIGHT_POINT_MASK=1+TD_LIGHT_SPECULAR_MASK=3+TD_LIGHTS_IN_ORDER"}));
 }
 
 // An engine app that resizes its headless output between frames.
