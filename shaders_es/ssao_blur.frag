@@ -1,11 +1,13 @@
-// Depth-aware blur of the raw AO: a 5x5 box whose taps count only where the surface is the
-// same one (close in view depth, similar normal), so occlusion does not bleed across edges.
+// Depth-aware blur of the raw AO, separable: a 5-tap line along x (TD_BLUR_X) then along y,
+// whose taps count only where the surface is the same one (close in view depth, similar
+// normal), so occlusion does not bleed across edges. Two passes of 5 taps read 10 G-buffer
+// texels per pixel where one 5x5 pass reads 25: the same support for 40% of the fetches.
 #include "common.glsl"
 #include "gbuffer.glsl"
 #include "frame.glsl"
 #include "gbuffer_read.glsl"
 
-uniform sampler2D td_aoRaw;
+uniform sampler2D td_aoRaw;  // the raw AO (first pass) or the first pass's result
 
 void main() {
   ivec2 p = ivec2(gl_FragCoord.xy);
@@ -14,18 +16,22 @@ void main() {
     o_color = vec4(1.0);
     return;
   }
+#ifdef TD_BLUR_X
+  const ivec2 axis = ivec2(1, 0);
+#else
+  const ivec2 axis = ivec2(0, 1);
+#endif
   float depth = -(td_view * vec4(c.position.xyz, 1.0)).z;
   ivec2 size = textureSize(td_aoRaw, 0);
   float sum = 0.0, weight = 0.0;
-  for (int y = -2; y <= 2; ++y)
-    for (int x = -2; x <= 2; ++x) {
-      ivec2 q = clamp(p + ivec2(x, y), ivec2(0), size - 1);
-      TdGSample s = td_readGBuffer(q);
-      if (s.model == TD_MODEL_BACKGROUND) continue;
-      float d = -(td_view * vec4(s.position.xyz, 1.0)).z;
-      float w = (abs(d - depth) < 0.02 * depth + 0.01 && dot(s.normal, c.normal) > 0.8) ? 1.0 : 0.0;
-      sum += w * texelFetch(td_aoRaw, q, 0).r;
-      weight += w;
-    }
+  for (int i = -2; i <= 2; ++i) {
+    ivec2 q = clamp(p + axis * i, ivec2(0), size - 1);
+    TdGSample s = td_readGBuffer(q);
+    if (s.model == TD_MODEL_BACKGROUND) continue;
+    float d = -(td_view * vec4(s.position.xyz, 1.0)).z;
+    float w = (abs(d - depth) < 0.02 * depth + 0.01 && dot(s.normal, c.normal) > 0.8) ? 1.0 : 0.0;
+    sum += w * texelFetch(td_aoRaw, q, 0).r;
+    weight += w;
+  }
   o_color = vec4(weight > 0.0 ? sum / weight : texelFetch(td_aoRaw, p, 0).r, 0.0, 0.0, 1.0);
 }

@@ -190,6 +190,7 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
     const bool readsAo = ssaoPath && (vis_ == VisMode::Lit || vis_ == VisMode::Ao);
     if (ssaoPath) {
       const auto aoRaw = graph.createTexture("ao.raw", {"R8"});
+      const auto aoHalf = graph.createTexture("ao.blurred-x", {"R8"});
       const auto aoBlurred = graph.createTexture("ao.blurred", {"R8"});
       graph.addPass("ssao",
                     [&](RenderGraph::PassBuilder& b) {
@@ -204,16 +205,30 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
                                                 {{"td_gbufferPacked", "gbuffer.packed"}, positionInput()},
                                                 target, error, ssaoDefines());
                     });
-      graph.addPass("ssao-blur",
+      // The blur, separable: along x into ao.blurred-x, then along y into ao.blurred.
+      graph.addPass("ssao-blur-x",
                     [&](RenderGraph::PassBuilder& b) {
                       b.read(aoRaw);
+                      b.read(packed);
+                      b.read(position);
+                      b.write(aoHalf);
+                    },
+                    [&] {
+                      ok = ok && drawToTarget("ssao_blur", "ao.blurred-x",
+                                                {{"td_aoRaw", "ao.raw"},
+                                                 {"td_gbufferPacked", "gbuffer.packed"}, positionInput()},
+                                                target, error, {"TD_BLUR_X"});
+                    });
+      graph.addPass("ssao-blur-y",
+                    [&](RenderGraph::PassBuilder& b) {
+                      b.read(aoHalf);
                       b.read(packed);
                       b.read(position);
                       b.write(aoBlurred);
                     },
                     [&] {
                       ok = ok && drawToTarget("ssao_blur", "ao.blurred",
-                                                {{"td_aoRaw", "ao.raw"},
+                                                {{"td_aoRaw", "ao.blurred-x"},
                                                  {"td_gbufferPacked", "gbuffer.packed"}, positionInput()},
                                                 target, error);
                     });

@@ -35,7 +35,7 @@ TEST(Ssao, LitAndAoViewsMatchTheirGoldens) {
   for (VisMode vis : {VisMode::Lit, VisMode::Ao}) {
     const test::Capture c = test::runHeadless(ssao(vis, 320, 180, 3), buildPrimitives);
     ASSERT_EQ(c.exitCode, 0) << c.error;
-    EXPECT_EQ(c.stats.lastFrame.passes, (std::vector<std::string>{"gbuffer", "ssao", "ssao-blur", "lighting"}));
+    EXPECT_EQ(c.stats.lastFrame.passes, (std::vector<std::string>{"gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "lighting"}));
     EXPECT_EQ(c.stats.lastFrame.ssaoSamples, 16);
     EXPECT_TRUE(test::matchesGolden(c.image, std::string("ssao_") + visModeName(vis) + "_" + test::apiUnderTest(),
                                     kAoTolerance));
@@ -62,7 +62,7 @@ TEST(Ssao, DeferredWithoutAoRunsNoAoPassAndAllocatesNoAoTarget) {
   const test::Capture normals = test::runHeadless(ssao(VisMode::Normals, 32, 32), buildPrimitives);
   ASSERT_EQ(normals.exitCode, 0) << normals.error;
   EXPECT_EQ(normals.stats.lastFrame.passes, (std::vector<std::string>{"gbuffer", "lighting"}));
-  EXPECT_EQ(normals.stats.lastFrame.culledPasses, (std::vector<std::string>{"ssao", "ssao-blur"}));
+  EXPECT_EQ(normals.stats.lastFrame.culledPasses, (std::vector<std::string>{"ssao", "ssao-blur-x", "ssao-blur-y"}));
   EXPECT_FALSE(hasTarget(normals.stats.lastFrame, "ao.raw"));
 }
 
@@ -177,8 +177,8 @@ TEST(Ssao, EveryPassIsTimed) {
   const test::Capture c = test::runHeadless(ssao(VisMode::Lit, 64, 36, 3), buildPrimitives);
   ASSERT_EQ(c.exitCode, 0) << c.error;
   const auto& times = c.stats.lastFrame.passTimes;
-  ASSERT_EQ(times.size(), 4u);
-  const std::vector<std::string> expected = {"gbuffer", "ssao", "ssao-blur", "lighting"};
+  ASSERT_EQ(times.size(), 5u);
+  const std::vector<std::string> expected = {"gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "lighting"};
   const bool gpu = c.capabilitiesJson.find("\"gpu_timer_query\":{\"available\":true") != std::string::npos;
   for (size_t i = 0; i < times.size(); ++i) {
     EXPECT_EQ(times[i].pass, expected[i]);
