@@ -34,6 +34,7 @@ void Engine::createRenderer() {
   renderer_->setVisMode(options_.visMode);
   renderer_->setSsao(options_.ssao);
   renderer_->setGBufferLayout(options_.gbufferLayout);
+  renderer_->setExactSrgb(options_.exactSrgb);
 }
 
 void Engine::recreateGpuResources() {

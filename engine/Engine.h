@@ -22,6 +22,9 @@ struct EngineOptions {
   VisMode visMode = VisMode::Lit;  // deferred only
   SsaoSettings ssao;               // ssao only
   GBufferLayout gbufferLayout = GBufferLayout::Thesis;
+  // The sRGB encode of 8-bit outputs: a fit within 0.25/255 of the curve (default), or the
+  // exact pow() (--srgb exact). docs/srgb.md has the error and the cost.
+  bool exactSrgb = false;
   bool hotReloadShaders = true;
   double shaderPollSeconds = 0.25;
   std::string shaderDirectory;   // empty = the platform's (source tree natively, embedded on web)

@@ -78,6 +78,13 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
         return false;
       }
       visGiven = true;
+    } else if (flag == "--srgb") {
+      if (!next()) return false;
+      if (value != "fast" && value != "exact") {
+        error = "--srgb " + value + ": expected fast or exact";
+        return false;
+      }
+      o.engine.exactSrgb = value == "exact";
     } else if (flag == "--gbuffer") {
       if (!next()) return false;
       if (!parseGBufferLayout(value, o.engine.gbufferLayout)) {

@@ -112,7 +112,7 @@ int usage(FILE* to) {
       "         --compact (quantised vertices)  --cache off|read|write (the .tdmesh beside an OBJ)\n"
       "         --api gl|gles  --disable-extensions A,B  --renderer forward|deferred|ssao\n"
       "         --vis lit|normals|positions|albedo|material|ao  --ao-samples N  --ao-radius R\n"
-      "         --gbuffer thesis|compact\n"
+      "         --gbuffer thesis|compact  --srgb fast|exact (8-bit output encode)\n"
       "         --size WxH  --frames N  --out FILE.png  --stats FILE.json  --overlay\n",
       to);
   return to == stdout ? 0 : 2;

@@ -20,7 +20,16 @@ vec3 td_outputColor(vec3 linear) {
                     isnan(linear.z) || isinf(linear.z));
   vec3 c = clamp(mix(linear, vec3(0.0), bad), 0.0, 1.0);
   vec3 lo = c * 12.92;
+#ifdef TD_SRGB_EXACT
   vec3 hi = 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055;
+#else
+  // The default: the sRGB curve from three square roots (Ian Taylor's fit) instead of pow(),
+  // which costs exp2 and log2 per channel (a quarter of a forward frame under SwiftShader).
+  // At most 0.00097 (0.25/255) from the exact curve: an 8-bit output differs by 1 in 1.6% of
+  // values, never by more (docs/srgb.md; Output.FastSrgbIsWithinOneStepOfExact).
+  vec3 s1 = sqrt(c), s2 = sqrt(s1), s3 = sqrt(s2);
+  vec3 hi = 0.662002687 * s1 + 0.684122060 * s2 - 0.323583601 * s3 - 0.0225411470 * c;
+#endif
   return mix(hi, lo, lessThanEqual(c, vec3(0.0031308)));
 #endif
 }

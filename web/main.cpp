@@ -8,7 +8,8 @@
 //   --overlay 0|1   the frame-time GuiText overlay (default on, off in test mode)
 //   --dt SECONDS    every frame advances this much (tests simulating a frame rate)
 //   --renderer forward|deferred|ssao, --vis lit|normals|positions|albedo|material|ao,
-//   --gbuffer thesis|compact, --ao-samples N, --ao-radius R   as for `teardrop render`
+//   --gbuffer thesis|compact, --ao-samples N, --ao-radius R, --srgb fast|exact   as for
+//   `teardrop render`
 // Everything else is a call from JavaScript between frames (the exports below).
 #include <emscripten.h>
 
@@ -297,6 +298,9 @@ int main(int argc, char** argv) {
       if (!td::parseRenderPath(value, o.renderPath)) state.error = "unknown renderer '" + value + "'";
     } else if (flag == "--vis") {
       if (!td::parseVisMode(value, o.visMode)) state.error = "unknown visualisation '" + value + "'";
+    } else if (flag == "--srgb") {
+      if (value != "fast" && value != "exact") state.error = "unknown sRGB encode '" + value + "' (fast or exact)";
+      o.exactSrgb = value == "exact";
     } else if (flag == "--gbuffer") {
       if (!td::parseGBufferLayout(value, o.gbufferLayout))
         state.error = "unknown G-buffer layout '" + value + "'";

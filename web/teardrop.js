@@ -321,7 +321,8 @@ export class Viewer extends EventTarget {
 }
 
 // Starts an engine on `canvas`. Options: width, height (pixels; default the canvas's size),
-// renderer (forward|deferred|ssao), vis, gbuffer, aoSamples, aoRadius, scene (a built-in
+// renderer (forward|deferred|ssao), vis, gbuffer, aoSamples, aoRadius, srgb (fast|exact: the
+// 8-bit output encode, docs/srgb.md), scene (a built-in
 // scene name), overlay (frame-time text), capture (test mode: fixed 1/60 s steps; frame N
 // is held), dt (fixed seconds per frame), wasmUrl (where teardrop-core.wasm lives, default beside this module).
 export async function create(canvas, options = {}) {
@@ -332,7 +333,7 @@ export async function create(canvas, options = {}) {
   const width = options.width ?? (canvas.width || 960);
   const height = options.height ?? (canvas.height || 540);
   const args = ["--size", `${width}x${height}`, "--scene", options.scene ?? "empty"];
-  const flags = { renderer: "--renderer", vis: "--vis", gbuffer: "--gbuffer",
+  const flags = { renderer: "--renderer", vis: "--vis", gbuffer: "--gbuffer", srgb: "--srgb",
                   aoSamples: "--ao-samples", aoRadius: "--ao-radius", capture: "--capture",
                   dt: "--dt" };
   for (const [key, flag] of Object.entries(flags))

@@ -134,6 +134,7 @@ Shader* SceneRenderer::programFor(const Material& m, bool gbuffer,
     for (const auto& d : gbufferDefines()) defines.push_back(d);
   } else {
     if (linearOutput_) defines.push_back("TD_LINEAR_OUTPUT");
+    else if (exactSrgb_) defines.push_back("TD_SRGB_EXACT");
     if (shaders_.fragmentIncludes(m.shader(), "lighting.glsl"))
       defines.insert(defines.end(), lightVariant.begin(), lightVariant.end());
   }
@@ -389,6 +390,7 @@ bool SceneRenderer::drawLighting(Scene& scene, const RenderTarget& target, bool 
                                  std::string& error) {
   std::vector<std::string> defines = gbufferDefines();
   if (linearOutput_) defines.push_back("TD_LINEAR_OUTPUT");
+  else if (exactSrgb_) defines.push_back("TD_SRGB_EXACT");
   if (withAo) defines.push_back("TD_SSAO");
   // Every light of the frame, in order, each skipped per pixel out of its range.
   for (const auto& d : lightDefines(frameLights_, true, framePointMask_, frameSpecularMask_))

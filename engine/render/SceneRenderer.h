@@ -47,6 +47,7 @@ class SceneRenderer {
   void setVisMode(VisMode v) { vis_ = v; }
   void setSsao(const SsaoSettings& s) { ssao_ = s; }
   void setGBufferLayout(GBufferLayout l) { layout_ = l; }
+  void setExactSrgb(bool on) { exactSrgb_ = on; }
 
   GpuMemory& memory() { return memory_; }
   ShaderLibrary& shaders() { return shaders_; }
@@ -96,6 +97,7 @@ class SceneRenderer {
   std::map<std::tuple<const Material*, uint64_t, const Shader*>, bool> validated_;
   uint64_t validatedGeneration_ = 0;
   bool linearOutput_ = false;
+  bool exactSrgb_ = false;
   int frameLights_ = 0;  // lights in this frame's block (the deferred program's variant)
   unsigned framePointMask_ = 0;     // ... bit k: light k is a point light
   unsigned frameSpecularMask_ = 0;  // ... bit k: light k has a specular colour

@@ -197,5 +197,35 @@ TEST(FrameWork, SteadyFramesAreNotCheckedWhenChecksAreOnChange) {
   for (size_t i = 2; i < checked.size(); ++i) EXPECT_FALSE(checked[i]) << i;
 }
 
+// The fast sRGB encode (the default) against the exact pow(): on a lit scene with textures
+// and every shading model, 8-bit outputs differ by at most 1 and in few pixels (the fit is
+// within 0.25/255 of the curve: docs/srgb.md). Deferred encodes the same way.
+TEST(Output, FastSrgbIsWithinOneStepOfExact) {
+  for (RenderPath path : {RenderPath::Forward, RenderPath::Deferred}) {
+    SCOPED_TRACE(renderPathName(path));
+    EngineOptions fast = onPath(path, VisMode::Lit, 320, 180, 1);
+    EngineOptions exact = fast;
+    exact.exactSrgb = true;
+    auto build = [](Scene& s) {
+      std::string error;
+      ASSERT_TRUE(buildBuiltinScene("materials", s, error)) << error;
+    };
+    const test::Capture a = test::runHeadless(fast, build);
+    const test::Capture b = test::runHeadless(exact, build);
+    ASSERT_EQ(a.exitCode, 0) << a.error;
+    ASSERT_EQ(b.exitCode, 0) << b.error;
+    bool exactProgram = false;
+    for (const auto& p : b.stats.lastFrame.programs)
+      exactProgram = exactProgram || p.find("TD_SRGB_EXACT") != std::string::npos;
+    EXPECT_TRUE(exactProgram);
+    const ImageTolerance t{1, 0.0};
+    const ImageComparison cmp = compareImages(a.image, b.image, t);
+    EXPECT_TRUE(cmp.passes(t)) << cmp.describe();
+    int differ = 0;
+    for (size_t i = 0; i < a.image.pixels.size(); ++i) differ += a.image.pixels[i] != b.image.pixels[i];
+    EXPECT_LE(differ, int(a.image.pixels.size() / 10)) << differ;  // 1.6% of values expected
+  }
+}
+
 }  // namespace
 }  // namespace td
