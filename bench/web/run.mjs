@@ -5,7 +5,7 @@
 //   cd bench/web && npm ci          (once; this script installs nothing)
 //   node bench/web/run.mjs [--scale S] [--runs N] [--frames N] [--warmup N] [--json OUT.json]
 //                          [--engines a,b,...] [--pieces] [--shots DIR] [--ao-images]
-//                          [--data DIR] [--timeout SECONDS]
+//                          [--data DIR] [--timeout SECONDS] [--view street|detail]
 //
 // It generates what it needs: the city (teardrop gen-city + convert, exact floats) and the
 // peers' flat arrays (flatten.mjs) under --data (default /tmp/teardrop-web-peers), and a
@@ -44,6 +44,10 @@ const dataRoot = resolve(opt("data", "/tmp/teardrop-web-peers"));
 const shots = opt("shots", join(dataRoot, "shots"));
 const jsonOut = opt("json", null);
 const timeoutS = Number(opt("timeout", 600));
+// --view street (default): Teardrop's street view; --view detail: a view down into the streets
+// near the centre (bench/web/pages/common.js DETAIL), the same for every engine.
+const view = opt("view", "street");
+if (!["street", "detail"].includes(view)) throw new Error(`--view ${view}: expected street or detail`);
 
 const CONFIGS = [
   { id: "teardrop-forward", kind: "forward", page: "teardrop.html", q: { renderer: "forward" }, teardrop: true },
@@ -192,7 +196,7 @@ const lock = JSON.parse(readFileSync(join(here, "package-lock.json"), "utf8"));
 const versions = Object.fromEntries(["three", "n8ao", "postprocessing", "babylonjs", "playcanvas", "playwright-core"]
   .map((p) => [p, lock.packages?.["node_modules/" + p]?.version]));
 const cpuModel = (readFileSync("/proc/cpuinfo", "utf8").match(/model name\s*:\s*(.*)/) ?? [, "?"])[1];
-console.log(`scale ${scale}: ${meta.triangles} triangles, ${meta.vertexCount} vertices, ${meta.pieces.length} pieces; ` +
+console.log(`scale ${scale}, ${view} view: ${meta.triangles} triangles, ${meta.vertexCount} vertices, ${meta.pieces.length} pieces; ` +
             `${runs} runs x ${configs.length} engines, ${frames} frames (+${warmup} warm-up) each; Chromium ${chromiumVersion}`);
 
 const results = [];
@@ -203,7 +207,7 @@ try {
       const shot = run === 1 ? join(shots, `s${scale}-${c.id}.png`) : null;
       let r;
       try {
-        r = await measure(base, c, { shot });
+        r = await measure(base, c, { shot, extra: view === "street" ? {} : { view } });
       } catch (e) {
         r = { failed: String(e.message ?? e).split("\n")[0] };
       }
@@ -298,7 +302,7 @@ show("  time to first frame", ratios.diagnosticSsaoNoGetError.ttff);
 
 if (jsonOut) {
   const out = {
-    date: new Date().toISOString(), scale: Number(scale), runs, frames, warmup,
+    date: new Date().toISOString(), scale: Number(scale), view, runs, frames, warmup,
     model: { triangles: meta.triangles, vertices: meta.vertexCount, pieces: meta.pieces.length, groups: meta.groups.length,
              tdmeshBytes, camera: meta.camera },
     machine: { cpu: cpuModel, cores: cpus().length, memoryGiB: +(totalmem() / 2 ** 30).toFixed(1) },
