@@ -2,9 +2,13 @@
 
 // Normalises, or returns `fallback` for a zero/NaN/huge vector (degenerate normals, a light at
 // the surface point): normalize(0) is undefined and would poison the pixel.
+// Written as a select (mix with a bvec), not `a && b ? x : y`: the short-circuit and the
+// ternary become branches, which SIMD software rasterisers (SwiftShader) run both sides of
+// under masks; this costs 16% of a forward city frame there. Same results.
 vec3 td_safeNormalize(vec3 v, vec3 fallback) {
   float len2 = dot(v, v);
-  return (len2 > 1e-24 && len2 < 1e30) ? v * inversesqrt(len2) : fallback;
+  bool ok = all(bvec2(len2 > 1e-24, len2 < 1e30));
+  return mix(fallback, v * inversesqrt(max(len2, 1e-24)), bvec3(ok));
 }
 
 // Lighting happens in linear RGB. The sRGB output (8-bit targets, the screen) is clamped and
@@ -16,8 +20,7 @@ vec3 td_outputColor(vec3 linear) {
 #ifdef TD_LINEAR_OUTPUT
   return min(max(linear, vec3(0.0)), vec3(65504.0));
 #else
-  bvec3 bad = bvec3(isnan(linear.x) || isinf(linear.x), isnan(linear.y) || isinf(linear.y),
-                    isnan(linear.z) || isinf(linear.z));
+  bvec3 bad = bvec3(uvec3(isnan(linear)) | uvec3(isinf(linear)));  // no short-circuit
   vec3 c = clamp(mix(linear, vec3(0.0), bad), 0.0, 1.0);
   vec3 lo = c * 12.92;
 #ifdef TD_SRGB_EXACT

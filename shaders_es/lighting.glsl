@@ -25,8 +25,8 @@ void td_addLight(TdSurface s, TdLight light, vec3 L, float attenuation, inout ve
   float nl = max(dot(s.normal, L), 0.0);
   float nh = max(dot(s.normal, H), 0.0);
   // pow(0, 0) is undefined in GLSL (and -0 gives NaN through log2): guard both, and treat a
-  // zero exponent as "no falloff".
-  float spec = (nl > 0.0 && nh > 0.0) ? pow(nh, max(s.shininess, 1e-4)) : 0.0;
+  // zero exponent as "no falloff". A select, not a branch (see td_safeNormalize).
+  float spec = mix(0.0, pow(max(nh, 1e-30), max(s.shininess, 1e-4)), all(bvec2(nl > 0.0, nh > 0.0)));
   ambient += light.ambient.rgb * s.ambient * s.albedo;
   direct += attenuation * (light.diffuse.rgb * s.albedo * nl + light.specular.rgb * s.specular * spec);
 }

@@ -31,7 +31,7 @@ void main() {
   TdSurface s;
   s.position = v_worldPos;
   s.normal = td_safeNormalize(v_normal, vec3(0.0, 1.0, 0.0));
-  if (!gl_FrontFacing) s.normal = -s.normal;
+  s.normal *= gl_FrontFacing ? 1.0 : -1.0;
   s.toEye = td_safeNormalize(td_cameraPosition.xyz - v_worldPos, s.normal);
 #ifdef TD_NORMAL_MAP
   // Gram-Schmidt against the interpolated normal, then the bitangent from the handedness.

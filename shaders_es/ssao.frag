@@ -18,20 +18,20 @@ float td_viewDepth(vec3 world) { return -(td_view * vec4(world, 1.0)).z; }
 // One kernel point `k` (tangent space) around P: how much it is occluded, 0..1.
 float td_sampleOcclusion(vec3 k, vec3 P, vec3 N, vec3 T, vec3 B, float radius, float planeBias,
                          ivec2 size) {
+  // Straight-line code ending in one select: early returns and `&&` become branches, which
+  // SIMD software rasterisers (SwiftShader) run under masks (see td_safeNormalize).
   vec3 S = P + (T * k.x + B * k.y + N * k.z) * radius;
   vec4 clip = td_viewProjection * vec4(S, 1.0);
-  if (clip.w <= 1e-6) return 0.0;
-  vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
-  if (any(lessThan(uv, vec2(0.0))) || any(greaterThanEqual(uv, vec2(1.0)))) return 0.0;
-  TdGSample q = td_readGBuffer(ivec2(uv * vec2(size)));
-  if (q.model == TD_MODEL_BACKGROUND) return 0.0;
+  vec2 uv = clip.xy / max(clip.w, 1e-6) * 0.5 + 0.5;
+  bool onScreen = all(bvec3(clip.w > 1e-6, all(greaterThanEqual(uv, vec2(0.0))), all(lessThan(uv, vec2(1.0)))));
+  TdGSample q = td_readGBuffer(clamp(ivec2(uv * vec2(size)), ivec2(0), size - 1));
   vec3 Q = q.position.xyz;
   // In front of the sample point, and above the tangent plane: a flat or convex surface can
   // never occlude itself, whatever the angle or the depth precision (the RGBA16F fallback).
   bool inFront = td_viewDepth(Q) < clip.w - planeBias;
   bool abovePlane = dot(Q - P, N) > planeBias;
   float range = smoothstep(0.0, 1.0, radius / max(distance(Q, P), 1e-6));
-  return (inFront && abovePlane) ? range : 0.0;
+  return mix(0.0, range, all(bvec4(onScreen, q.model != TD_MODEL_BACKGROUND, inFront, abovePlane)));
 }
 
 void main() {

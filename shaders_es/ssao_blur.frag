@@ -27,9 +27,10 @@ void main() {
   for (int i = -2; i <= 2; ++i) {
     ivec2 q = clamp(p + axis * i, ivec2(0), size - 1);
     TdGSample s = td_readGBuffer(q);
-    if (s.model == TD_MODEL_BACKGROUND) continue;
     float d = -(td_view * vec4(s.position.xyz, 1.0)).z;
-    float w = (abs(d - depth) < 0.02 * depth + 0.01 && dot(s.normal, c.normal) > 0.8) ? 1.0 : 0.0;
+    // A select, not branches (see td_safeNormalize in common.glsl).
+    float w = float(all(bvec3(s.model != TD_MODEL_BACKGROUND, abs(d - depth) < 0.02 * depth + 0.01,
+                              dot(s.normal, c.normal) > 0.8)));
     sum += w * texelFetch(td_aoRaw, q, 0).r;
     weight += w;
   }

@@ -25,7 +25,7 @@ for (const file of process.argv.slice(2)) {
     if (id.startsWith("raw")) return j.model.triangles;
     return null;
   };
-  console.log(`\n### Scale ${j.scale}: ${fmt(j.model.triangles)} triangles, ${fmt(j.model.vertices)} vertices, ` +
+  console.log(`\n### Scale ${j.scale}, ${j.view ?? "street"} view: ${fmt(j.model.triangles)} triangles, ${fmt(j.model.vertices)} vertices, ` +
               `${j.model.pieces} pieces — ${j.runs} runs × (${j.warmup} warm-up + ${j.frames} frames)\n`);
   console.log("| engine | time to first frame (ms) | of which load (ms) | first frame (ms) | steady median (ms) | steady p90 (ms) | triangles drawn |");
   console.log("|---|---:|---:|---:|---:|---:|---:|");
