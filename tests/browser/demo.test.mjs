@@ -317,7 +317,9 @@ test("<teardrop-view> loads its src, draws, and removing it destroys the viewer"
       document.body.append(el);
       const report = await loaded;
       const viewer = el.viewer;
-      while (viewer.frames < 3) await new Promise((r) => requestAnimationFrame(r));
+      // Frames drawn since the model arrived (before it, the empty scene is a single clear).
+      const first = viewer.frames;
+      while (viewer.frames < first + 2) await new Promise((r) => requestAnimationFrame(r));
       const passes = viewer.stats().passes;
       el.setAttribute("renderer", "forward");  // attributes stay live
       await viewer.capture();
