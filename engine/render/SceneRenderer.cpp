@@ -489,35 +489,20 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
     // to back: shapes by their nearest visible chunk, chunks by distance within a shape. Near
     // surfaces fill the depth buffer first, so the fragments they hide fail the depth test
     // before shading (early-z) instead of being shaded and overwritten.
-    struct ObjectDraw {
-      glm::mat4 model, drawModel;
-      glm::mat3 drawNormalMatrix;
-      glm::ivec4 lightIndex[kMaxLights / 4];
-      int lights = 0;
-      std::vector<std::string> lightVariant;
-      const Renderer* renderer = nullptr;
-      const GpuMesh* gpu = nullptr;
-      const PackedMesh* packed = nullptr;
-    };
-    struct ShapeDraw {
-      size_t object, shape;
-      float distance2;
-      size_t firstChunk, chunkCount;  // in `visible`
-    };
-    struct ChunkDraw {
-      float distance2;
-      uint32_t chunk;
-    };
-    std::vector<ObjectDraw> objects;
-    std::vector<ShapeDraw> shapes;
-    std::vector<ChunkDraw> visible;
+    // Kept between frames (cleared, not freed): no allocation per frame once they have grown.
+    auto& objects = drawList_.objects;
+    auto& shapes = drawList_.shapes;
+    auto& visible = drawList_.chunks;
+    objects.clear();
+    shapes.clear();
+    visible.clear();
     for (const auto& object : scene.objects()) {
       if (!object->active()) continue;
       Mesh* mesh = object->getComponent<Mesh>();
       Renderer* renderer = object->getComponent<Renderer>();
       if (!mesh || !renderer || !renderer->enabled() || !mesh->enabled() || !mesh->data())
         continue;
-      ObjectDraw o{};
+      DrawList::Object o{};
       o.gpu = &mesh->gpu(memory_);
       o.packed = mesh->data();
       o.renderer = renderer;
@@ -575,10 +560,10 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
       objects.push_back(std::move(o));
     }
     std::stable_sort(shapes.begin(), shapes.end(),
-                     [](const ShapeDraw& a, const ShapeDraw& b) { return a.distance2 < b.distance2; });
+                     [](const DrawList::Shape& a, const DrawList::Shape& b) { return a.distance2 < b.distance2; });
 
-    for (const ShapeDraw& d : shapes) {
-      const ObjectDraw& o = objects[d.object];
+    for (const DrawList::Shape& d : shapes) {
+      const DrawList::Object& o = objects[d.object];
       const auto& shape = o.gpu->shapes()[d.shape];
       const Material* m = o.renderer->materialFor(d.shape);
       if (!m) m = defaultMaterial_.get();
@@ -614,7 +599,7 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
       // its draw.
       auto begin = visible.begin() + long(d.firstChunk), end = begin + long(d.chunkCount);
       std::stable_sort(begin, end,
-                       [](const ChunkDraw& a, const ChunkDraw& b) { return a.distance2 < b.distance2; });
+                       [](const DrawList::Chunk& a, const DrawList::Chunk& b) { return a.distance2 < b.distance2; });
       const auto& chunks = o.packed->shapes[d.shape].chunks;
       size_t runStart = 0, runCount = 0;
       auto flush = [&] {

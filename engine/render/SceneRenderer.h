@@ -19,6 +19,10 @@
 
 namespace td {
 
+class GpuMesh;
+class Renderer;
+struct PackedMesh;
+
 class Scene;
 
 // Where a frame goes: a framebuffer and its size.
@@ -98,6 +102,32 @@ class SceneRenderer {
   uint64_t validatedGeneration_ = 0;
   bool linearOutput_ = false;
   bool exactSrgb_ = false;
+  // What drawScene found visible this frame, then drew front to back: per object its
+  // transforms and light list, per shape its nearest visible chunk, per chunk its distance.
+  struct DrawList {
+    struct Object {
+      glm::mat4 model, drawModel;
+      glm::mat3 drawNormalMatrix;
+      glm::ivec4 lightIndex[kMaxLights / 4];
+      int lights = 0;
+      std::vector<std::string> lightVariant;
+      const Renderer* renderer = nullptr;
+      const GpuMesh* gpu = nullptr;
+      const PackedMesh* packed = nullptr;
+    };
+    struct Shape {
+      size_t object, shape;
+      float distance2;
+      size_t firstChunk, chunkCount;  // in `chunks`
+    };
+    struct Chunk {
+      float distance2;
+      uint32_t chunk;
+    };
+    std::vector<Object> objects;
+    std::vector<Shape> shapes;
+    std::vector<Chunk> chunks;
+  } drawList_;
   int frameLights_ = 0;  // lights in this frame's block (the deferred program's variant)
   unsigned framePointMask_ = 0;     // ... bit k: light k is a point light
   unsigned frameSpecularMask_ = 0;  // ... bit k: light k has a specular colour
