@@ -90,6 +90,18 @@ TEST(Ssao, FlatFloorHasNoSelfOcclusionAtAnyAngle) {
   }
 }
 
+// A floor and, on it, a wall 1 high whose face is the plane x = 0; a camera at `eye`.
+void buildFloorAndWall(Scene& s, const glm::vec3& eye, const glm::vec3& target) {
+  addPlane(s, 40.0f);
+  GameObject& wall = s.createObject("wall");
+  wall.addComponent<Mesh>()->setData(primitives::single(primitives::cube(1.0f)));
+  wall.addComponent<Renderer>()->setMaterial(Material::phong({0.7f, 0.7f, 0.7f}));
+  wall.transform().setScale({4.0f, 1.0f, 20.0f});
+  wall.transform().setPosition(2.0f, 0.5f, 0.0f);
+  s.createObject("camera").addComponent<Camera>();
+  placeCamera(s, eye, target);
+}
+
 // Counts the renderer writes out (1, 2, 4, multiples of 8 to 64) get their own program; any
 // other count runs the general loop. Both measure the same occlusion: by a wall, the mean
 // occlusion of 24 and 20 samples agrees within 10% of itself.
@@ -100,16 +112,8 @@ TEST(Ssao, UnrolledAndGeneralSampleCountsAgree) {
     EngineOptions o = ssao(VisMode::Ao, 160, 80);
     o.ssao.samples = counts[i];
     o.ssao.radius = 1.0f;
-    const test::Capture c = test::runHeadless(o, [](Scene& s) {
-      addPlane(s, 40.0f);
-      GameObject& wall = s.createObject("wall");
-      wall.addComponent<Mesh>()->setData(primitives::single(primitives::cube(1.0f)));
-      wall.addComponent<Renderer>()->setMaterial(Material::phong({0.7f, 0.7f, 0.7f}));
-      wall.transform().setScale({4.0f, 1.0f, 20.0f});
-      wall.transform().setPosition(2.0f, 0.5f, 0.0f);
-      s.createObject("camera").addComponent<Camera>();
-      placeCamera(s, {-1.0f, 3.0f, 3.0f}, {0.5f, 0.0f, 0.0f});
-    });
+    const test::Capture c = test::runHeadless(
+        o, [](Scene& s) { buildFloorAndWall(s, {-1.0f, 3.0f, 3.0f}, {0.5f, 0.0f, 0.0f}); });
     ASSERT_EQ(c.exitCode, 0) << c.error;
     EXPECT_EQ(c.stats.lastFrame.ssaoSamples, counts[i]);
     bool unrolled = false, general = false;
@@ -133,16 +137,8 @@ TEST(Ssao, OcclusionFallsMonotonicallyTowardsACrease) {
   EngineOptions o = ssao(VisMode::Ao, 160, 80);
   o.ssao.samples = 64;
   o.ssao.radius = 1.0f;
-  const test::Capture c = test::runHeadless(o, [](Scene& s) {
-    addPlane(s, 40.0f);
-    GameObject& wall = s.createObject("wall");
-    wall.addComponent<Mesh>()->setData(primitives::single(primitives::cube(1.0f)));
-    wall.addComponent<Renderer>()->setMaterial(Material::phong({0.7f, 0.7f, 0.7f}));
-    wall.transform().setScale({4.0f, 1.0f, 20.0f});
-    wall.transform().setPosition(2.0f, 0.5f, 0.0f);  // its face at x = 0
-    s.createObject("camera").addComponent<Camera>();
-    placeCamera(s, {-1.0f, 8.0f, 0.001f}, {-1.0f, 0.0f, 0.0f});
-  });
+  const test::Capture c = test::runHeadless(
+      o, [](Scene& s) { buildFloorAndWall(s, {-1.0f, 8.0f, 0.001f}, {-1.0f, 0.0f, 0.0f}); });
   ASSERT_EQ(c.exitCode, 0) << c.error;
   // Mean AO per column over the middle rows, from 1.5 radii out to the crease.
   const int w = c.image.width, h = c.image.height;
