@@ -32,6 +32,7 @@ add_library(teardrop_engine STATIC
   assets/city/ObjWriter.cpp
   assets/city/Random.cpp
   assets/city/Streets.cpp
+  assets/city/StreetView.cpp
   assets/city/Terrain.cpp
   assets/city/Town.cpp
   assets/MeshCache.cpp
@@ -52,6 +53,7 @@ add_library(teardrop_engine STATIC
   render/FrameStats.cpp
   render/FrameUniforms.cpp
   render/GpuMesh.cpp
+  render/OcclusionCuller.cpp
   render/Material.cpp
   render/graph/GraphTargets.cpp
   render/graph/RenderGraph.cpp

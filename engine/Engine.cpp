@@ -35,6 +35,7 @@ void Engine::createRenderer() {
   renderer_->setSsao(options_.ssao);
   renderer_->setGBufferLayout(options_.gbufferLayout);
   renderer_->setExactSrgb(options_.exactSrgb);
+  renderer_->setOcclusion(options_.occlusion);
 }
 
 void Engine::recreateGpuResources() {

@@ -25,6 +25,8 @@ struct EngineOptions {
   // The sRGB encode of 8-bit outputs: a fit within 0.25/255 of the curve (default), or the
   // exact pow() (--srgb exact). docs/srgb.md has the error and the cost.
   bool exactSrgb = false;
+  // Occlusion culling of mesh chunks (--occlusion auto|on|off); docs/occlusion.md.
+  OcclusionMode occlusion = OcclusionMode::Auto;
   bool hotReloadShaders = true;
   double shaderPollSeconds = 0.25;
   std::string shaderDirectory;   // empty = the platform's (source tree natively, embedded on web)

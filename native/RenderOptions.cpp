@@ -85,6 +85,12 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
         return false;
       }
       o.engine.exactSrgb = value == "exact";
+    } else if (flag == "--occlusion") {
+      if (!next()) return false;
+      if (!parseOcclusionMode(value, o.engine.occlusion)) {
+        error = "--occlusion " + value + ": expected auto, on or off";
+        return false;
+      }
     } else if (flag == "--gbuffer") {
       if (!next()) return false;
       if (!parseGBufferLayout(value, o.engine.gbufferLayout)) {

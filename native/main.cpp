@@ -113,6 +113,7 @@ int usage(FILE* to) {
       "         --api gl|gles  --disable-extensions A,B  --renderer forward|deferred|ssao\n"
       "         --vis lit|normals|positions|albedo|material|ao  --ao-samples N  --ao-radius R\n"
       "         --gbuffer thesis|compact  --srgb fast|exact (8-bit output encode)\n"
+      "         --occlusion auto|on|off (skip chunks hidden behind nearer ones)\n"
       "         --size WxH  --frames N  --out FILE.png  --stats FILE.json  --overlay\n",
       to);
   return to == stdout ? 0 : 2;

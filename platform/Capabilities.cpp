@@ -58,6 +58,19 @@ void deriveFeatures(Capabilities& caps) {
     caps.gpuTimerQuery = {false, "no timer query extension; CPU timing only"};
   }
 
+  // Occlusion queries are core everywhere; the conservative kind (may answer "visible" for
+  // hidden samples, never the reverse, and may skip per-sample work) is GLES 3.0 / WebGL 2
+  // core but needs GL 4.3 or ARB_ES3_compatibility on desktop GL 4.2.
+  if (!core) {
+    caps.occlusionQueryConservative = {true, "core in OpenGL ES 3.0 / WebGL 2"};
+  } else if (isDisabled(caps, "ARB_ES3_compatibility")) {
+    caps.occlusionQueryConservative = {false, "ARB_ES3_compatibility disabled by option; exact queries"};
+  } else if (caps.has("ARB_ES3_compatibility")) {
+    caps.occlusionQueryConservative = {true, "ARB_ES3_compatibility"};
+  } else {
+    caps.occlusionQueryConservative = {false, "ARB_ES3_compatibility missing; exact queries"};
+  }
+
   caps.frameErrorChecks =
       caps.api == Api::WebGL2
           ? Capabilities::Feature{false, "WebGL: getError() waits for the GPU process; checked on resource changes"}
@@ -176,6 +189,9 @@ std::string Capabilities::describe() const {
     << colorBufferFloat.reason << ")\n"
     << "  gpu timer: " << (gpuTimerQuery.available ? "yes" : "no") << " (" << gpuTimerQuery.reason
     << ")\n"
+    << "  occlusion queries: "
+    << (occlusionQueryConservative.available ? "conservative" : "exact") << " ("
+    << occlusionQueryConservative.reason << ")\n"
     << "  gl errors checked every frame: " << (frameErrorChecks.available ? "yes" : "no") << " ("
     << frameErrorChecks.reason << ")\n"
     << "  formats: output " << formats.outputColor << ", depth " << formats.depth
@@ -212,6 +228,8 @@ std::string Capabilities::toJson() const {
   feature("color_buffer_half_float", colorBufferHalfFloat);
   o << ",";
   feature("gpu_timer_query", gpuTimerQuery);
+  o << ",";
+  feature("occlusion_query_conservative", occlusionQueryConservative);
   o << ",";
   feature("texture_filter_anisotropic", textureFilterAnisotropic);
   o << ",";

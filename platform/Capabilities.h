@@ -41,6 +41,7 @@ struct Capabilities {
   Feature colorBufferFloat;   // RGBA32F/RGBA16F colour-renderable
   Feature colorBufferHalfFloat;
   Feature gpuTimerQuery;      // GL_TIME_ELAPSED queries
+  Feature occlusionQueryConservative;  // GL_ANY_SAMPLES_PASSED_CONSERVATIVE (else the exact kind)
   Feature textureFilterAnisotropic;
   Feature textureS3tc;      // BC1-3 (DXT1/3/5) compressed textures
   Feature textureS3tcSrgb;  // their sRGB variants

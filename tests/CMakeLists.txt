@@ -34,6 +34,7 @@ add_executable(teardrop_gl_tests
   gl/GlTestSupport.cpp
   gl/DeferredTest.cpp
   gl/FrameWorkTest.cpp
+  gl/OcclusionTest.cpp
   gl/GoldenTest.cpp
   gl/GuiTextTest.cpp
   gl/CityTest.cpp

@@ -301,6 +301,9 @@ int main(int argc, char** argv) {
     } else if (flag == "--srgb") {
       if (value != "fast" && value != "exact") state.error = "unknown sRGB encode '" + value + "' (fast or exact)";
       o.exactSrgb = value == "exact";
+    } else if (flag == "--occlusion") {
+      if (!td::parseOcclusionMode(value, o.occlusion))
+        state.error = "unknown occlusion mode '" + value + "' (auto, on or off)";
     } else if (flag == "--gbuffer") {
       if (!td::parseGBufferLayout(value, o.gbufferLayout))
         state.error = "unknown G-buffer layout '" + value + "'";

@@ -322,7 +322,8 @@ export class Viewer extends EventTarget {
 
 // Starts an engine on `canvas`. Options: width, height (pixels; default the canvas's size),
 // renderer (forward|deferred|ssao), vis, gbuffer, aoSamples, aoRadius, srgb (fast|exact: the
-// 8-bit output encode, docs/srgb.md), scene (a built-in
+// 8-bit output encode, docs/srgb.md), occlusion (auto|on|off: skip chunks hidden behind
+// nearer ones, docs/occlusion.md), scene (a built-in
 // scene name), overlay (frame-time text), capture (test mode: fixed 1/60 s steps; frame N
 // is held), dt (fixed seconds per frame), wasmUrl (where teardrop-core.wasm lives, default beside this module).
 export async function create(canvas, options = {}) {
@@ -334,6 +335,7 @@ export async function create(canvas, options = {}) {
   const height = options.height ?? (canvas.height || 540);
   const args = ["--size", `${width}x${height}`, "--scene", options.scene ?? "empty"];
   const flags = { renderer: "--renderer", vis: "--vis", gbuffer: "--gbuffer", srgb: "--srgb",
+                  occlusion: "--occlusion",
                   aoSamples: "--ao-samples", aoRadius: "--ao-radius", capture: "--capture",
                   dt: "--dt" };
   for (const [key, flag] of Object.entries(flags))

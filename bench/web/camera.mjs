@@ -8,11 +8,25 @@
 // Float32 rounding (Math.fround) follows the C++ glm::vec3 arithmetic step by step.
 const f = Math.fround;
 
-export function streetCamera(bounds) {
+// (This was the benchmark's "street" view until the generator wrote city.view.json; it is
+// now --view corner: at scale 0.1 it faces one wall, at scale 1 it stands inside a house.)
+export function cornerCamera(bounds) {
   const { min, max } = bounds;
   const size = [0, 1, 2].map((i) => f(max[i] - min[i]));
   const target = [f(min[0] + f(0.5 * size[0])), f(min[1] + f(0.45 * size[1])), f(min[2] + f(0.5 * size[2]))];
   const eye = [f(target[0] + f(-0.3 * size[0])), f(target[1] + 0), f(target[2] + f(0.3 * size[2]))];
+  return cameraAt(bounds, eye, target);
+}
+
+// The street view: the camera gen-city writes as city.view.json (engine/assets/city/
+// StreetView.cpp: a street near the centre, eye 1.7 blocks above it, looking along it), with
+// the clip planes Teardrop's setCamera fits (fitClipPlanes) from that eye.
+export function streetCamera(bounds, view) {
+  return cameraAt(bounds, view.eye.map(f), view.target.map(f));
+}
+
+function cameraAt(bounds, eye, target) {
+  const { min, max } = bounds;
   let farthest = 0;
   for (let i = 0; i < 8; ++i) {
     const c = [i & 1 ? max[0] : min[0], i & 2 ? max[1] : min[1], i & 4 ? max[2] : min[2]];

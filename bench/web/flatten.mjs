@@ -4,12 +4,13 @@
 //   OUT/indices.u32   per material group, relative to the group's first vertex
 //   OUT/indices.u16   the same triangles, relative to their piece's first vertex (the .tdmesh's
 //                     own 16-bit indices: for the "pieces" variants, ~600 meshes like Teardrop)
-//   OUT/meta.json     counts, bounds, materials, groups, pieces, the street camera, lights
+//   OUT/meta.json     counts, bounds, materials, groups, pieces, the cameras (corner; street
+//                     from the city.view.json beside the .tdmesh), lights
 //   node bench/web/flatten.mjs CITY.tdmesh OUT_DIR
-import { mkdirSync, readFileSync, writeFileSync, renameSync } from "node:fs";
-import { join } from "node:path";
+import { existsSync, mkdirSync, readFileSync, writeFileSync, renameSync } from "node:fs";
+import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
-import { streetCamera, LIGHTS, AO } from "./camera.mjs";
+import { cornerCamera, streetCamera, LIGHTS, AO } from "./camera.mjs";
 
 const SECTION = { info: 1, materials: 2, shapes: 3, chunks: 4, vertices: 5, indices: 6, strings: 7 };
 
@@ -80,6 +81,7 @@ export function readTdmesh(path) {
 }
 
 export function flatten(tdmeshPath, outDir) {
+  const viewPath = join(dirname(tdmeshPath), "city.view.json");
   const t0 = performance.now();
   const { buf, materials, shapes } = readTdmesh(tdmeshPath);
   const dv = new DataView(buf.buffer, buf.byteOffset, buf.byteLength);
@@ -119,7 +121,8 @@ export function flatten(tdmeshPath, outDir) {
   const bounds = { min, max };
   const meta = {
     source: tdmeshPath, vertexCount, indexCount, triangles: indexCount / 3, bounds,
-    camera: streetCamera(bounds), lights: LIGHTS, ao: AO,
+    camera: cornerCamera(bounds), lights: LIGHTS, ao: AO,
+    streetCamera: existsSync(viewPath) ? streetCamera(bounds, JSON.parse(readFileSync(viewPath, "utf8"))) : null,
     materials: materials.map((m) => ({ ...m, diffuseMap: m.diffuseMap.split("/").pop() })),
     groups, pieces,
     files: { positions: "positions.f32", normals: "normals.f32", uvs: "uvs.f32", indices32: "indices.u32", indices16: "indices.u16" },

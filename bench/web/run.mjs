@@ -44,10 +44,11 @@ const dataRoot = resolve(opt("data", "/tmp/teardrop-web-peers"));
 const shots = opt("shots", join(dataRoot, "shots"));
 const jsonOut = opt("json", null);
 const timeoutS = Number(opt("timeout", 600));
-// --view street (default): Teardrop's street view; --view detail: a view down into the streets
-// near the centre (bench/web/pages/common.js DETAIL), the same for every engine.
+// --view street (default): standing in a street (the generator's city.view.json); --view
+// corner: the earlier rounds' view from the bounds (camera.mjs); --view detail: a view down
+// into the streets near the centre (bench/web/pages/common.js DETAIL); the same for every engine.
 const view = opt("view", "street");
-if (!["street", "detail"].includes(view)) throw new Error(`--view ${view}: expected street or detail`);
+if (!["street", "corner", "detail"].includes(view)) throw new Error(`--view ${view}: expected street, corner or detail`);
 
 const CONFIGS = [
   { id: "teardrop-forward", kind: "forward", page: "teardrop.html", q: { renderer: "forward" }, teardrop: true },
@@ -63,6 +64,9 @@ const CONFIGS = [
   { id: "raw-webgl2", kind: "baseline", page: "raw.html", q: {} },
   // --diagnostic: Teardrop's forward shader with the two lights indexed by constants (hot reload)
   { id: "teardrop-forward-2lights", kind: "diagnostic", page: "teardrop.html", q: { renderer: "forward", shader: "2lights" }, teardrop: true, diagnostic: true },
+  // --diagnostic: Teardrop without occlusion culling (frustum culling only)
+  { id: "teardrop-forward-noocclusion", kind: "diagnostic", page: "teardrop.html", q: { renderer: "forward", occlusion: "off" }, teardrop: true, diagnostic: true },
+  { id: "teardrop-ssao-noocclusion", kind: "diagnostic", page: "teardrop.html", q: { renderer: "ssao", occlusion: "off" }, teardrop: true, diagnostic: true },
   { id: "teardrop-ssao-nogeterror", kind: "diagnostic", page: "teardrop.html", q: { renderer: "ssao", noerr: 1 }, teardrop: true, diagnostic: true },
   // --pieces: the peers with Teardrop's ~600 pieces (Uint16 indices, bounds, frustum culling)
   { id: "three-forward-pieces", kind: "forward-pieces", page: "three.html", q: { mode: "forward", pieces: 1 }, pieces: true },
@@ -207,7 +211,7 @@ try {
       const shot = run === 1 ? join(shots, `s${scale}-${c.id}.png`) : null;
       let r;
       try {
-        r = await measure(base, c, { shot, extra: view === "street" ? {} : { view } });
+        r = await measure(base, c, { shot, extra: { view } });
       } catch (e) {
         r = { failed: String(e.message ?? e).split("\n")[0] };
       }

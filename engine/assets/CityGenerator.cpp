@@ -14,6 +14,7 @@
 #include "assets/city/ObjWriter.h"
 #include "assets/city/Town.h"
 #include "assets/city/VoxelWorld.h"
+#include "assets/city/StreetView.h"
 #include "core/AtomicFile.h"
 #include "core/Clock.h"
 #include "core/Image.h"
@@ -58,9 +59,11 @@ bool generateCity(const CityOptions& options, const std::string& outDir, CitySta
   ProgressThrottle throttle(progress);
   const int side = citySide(options.scale);
   city::CityMesh mesh;
+  city::StreetView view;
   {
     city::VoxelWorld world(side, side);
     city::buildWorld(world, options.seed, throttle);
+    view = city::findStreetView(world);
     mesh = city::meshWorld(world, throttle);
   }  // the grid goes before the text is written
 
@@ -69,6 +72,11 @@ bool generateCity(const CityOptions& options, const std::string& outDir, CitySta
   AtomicFileWriter mtl((dir / "city.mtl").string());
   mtl.write(city::mtlText());
   if (!mtl.commit(error)) return false;
+  if (view.found) {
+    AtomicFileWriter viewFile((dir / "city.view.json").string());
+    viewFile.write(city::streetViewJson(view));
+    if (!viewFile.commit(error)) return false;
+  }
   uint64_t bytes = 0;
   if (!city::writeObj((dir / "city.obj").string(), mesh, side, side, options.seed, throttle, bytes,
                       error))

@@ -31,7 +31,8 @@ struct CityStats {
   double milliseconds = 0;
 };
 
-// Writes DIR/city.obj, DIR/city.mtl and DIR/city_atlas.png (creates DIR). Deterministic: the same
+// Writes DIR/city.obj, DIR/city.mtl, DIR/city_atlas.png and DIR/city.view.json (a camera
+// standing in a street, city::findStreetView; absent when no street is on land) (creates DIR). Deterministic: the same
 // options give byte-identical files on every machine (integer noise and geometry throughout).
 // Each file is written to a temporary and renamed, the OBJ last, so a city.obj present means a
 // complete set. False with `error` naming the file and the cause.

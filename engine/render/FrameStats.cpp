@@ -32,6 +32,10 @@ std::string RunStats::toJson() const {
   j.field("draw_calls", f.drawCalls).field("triangles", f.triangles);
   j.field("objects_drawn", f.objectsDrawn);
   j.field("chunks_drawn", f.chunksDrawn).field("chunks_culled", f.chunksCulled);
+  j.key("occlusion").beginObject().field("active", f.occlusion.active);
+  j.field("chunks_hidden", f.occlusion.chunksHidden).field("queries", f.occlusion.queries);
+  j.field("boxes", f.occlusion.boxes).field("results", f.occlusion.results);
+  j.field("restarted", f.occlusion.restarted).endObject();
   j.key("lights").beginObject().field("in_block", f.lights).field("dropped", f.lightsDropped);
   j.field("skipped", f.lightsSkipped).field("object_pairs_culled", f.lightObjectPairsCulled);
   j.endObject();

@@ -30,6 +30,14 @@ struct FrameStats {
   int objectsDrawn = 0;
   int chunksDrawn = 0;   // spatial pieces of meshes drawn
   int chunksCulled = 0;  // ... skipped: outside the camera's frustum
+  // Occlusion culling (OcclusionCuller): whether it ran, chunks skipped as hidden behind
+  // nearer ones, queries issued (draws and test boxes), boxes drawn, results read, and
+  // whether this frame started over (first frame, camera cut).
+  struct Occlusion {
+    bool active = false;
+    int chunksHidden = 0, queries = 0, boxes = 0, results = 0;
+    bool restarted = false;
+  } occlusion;
   int lights = 0;                  // in the frame's light block
   int lightsDropped = 0;           // beyond the block's capacity
   int lightsSkipped = 0;           // whose range reaches no drawn object

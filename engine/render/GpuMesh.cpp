@@ -1,5 +1,6 @@
 #include "GpuMesh.h"
 
+#include <atomic>
 #include <cstddef>
 
 #include "platform/gl.h"
@@ -29,6 +30,8 @@ void bindAttribute(GLuint location, const VertexAttribute& a, GLsizei stride) {
 }  // namespace
 
 GpuMesh::GpuMesh(const PackedMesh& data, GpuMemory& memory) : memory_(memory) {
+  static std::atomic<uint64_t> nextSerial{1};
+  serial_ = nextSerial++;
   for (const PackedShape& s : data.shapes) {
     Shape g;
     g.indexCount = static_cast<int32_t>(s.indexCount);

@@ -23,11 +23,15 @@ class GpuMesh {
   GpuMesh(const GpuMesh&) = delete;
   GpuMesh& operator=(const GpuMesh&) = delete;
   const std::vector<Shape>& shapes() const { return shapes_; }
+  // Unique for the process's lifetime (an address may be reused): keys per-mesh GPU state
+  // kept elsewhere, such as occlusion queries.
+  uint64_t serial() const { return serial_; }
 
  private:
   std::vector<Shape> shapes_;
   GpuMemory& memory_;
   int64_t bytes_ = 0;
+  uint64_t serial_;
 };
 
 }  // namespace td

@@ -22,4 +22,13 @@ enum class VisMode { Lit = 0, Normals = 1, Positions = 2, Albedo = 3, Material =
 const char* visModeName(VisMode v);
 bool parseVisMode(const std::string& name, VisMode& out);
 
+// Occlusion culling of mesh chunks (OcclusionCuller): chunks hidden behind nearer ones in the
+// last frame's queries are skipped. Auto turns it on for frames with at least
+// kAutoOcclusionChunks chunks in the frustum (a model big enough to hide much of itself).
+// Its cost and its error while the camera moves (one frame late) are in docs/occlusion.md.
+enum class OcclusionMode { Auto, On, Off };
+inline constexpr int kAutoOcclusionChunks = 64;
+const char* occlusionModeName(OcclusionMode m);  // "auto", "on", "off"
+bool parseOcclusionMode(const std::string& name, OcclusionMode& out);
+
 }  // namespace td

@@ -408,6 +408,36 @@ bool SceneRenderer::drawLighting(Scene& scene, const RenderTarget& target, bool 
   return true;
 }
 
+void SceneRenderer::cullOccluded(const Camera& camera, const glm::vec3& eye, FrameStats& stats) {
+  auto& chunks = drawList_.chunks;
+  const bool active = occlusionMode_ == OcclusionMode::On ||
+                      (occlusionMode_ == OcclusionMode::Auto && int(chunks.size()) >= kAutoOcclusionChunks);
+  stats.occlusion.active = active;
+  if (!active) return;
+  if (!occlusionCuller_) occlusionCuller_ = std::make_unique<OcclusionCuller>(caps_);
+  OcclusionCuller& culler = *occlusionCuller_;
+  culler.beginFrame(eye, camera.farPlane());
+  stats.occlusion.restarted = culler.restarted();
+  stats.occlusion.results = culler.resultsRead();
+  for (DrawList::Shape& shape : drawList_.shapes) {
+    const DrawList::Object& o = drawList_.objects[shape.object];
+    const size_t shapeCount = o.gpu->shapes().size();
+    const size_t chunkCount = o.packed->shapes[shape.shape].chunks.size();
+    // Drawn chunks first, the hidden ones after the shape's count: drawing stops at the count.
+    auto begin = chunks.begin() + long(shape.firstChunk), end = begin + long(shape.chunkCount);
+    for (auto it = begin; it != end; ++it) {
+      it->occlusion = &culler.slot(o.gpu->serial(), shape.shape, shapeCount, it->chunk, chunkCount);
+      it->hidden = !culler.shouldDraw(*it->occlusion, it->box, camera.nearPlane());
+      if (it->hidden) culler.queueBox(*it->occlusion, it->box);
+    }
+    const auto firstHidden = std::stable_partition(begin, end, [](const DrawList::Chunk& c) { return !c.hidden; });
+    const auto hidden = int(end - firstHidden);
+    shape.chunkCount -= size_t(hidden);
+    stats.occlusion.chunksHidden += hidden;
+    stats.chunksDrawn -= hidden;
+  }
+}
+
 bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameStats& stats,
                                 std::string& error, bool gbuffer) {
   if (!frameUniforms_) frameUniforms_ = std::make_unique<FrameUniforms>(memory_);
@@ -551,7 +581,7 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
             continue;
           }
           ++stats.chunksDrawn;
-          visible.push_back({distance2(box), uint32_t(c)});
+          visible.push_back({distance2(box), uint32_t(c), box, nullptr, false});
           nearest = std::min(nearest, visible.back().distance2);
         }
         if (visible.size() > first)
@@ -561,8 +591,10 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
     }
     std::stable_sort(shapes.begin(), shapes.end(),
                      [](const DrawList::Shape& a, const DrawList::Shape& b) { return a.distance2 < b.distance2; });
+    cullOccluded(*camera, eye, stats);
 
     for (const DrawList::Shape& d : shapes) {
+      if (d.chunkCount == 0) continue;  // every chunk hidden
       const DrawList::Object& o = objects[d.object];
       const auto& shape = o.gpu->shapes()[d.shape];
       const Material* m = o.renderer->materialFor(d.shape);
@@ -612,11 +644,31 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
       };
       for (auto it = begin; it != end; ++it) {
         const MeshChunk& c = chunks[it->chunk];
+        if (it->hidden) continue;  // the gap ends the run: the next chunk does not follow
+        if (it->occlusion && occlusionCuller_->beginDrawQuery(*it->occlusion)) {
+          // Drawn alone inside its query: the samples that pass say whether it is in view.
+          flush();
+          runStart = c.firstIndex;
+          runCount = c.indexCount;
+          flush();
+          occlusionCuller_->endDrawQuery();
+          continue;
+        }
         if (runCount > 0 && runStart + runCount != c.firstIndex) flush();
         if (runCount == 0) runStart = c.firstIndex;
         runCount += c.indexCount;
       }
       flush();
+    }
+    if (stats.occlusion.active) {
+      // The hidden chunks' boxes against everything drawn: their answers arrive next frame.
+      Shader* box = shaders_.get("occlusion_box", {}, error);
+      if (!box) return false;
+      if (!emptyVao_) glGenVertexArrays(1, &emptyVao_);
+      stats.occlusion.boxes = occlusionCuller_->drawBoxes(*box, emptyVao_);
+      stats.drawCalls += stats.occlusion.boxes;
+      stats.occlusion.queries = occlusionCuller_->queriesIssued();
+      occlusionCuller_->endFrame();
     }
     for (bool used : lightUsed) stats.lightsSkipped += used ? 0 : 1;
     glBindVertexArray(0);

@@ -9,6 +9,7 @@
 #include "FrameUniforms.h"
 #include "GpuMemory.h"
 #include "Material.h"
+#include "OcclusionCuller.h"
 #include "ShaderLibrary.h"
 #include "PassTimer.h"
 #include "RenderSettings.h"
@@ -24,6 +25,7 @@ class Renderer;
 struct PackedMesh;
 
 class Scene;
+class Camera;
 
 // Where a frame goes: a framebuffer and its size.
 struct RenderTarget {
@@ -52,6 +54,8 @@ class SceneRenderer {
   void setSsao(const SsaoSettings& s) { ssao_ = s; }
   void setGBufferLayout(GBufferLayout l) { layout_ = l; }
   void setExactSrgb(bool on) { exactSrgb_ = on; }
+  void setOcclusion(OcclusionMode m) { occlusionMode_ = m; }
+  OcclusionMode occlusion() const { return occlusionMode_; }
 
   GpuMemory& memory() { return memory_; }
   ShaderLibrary& shaders() { return shaders_; }
@@ -123,11 +127,18 @@ class SceneRenderer {
     struct Chunk {
       float distance2;
       uint32_t chunk;
+      Bounds box;  // world space
+      OcclusionCuller::Slot* occlusion;  // null when occlusion culling is off this frame
+      bool hidden;  // occluded: not drawn, its box is tested instead
     };
     std::vector<Object> objects;
     std::vector<Shape> shapes;
     std::vector<Chunk> chunks;
   } drawList_;
+  // Decides, after the frustum test, which chunks the occlusion culler hides this frame.
+  void cullOccluded(const Camera& camera, const glm::vec3& eye, FrameStats& stats);
+  OcclusionMode occlusionMode_ = OcclusionMode::Auto;
+  std::unique_ptr<OcclusionCuller> occlusionCuller_;
   int frameLights_ = 0;  // lights in this frame's block (the deferred program's variant)
   unsigned framePointMask_ = 0;     // ... bit k: light k is a point light
   unsigned frameSpecularMask_ = 0;  // ... bit k: light k has a specular colour

@@ -416,7 +416,7 @@ bool SceneReader::renderer(const JsonValue& v, const std::string& path, bool eng
                            std::optional<RenderPath>& outPath, std::optional<VisMode>& outVis) {
   if (!section(v, path)) return false;
   if (engineLevel)
-    checkKeys(v, path, {"path", "vis", "gbuffer", "ssao"});
+    checkKeys(v, path, {"path", "vis", "gbuffer", "occlusion", "ssao"});
   else
     checkKeys(v, path, {"path", "vis"});
   std::string name;
@@ -452,6 +452,14 @@ bool SceneReader::renderer(const JsonValue& v, const std::string& path, bool eng
       return fail(v.get("gbuffer"), path + ".gbuffer",
                   "unknown G-buffer layout '" + name + "' (expected thesis or compact)");
     settings_.gbufferLayout = l;
+  }
+  if (!string(v, "occlusion", path, name)) return false;
+  if (v.has("occlusion")) {
+    OcclusionMode m;
+    if (!parseOcclusionMode(name, m))
+      return fail(v.get("occlusion"), path + ".occlusion",
+                  "unknown occlusion mode '" + name + "' (expected auto, on or off)");
+    settings_.occlusion = m;
   }
   if (const JsonValue* s = v.find("ssao")) {
     const std::string spath = path + ".ssao";
@@ -1050,6 +1058,7 @@ void applySceneFileSettings(const SceneFileSettings& s, EngineOptions& options) 
   if (s.renderPath) options.renderPath = *s.renderPath;
   if (s.visMode) options.visMode = *s.visMode;
   if (s.gbufferLayout) options.gbufferLayout = *s.gbufferLayout;
+  if (s.occlusion) options.occlusion = *s.occlusion;
   if (s.ssaoSamples) options.ssao.samples = *s.ssaoSamples;
   if (s.ssaoRadius) options.ssao.radius = *s.ssaoRadius;
   if (s.ssaoBias) options.ssao.bias = *s.ssaoBias;
@@ -1063,6 +1072,7 @@ void applySceneFileSettings(const SceneFileSettings& s, EngineOptions& options,
   renderer.setVisMode(options.visMode);
   renderer.setSsao(options.ssao);
   renderer.setGBufferLayout(options.gbufferLayout);
+  renderer.setOcclusion(options.occlusion);
 }
 
 std::vector<std::string> applySceneFileSettings(const SceneFileSettings& s, Scene& scene) {
@@ -1077,6 +1087,7 @@ std::vector<std::string> applySceneFileSettings(const SceneFileSettings& s, Scen
     late.push_back("renderer.path/vis (no camera)");
   }
   if (s.gbufferLayout) late.push_back("renderer.gbuffer");
+  if (s.occlusion) late.push_back("renderer.occlusion");
   if (s.ssaoSamples) late.push_back("renderer.ssao.samples");
   if (s.ssaoRadius) late.push_back("renderer.ssao.radius");
   if (s.ssaoBias) late.push_back("renderer.ssao.bias");

@@ -24,6 +24,7 @@ struct SceneFileSettings {
   std::optional<RenderPath> renderPath;
   std::optional<VisMode> visMode;
   std::optional<GBufferLayout> gbufferLayout;
+  std::optional<OcclusionMode> occlusion;
   std::optional<int> ssaoSamples;
   std::optional<float> ssaoRadius, ssaoBias, ssaoIntensity;
   // Unknown keys, missing textures (shown as the placeholder) and the model loader's warnings,

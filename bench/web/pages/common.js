@@ -66,11 +66,15 @@ function groupBounds(meta, g) {
 export const srgbToLinear = (c) => (c <= 0.04045 ? c / 12.92 : Math.pow((c + 0.055) / 1.055, 2.4));
 export const linear3 = (rgb) => rgb.map(srgbToLinear);
 
-// The camera: Teardrop's street view (meta.camera, see camera.mjs), or with ?view=detail a
-// view down into the streets near the centre (for the AO pictures only: at small scales the
-// street view faces one wall). Same clip planes either way.
+// The camera (see camera.mjs): ?view=street (default) stands in a street (the generator's
+// city.view.json, meta.streetCamera); ?view=corner is the earlier rounds' view from the
+// bounds (meta.camera); ?view=detail looks down into the streets near the centre (with the
+// corner view's clip planes).
 export function viewOf(meta) {
-  if (params.get("view") !== "detail") return meta.camera;
-  return { ...meta.camera, ...DETAIL };
+  const view = params.get("view") ?? "street";
+  if (view === "corner") return meta.camera;
+  if (view === "detail") return { ...meta.camera, ...DETAIL };
+  if (!meta.streetCamera) throw new Error("meta.json has no street camera (no city.view.json beside the .tdmesh)");
+  return meta.streetCamera;
 }
 export const DETAIL = { eye: [-28, 38, 30], target: [4, 6, 0] };
