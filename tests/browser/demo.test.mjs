@@ -191,6 +191,52 @@ test("two viewers on one page render independently, and one's destroy leaves the
   }
 });
 
+// Occlusion queries through WebGL2: standing in the city's street (city.view.json, written by
+// gen-city), most chunks in the frustum are behind the street's walls. With culling on they are
+// skipped, and the picture is the one without culling, bit for bit, on both paths.
+test("occlusion culling in WebGL2 hides the chunks behind the street's walls and keeps the picture", { timeout: 180000 }, async () => {
+  const { page, logs } = await openPage("viewer.html?scene=empty&size=32x32");
+  try {
+    await page.waitForFunction(() => window.teardropError || window.viewer, null, { timeout: 60000 });
+    const result = await page.evaluate(async (scale) => {
+      const { create } = await import("./teardrop.js");
+      const view = await (await fetch(`city/${scale}/city.view.json`)).json();
+      const shoot = async (renderer, occlusion) => {
+        const c = document.createElement("canvas");
+        c.width = 320;
+        c.height = 180;
+        document.body.append(c);
+        const v = await create(c, { renderer, occlusion });
+        await v.load(`city/${scale}/city.tdmesh`, { files: ["city_atlas.png"] });
+        v.setCamera(view.eye, view.target);
+        // A frame's query results arrive a frame or more later: let a few go by.
+        for (let i = 0; i < 8; ++i) await new Promise((r) => requestAnimationFrame(r));
+        const shot = await v.capture();
+        const stats = v.stats();
+        v.destroy();
+        c.remove();
+        return { width: shot.width, height: shot.height, pixels: Array.from(shot.pixels), stats };
+      };
+      const out = {};
+      for (const renderer of ["forward", "ssao"])
+        out[renderer] = { off: await shoot(renderer, "off"), on: await shoot(renderer, "on") };
+      return out;
+    }, kScale);
+    for (const [renderer, { off, on }] of Object.entries(result)) {
+      assert.equal(off.stats.occlusion.active, false, renderer);
+      assert.equal(on.stats.occlusion.active, true, renderer);
+      assert.ok(on.stats.occlusion.results > 0, `${renderer}: no query answered: ${JSON.stringify(on.stats.occlusion)}`);
+      assert.ok(on.stats.occlusion.chunks_hidden > 0, `${renderer}: nothing hidden: ${JSON.stringify(on.stats.occlusion)}`);
+      assert.ok(on.stats.triangles < off.stats.triangles, `${renderer}: ${on.stats.triangles} vs ${off.stats.triangles} triangles`);
+      const d = compare(on, off, 0);
+      assert.ok(d.sameSize && d.fraction === 0,
+                `${renderer}: ${(100 * d.fraction).toFixed(3)}% of pixels differ (max ${d.max})\n${logs.join("\n")}`);
+    }
+  } finally {
+    await page.close();
+  }
+});
+
 test("50 create/destroy cycles neither run out of contexts nor grow memory without bound", { timeout: 240000 }, async () => {
   const { page, logs } = await openPage("viewer.html?scene=empty&size=32x32");
   const cdp = await page.context().newCDPSession(page);
