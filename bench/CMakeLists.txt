@@ -13,3 +13,16 @@ add_executable(teardrop-occlusion-bench occlusion_walk.cpp)
 target_link_libraries(teardrop-occlusion-bench PRIVATE teardrop_engine)
 set_target_properties(teardrop-occlusion-bench PROPERTIES
                       RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+# The ray-traced AO reference (Embree) that SSAO is judged against, docs/ao-reference.md.
+find_package(embree 3 QUIET)
+if(embree_FOUND)
+  add_library(teardrop_ao_reference STATIC reference/AoReference.cpp)
+  target_link_libraries(teardrop_ao_reference PUBLIC teardrop_engine embree)
+  target_include_directories(teardrop_ao_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  add_executable(teardrop-ao-reference ao_reference.cpp)
+  target_link_libraries(teardrop-ao-reference PRIVATE teardrop_ao_reference)
+  set_target_properties(teardrop-ao-reference PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+else()
+  message(STATUS "Embree 3 not found (apt-get install libembree-dev): no AO reference")
+endif()

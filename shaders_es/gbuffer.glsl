@@ -53,10 +53,11 @@ void td_writeGBuffer(vec3 albedo, vec3 normal, vec3 worldPos, float specularLeve
   uvec3 e = uvec3(clamp(emissive, vec3(0.0), vec3(1.0)) * vec3(31.0, 63.0, 31.0) + 0.5);
   o_packed.w = model | (spec << 8) | (e.b << 16) | (e.g << 21) | (e.r << 27);
 #ifndef TD_GBUFFER_COMPACT
+  // w >= 0 marks a surface (td_readPosition): the background is cleared to w = -1.
 #ifdef TD_GBUFFER_POSITION_BITS
-  o_position = uvec4(floatBitsToUint(worldPos), floatBitsToUint(shininess));
+  o_position = uvec4(floatBitsToUint(worldPos), floatBitsToUint(max(shininess, 0.0)));
 #else
-  o_position = vec4(worldPos, shininess);
+  o_position = vec4(worldPos, max(shininess, 0.0));
 #endif
 #endif
 }

@@ -44,3 +44,21 @@ TdGSample td_readGBuffer(ivec2 p) {
 #endif
   return s;
 }
+
+// Only the position (world xyz, w >= 0: shininess) or, where no surface was drawn, w < 0: one
+// fetch where td_readGBuffer makes two, for passes that need nothing else (SSAO's samples).
+// The renderer clears the position target's w to -1; compact positions come from depth, whose
+// clear value 1 marks the background.
+vec4 td_readPosition(ivec2 p) {
+#ifdef TD_GBUFFER_COMPACT
+  vec2 size = vec2(textureSize(td_gbufferDepth, 0));
+  float depth = texelFetch(td_gbufferDepth, p, 0).r;
+  vec4 clip = vec4((vec2(p) + 0.5) / size * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
+  vec4 world = td_inverseViewProjection * clip;
+  return vec4(world.xyz / world.w, depth < 1.0 ? 0.0 : -1.0);
+#elif defined(TD_GBUFFER_POSITION_BITS)
+  return uintBitsToFloat(texelFetch(td_gbufferPosition, p, 0));
+#else
+  return texelFetch(td_gbufferPosition, p, 0);
+#endif
+}

@@ -24,14 +24,14 @@ float td_sampleOcclusion(vec3 k, vec3 P, vec3 N, vec3 T, vec3 B, float radius, f
   vec4 clip = td_viewProjection * vec4(S, 1.0);
   vec2 uv = clip.xy / max(clip.w, 1e-6) * 0.5 + 0.5;
   bool onScreen = all(bvec3(clip.w > 1e-6, all(greaterThanEqual(uv, vec2(0.0))), all(lessThan(uv, vec2(1.0)))));
-  TdGSample q = td_readGBuffer(clamp(ivec2(uv * vec2(size)), ivec2(0), size - 1));
-  vec3 Q = q.position.xyz;
+  vec4 q = td_readPosition(clamp(ivec2(uv * vec2(size)), ivec2(0), size - 1));
+  vec3 Q = q.xyz;
   // In front of the sample point, and above the tangent plane: a flat or convex surface can
   // never occlude itself, whatever the angle or the depth precision (the RGBA16F fallback).
   bool inFront = td_viewDepth(Q) < clip.w - planeBias;
   bool abovePlane = dot(Q - P, N) > planeBias;
   float range = smoothstep(0.0, 1.0, radius / max(distance(Q, P), 1e-6));
-  return mix(0.0, range, all(bvec4(onScreen, q.model != TD_MODEL_BACKGROUND, inFront, abovePlane)));
+  return mix(0.0, range, all(bvec4(onScreen, q.w >= 0.0, inFront, abovePlane)));
 }
 
 void main() {

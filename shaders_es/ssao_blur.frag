@@ -1,7 +1,9 @@
 // Depth-aware blur of the raw AO, separable: a 5-tap line along x (TD_BLUR_X) then along y,
-// whose taps count only where the surface is the same one (close in view depth, similar
-// normal), so occlusion does not bleed across edges. Two passes of 5 taps read 10 G-buffer
-// texels per pixel where one 5x5 pass reads 25: the same support for 40% of the fetches.
+// whose taps count only where the surface is the same one (within a depth-scaled distance of
+// this pixel's tangent plane), so occlusion does not bleed across edges or creases. Two passes
+// of 5 taps read 10 G-buffer texels per pixel where one 5x5 pass reads 25: the same support
+// for 40% of the fetches; and a tap reads only the position (td_readPosition), not the packed
+// target too.
 #include "common.glsl"
 #include "gbuffer.glsl"
 #include "frame.glsl"
@@ -26,11 +28,9 @@ void main() {
   float sum = 0.0, weight = 0.0;
   for (int i = -2; i <= 2; ++i) {
     ivec2 q = clamp(p + axis * i, ivec2(0), size - 1);
-    TdGSample s = td_readGBuffer(q);
-    float d = -(td_view * vec4(s.position.xyz, 1.0)).z;
+    vec4 s = td_readPosition(q);
     // A select, not branches (see td_safeNormalize in common.glsl).
-    float w = float(all(bvec3(s.model != TD_MODEL_BACKGROUND, abs(d - depth) < 0.02 * depth + 0.01,
-                              dot(s.normal, c.normal) > 0.8)));
+    float w = float(all(bvec2(s.w >= 0.0, abs(dot(s.xyz - c.position.xyz, c.normal)) < 0.02 * depth + 0.01)));
     sum += w * texelFetch(td_aoRaw, q, 0).r;
     weight += w;
   }

@@ -74,3 +74,12 @@ foreach(api gl gles)
   add_test(NAME example.hello.${api} COMMAND teardrop-hello --headless --frames 3 --api ${api})
   set_tests_properties(example.hello.${api} PROPERTIES LABELS "example;${api}")
 endforeach()
+
+# SSAO against the ray-traced reference (Embree, bench/reference): built where Embree is
+# installed, which ./teardrop does (libembree-dev), so CI runs it.
+if(TARGET teardrop_ao_reference)
+  target_sources(teardrop_gl_tests PRIVATE gl/AoReferenceTest.cpp)
+  target_link_libraries(teardrop_gl_tests PRIVATE teardrop_ao_reference)
+else()
+  message(WARNING "Embree missing: the AO reference test is not built (apt-get install libembree-dev)")
+endif()

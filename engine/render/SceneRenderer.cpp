@@ -460,13 +460,16 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
   if (gbuffer) {
     // Model 0 marks background pixels for the lighting pass.
     const GLuint zeros[4] = {0, 0, 0, 0};
-    const GLfloat zerosF[4] = {0, 0, 0, 0}, far = 1.0f;
+    // Positions' w (shininess, >= 0 on surfaces) is -1 where nothing is drawn: SSAO tells the
+    // background from the position alone (td_readPosition).
+    const GLfloat noPosition[4] = {0, 0, 0, -1.0f}, far = 1.0f;
+    const GLuint noPositionBits[4] = {0, 0, 0, 0xbf800000u};  // -1.0f as bits
     glClearBufferuiv(GL_COLOR, 0, zeros);
     if (layout_ == GBufferLayout::Compact) {
     } else if (caps_.formats.gbufferPosition == "RGBA32UI") {
-      glClearBufferuiv(GL_COLOR, 1, zeros);
+      glClearBufferuiv(GL_COLOR, 1, noPositionBits);
     } else {
-      glClearBufferfv(GL_COLOR, 1, zerosF);
+      glClearBufferfv(GL_COLOR, 1, noPosition);
     }
     glClearBufferfv(GL_DEPTH, 0, &far);
   } else {
