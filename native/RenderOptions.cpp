@@ -112,6 +112,14 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
         error = "--ao-radius " + value + ": expected a positive distance in world units";
         return false;
       }
+    } else if (flag == "--ao-intensity") {
+      if (!next()) return false;
+      char* end = nullptr;
+      o.engine.ssao.intensity = std::strtof(value.c_str(), &end);
+      if (value.empty() || *end || !(o.engine.ssao.intensity >= 0)) {
+        error = "--ao-intensity " + value + ": expected a number >= 0 (0: no darkening)";
+        return false;
+      }
     } else if (flag == "--size") {
       if (!next()) return false;
       const auto x = value.find('x');

@@ -309,6 +309,8 @@ int main(int argc, char** argv) {
         state.error = "unknown G-buffer layout '" + value + "'";
     } else if (flag == "--ao-samples") {
       o.ssao.samples = std::clamp(std::atoi(value.c_str()), 1, td::kMaxSsaoSamples);
+    } else if (flag == "--ao-intensity") {
+      o.ssao.intensity = std::max(float(std::atof(value.c_str())), 0.0f);
     } else if (flag == "--ao-radius") {
       o.ssao.radius = std::max(float(std::atof(value.c_str())), 1e-3f);
     } else {

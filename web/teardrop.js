@@ -321,7 +321,7 @@ export class Viewer extends EventTarget {
 }
 
 // Starts an engine on `canvas`. Options: width, height (pixels; default the canvas's size),
-// renderer (forward|deferred|ssao), vis, gbuffer, aoSamples, aoRadius, srgb (fast|exact: the
+// renderer (forward|deferred|ssao), vis, gbuffer, aoSamples, aoRadius, aoIntensity, srgb (fast|exact: the
 // 8-bit output encode, docs/srgb.md), occlusion (auto|on|off: skip chunks hidden behind
 // nearer ones, docs/occlusion.md), scene (a built-in
 // scene name), overlay (frame-time text), capture (test mode: fixed 1/60 s steps; frame N
@@ -336,7 +336,8 @@ export async function create(canvas, options = {}) {
   const args = ["--size", `${width}x${height}`, "--scene", options.scene ?? "empty"];
   const flags = { renderer: "--renderer", vis: "--vis", gbuffer: "--gbuffer", srgb: "--srgb",
                   occlusion: "--occlusion",
-                  aoSamples: "--ao-samples", aoRadius: "--ao-radius", capture: "--capture",
+                  aoSamples: "--ao-samples", aoRadius: "--ao-radius", aoIntensity: "--ao-intensity",
+                  capture: "--capture",
                   dt: "--dt" };
   for (const [key, flag] of Object.entries(flags))
     if (options[key] !== undefined) args.push(flag, String(options[key]));

@@ -15,7 +15,10 @@ struct SsaoSettings {
   int samples = 16;
   float radius = 0.5f;
   float bias = 0.02f;      // fraction of the radius: tolerance for depth precision
-  float intensity = 1.0f;  // 0 = no darkening
+  // 0 = no darkening. 2: the kernel's fraction of occluded points is about half the occluded
+  // fraction of cosine-weighted rays, so 2 matches ray-traced AO (fitted slope 0.97 on the
+  // city; raw error 0.046 -> 0.027 against 1; docs/ao-reference.md).
+  float intensity = 2.0f;
 };
 
 // std140 block TdSsao (shaders_es/ssao.frag): kernel then parameters, all vec4.

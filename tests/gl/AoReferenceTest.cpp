@@ -85,13 +85,16 @@ TEST(AoReference, SsaoFollowsTheRayTracedReference) {
                 "mean %.4f, correlation %.3f\n",
                 samples, e.meanAbs, e.p95Abs, e.fitA, e.fitB, e.fittedMeanAbs, e.correlation);
     EXPECT_GT(e.pixels, size_t(kW * kH / 2));
-    // Measured on llvmpipe, GL and GLES alike: correlation 0.89-0.91, fitted error 0.042-0.049,
-    // raw 0.054-0.057 (at intensity 1 Teardrop's AO is about half as strong as the reference's:
+    // Measured on llvmpipe, GL and GLES alike, at the default intensity 2: raw error
+    // 0.031 (16 samples) / 0.037 (64), correlation 0.91 / 0.89, fitted error 0.042 / 0.049,
+    // fitted slope 0.94 / 0.90 (at intensity 1 the raw error was 0.054-0.057, the slope 1.8-1.9:
     // docs/ao-reference.md). The bounds leave room for rasteriser differences, not for a
-    // kernel, blur or G-buffer read that stops following the geometry.
+    // strength that drifts from the reference's or a kernel, blur or G-buffer read that stops
+    // following the geometry.
     EXPECT_GT(e.correlation, 0.8);
     EXPECT_LT(e.fittedMeanAbs, 0.07);
-    EXPECT_LT(e.meanAbs, 0.09);
+    EXPECT_LT(e.meanAbs, 0.05);
+    EXPECT_NEAR(e.fitB, 1.0, 0.25);
   }
 }
 
