@@ -134,6 +134,7 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
         error = "--frames " + value + ": expected a positive integer";
         return false;
       }
+      o.framesGiven = true;
     } else if (flag == "--out") {
       if (!next()) return false;
       o.out = value;

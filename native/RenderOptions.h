@@ -19,6 +19,7 @@ struct RenderOptions {
   std::string renderer = "forward";
   int width = 1280, height = 720;
   int frames = 1;
+  bool framesGiven = false;  // view runs until closed unless --frames is given
   std::string out = "out/render.png";
   std::string stats;  // JSON path; empty = none
   bool overlay = false;  // GuiText frame-time overlay

@@ -77,7 +77,8 @@ class ViewApp final : public Engine {
  public:
   explicit ViewApp(cli::RenderOptions o) : Engine(o.engine), opts_(std::move(o)) {
     options().context.surface = platform::Surface::Window;
-    options().maxFrames = 0;
+    // Until the window closes; --frames N stops after N (scripted checks, the Xvfb test).
+    options().maxFrames = opts_.framesGiven ? opts_.frames : 0;
   }
 
  protected:
@@ -93,6 +94,15 @@ class ViewApp final : public Engine {
       log::info() << "controls: click to look, WASD move, Space/C up/down, Shift run, "
                      "Esc release (Esc again quits)";
     }
+  }
+  void clean() override {
+    if (failed() || opts_.stats.empty()) return;
+    std::string error;
+    RunStats s = stats();
+    s.scene = opts_.model.empty() ? opts_.scene : opts_.model;
+    ensureParentDirectory(opts_.stats);
+    if (!writeFileAtomic(opts_.stats, s.toJson() + "\n", error)) return fail(error);
+    log::info() << "wrote " << opts_.stats;
   }
 
  private:

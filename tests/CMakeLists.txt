@@ -83,3 +83,16 @@ if(TARGET teardrop_ao_reference)
 else()
   message(WARNING "Embree missing: the AO reference test is not built (apt-get install libembree-dev)")
 endif()
+
+# The native window on a virtual X display (xvfb-run; ./teardrop installs xvfb).
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  foreach(api gl gles)
+    add_test(NAME cli.view.${api}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/view_xvfb_test.sh $<TARGET_FILE:teardrop> ${api}
+                     ${CMAKE_BINARY_DIR}/test-output/cli)
+    set_tests_properties(cli.view.${api} PROPERTIES LABELS "cli;${api}")
+  endforeach()
+else()
+  message(WARNING "xvfb-run missing: the native window test is not registered (apt-get install xvfb xauth)")
+endif()

@@ -79,4 +79,8 @@ grep -q "issue-140-zero-face-idx.obj:16:" "$out/err_$api.txt" || fail "error lac
 if "$bin" render --api "$api" --model /nonexistent/missing.obj 2>"$out/err2_$api.txt"; then fail "missing OBJ"; fi
 grep -q "/nonexistent/missing.obj: cannot open" "$out/err2_$api.txt" || fail "missing-file error: $(cat "$out/err2_$api.txt")"
 if "$bin" render --size 12 2>/dev/null; then fail "bad --size accepted"; fi
+if "$bin" render --occlusion sometimes 2>"$out/err3_$api.txt"; then fail "bad --occlusion accepted"; fi
+grep -q "occlusion sometimes: expected auto, on or off" "$out/err3_$api.txt" || fail "--occlusion error: $(cat "$out/err3_$api.txt")"
+if "$bin" render --ao-intensity -1 2>"$out/err4_$api.txt"; then fail "negative --ao-intensity accepted"; fi
+grep -q "ao-intensity -1" "$out/err4_$api.txt" || fail "--ao-intensity error: $(cat "$out/err4_$api.txt")"
 echo "render CLI ($api): ok"

@@ -13,6 +13,7 @@
 
 #include "assets/CityGenerator.h"
 #include "core/Image.h"
+#include "core/JsonReader.h"
 
 namespace td {
 namespace {
@@ -127,6 +128,33 @@ TEST(CityGenerator, SameOptionsGiveIdenticalFiles) {
   }
   EXPECT_NE(readFile(a / "city.obj"), readFile(c / "city.obj")) << "the seed changed nothing";
   for (const auto& d : {a, b, c}) fs::remove_all(d);
+}
+
+// city.view.json stands in a street: the eye's column is the middle of a street along z (the
+// town plan, Town.h), 1.7 above the street's surface (a block top: whole numbers), over the
+// town's ground and under its tallest block, looking 40 along z. The same seed gives the same
+// file.
+TEST(CityGenerator, StreetViewStandsInAStreetLookingAlongIt) {
+  const fs::path a = tempDir("view-a"), b = tempDir("view-b");
+  const CityStats stats = generateOrFail(0.02, 1, a);
+  generateOrFail(0.02, 1, b);
+  JsonValue v;
+  std::string error;
+  ASSERT_TRUE(readJsonFile((a / "city.view.json").string(), v, error)) << error;
+  EXPECT_EQ(readFile(a / "city.view.json"), readFile(b / "city.view.json"));
+  const JsonValue &eye = v.get("eye"), &target = v.get("target");
+  ASSERT_EQ(eye.size(), 3u);
+  ASSERT_EQ(target.size(), 3u);
+  const int column = int(std::floor(eye[0].asNumber())) + stats.widthBlocks / 2;
+  EXPECT_EQ((column + 12) % 24, 1) << "x " << eye[0].asNumber() << " is not a street's middle";
+  const double height = eye[1].asNumber() - 1.7;
+  EXPECT_NEAR(height, std::round(height), 1e-6) << "the eye is not 1.7 above a block top";
+  EXPECT_GT(height, 0.0);
+  EXPECT_LT(height, 64.0);
+  EXPECT_EQ(target[0].asNumber(), eye[0].asNumber());
+  EXPECT_EQ(target[1].asNumber(), eye[1].asNumber());
+  EXPECT_NEAR(std::abs(target[2].asNumber() - eye[2].asNumber()), 40.0, 1e-6);
+  for (const auto& d : {a, b}) fs::remove_all(d);
 }
 
 TEST(CityGenerator, CountsGrowLinearlyWithScale) {

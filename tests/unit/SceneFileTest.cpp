@@ -210,7 +210,7 @@ TEST(SceneFile, EveryMaterialTypeAndGeneratedTexture) {
 TEST(SceneFile, RendererSettingsAreReturnedForTheCallerToApply) {
   Scene scene;
   const Loaded r = load(R"({"renderer": {"path": "ssao", "vis": "ao", "gbuffer": "compact",
-                                        "ssao": {"samples": 32, "radius": 1.5, "bias": 0.05,
+                                        "occlusion": "off", "ssao": {"samples": 32, "radius": 1.5, "bias": 0.05,
                                                  "intensity": 0.8}},
                             "objects": [{"name": "cam", "camera": {}}]})",
                         scene);
@@ -223,6 +223,7 @@ TEST(SceneFile, RendererSettingsAreReturnedForTheCallerToApply) {
   EXPECT_EQ(options.renderPath, RenderPath::DeferredSsao);
   EXPECT_EQ(options.visMode, VisMode::Ao);
   EXPECT_EQ(options.gbufferLayout, GBufferLayout::Compact);
+  EXPECT_EQ(options.occlusion, OcclusionMode::Off);
   EXPECT_EQ(options.ssao.samples, 32);
   EXPECT_EQ(options.ssao.radius, 1.5f);
   EXPECT_EQ(options.ssao.bias, 0.05f);
@@ -231,7 +232,7 @@ TEST(SceneFile, RendererSettingsAreReturnedForTheCallerToApply) {
   const std::vector<std::string> late = applySceneFileSettings(r.settings, scene);
   EXPECT_EQ(scene.currentCamera()->renderPath, RenderPath::DeferredSsao);
   EXPECT_EQ(scene.currentCamera()->visMode, VisMode::Ao);
-  EXPECT_EQ(late, (std::vector<std::string>{"renderer.gbuffer", "renderer.ssao.samples",
+  EXPECT_EQ(late, (std::vector<std::string>{"renderer.gbuffer", "renderer.occlusion", "renderer.ssao.samples",
                                             "renderer.ssao.radius", "renderer.ssao.bias",
                                             "renderer.ssao.intensity"}));
   // A camera's own choice wins over the file's.
@@ -244,6 +245,15 @@ TEST(SceneFile, RendererSettingsAreReturnedForTheCallerToApply) {
   applySceneFileSettings(again.settings, own);
   EXPECT_EQ(own.currentCamera()->renderPath, RenderPath::Forward);
   EXPECT_FALSE(own.currentCamera()->visMode.has_value());
+}
+
+TEST(SceneFile, AnUnknownOcclusionModeIsAnErrorNamingIt) {
+  Scene scene;
+  const Loaded r = load(R"({"renderer": {"occlusion": "sometimes"}})", scene);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("renderer.occlusion"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("'sometimes'"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("auto, on or off"), std::string::npos) << r.error;
 }
 
 TEST(SceneFile, ParseErrorsNameTheFileLineAndColumn) {
