@@ -72,10 +72,14 @@ async function main() {
       await viewer.load(params.get("model"),
                         { files: (params.get("files") ?? "").split(",").filter(Boolean) });
     } else {
+      // Start standing in a street: gen-city writes one for each scale (city.view.json,
+      // docs/city.md), since every scale has its streets elsewhere. A city generated before
+      // that file existed starts from the generic view over the bounds. Fetched (100 bytes)
+      // before the model, so the camera is placed before the first frame of the city is drawn.
+      const view = await fetch(`city/${scale}/city.view.json`).then((r) => (r.ok ? r.json() : null), () => null);
       await viewer.loadScene(`city/${scale}/scene.json`, { files: ["city.tdmesh", "city_atlas.png"] });
-      // The file's camera stands in a street of the full-scale town; other scales have other
-      // streets, so they start from the generic street view.
-      if (scale !== "1") viewer.streetView();
+      if (view) viewer.setCamera(view.eye, view.target);
+      else viewer.streetView();
     }
   } catch (e) {
     if (!params.has("model") && /HTTP 404/.test(e.message))

@@ -1,6 +1,6 @@
 // The generated city on the GPU, as the demo page shows it: the demo's scene file
-// (scenes/demo-city.json) around the compact cache of a small town, from the street view,
-// per renderer. Its goldens are what the browser test compares the
+// (scenes/demo-city.json) around the compact cache of a small town, from the street camera
+// gen-city writes (city.view.json), per renderer. Its goldens are what the browser test compares the
 // demo page against (tests/browser/demo.test.mjs), so the page is checked against the native
 // GLES rendering of the very same data and camera.
 #include <unistd.h>
@@ -13,6 +13,7 @@
 #include "assets/CityGenerator.h"
 #include "assets/MeshCache.h"
 #include "assets/ObjLoader.h"
+#include "core/JsonReader.h"
 #include "scene/Camera.h"
 #include "scene/FPSController.h"
 #include "scene/Input.h"
@@ -68,7 +69,17 @@ TEST_P(CityGolden, StreetViewMatchesItsGolden) {
     std::string error;
     ASSERT_TRUE(loadSceneFile(smallCityScene(), s, settings, error)) << error;
     ASSERT_NE(s.currentCamera(), nullptr);
-    placeStreetCamera(s, sceneBounds(s));
+    // The page's start view: the street camera gen-city wrote, through viewer.setCamera
+    // (placeCamera + fitClipPlanes).
+    JsonValue view;
+    const std::string viewFile = (fs::path(smallCityScene()).parent_path() / "city.view.json").string();
+    ASSERT_TRUE(readJsonFile(viewFile, view, error)) << error;
+    const JsonValue &eye = view.get("eye"), &target = view.get("target");
+    ASSERT_EQ(eye.size(), 3u);
+    ASSERT_EQ(target.size(), 3u);
+    placeCamera(s, glm::vec3(eye[0].asNumber(), eye[1].asNumber(), eye[2].asNumber()),
+                glm::vec3(target[0].asNumber(), target[1].asNumber(), target[2].asNumber()));
+    fitClipPlanes(s, sceneBounds(s));
   });
   ASSERT_EQ(c.exitCode, 0) << c.error;
   EXPECT_GT(c.stats.lastFrame.triangles, 0);
