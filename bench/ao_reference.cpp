@@ -80,7 +80,6 @@ int main(int argc, char** argv) {
   if (haveCamera) camera->setFieldOfView(fov);
   camera->setAspectFromSize(o.width, o.height);
   o.viewProjection = camera->projectionMatrix() * camera->viewMatrix();
-  o.eye = camera->owner().transform().worldPosition();
   const TriangleSoup soup = soupFromScene(scene);
   AoReferenceImage ref;
   if (!traceAmbientOcclusion(soup, o, ref, error)) {

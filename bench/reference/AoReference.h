@@ -27,7 +27,6 @@ TriangleSoup soupFromScene(Scene& scene);
 struct AoReferenceOptions {
   int width = 0, height = 0;
   glm::mat4 viewProjection{1.0f};
-  glm::vec3 eye{0.0f};
   float radius = 0.5f;
   int rays = 256;       // per pixel; stratified over the hemisphere
   float offset = 1e-3f;  // ray origins leave the surface by this much (world units)

@@ -71,7 +71,6 @@ bool OcclusionCuller::beginDrawQuery(Slot& s) {
   if (!s.query) glGenQueries(1, &s.query);
   glBeginQuery(target_, s.query);
   s.pending = true;
-  s.lastQueried = frame_;
   ++issued_;
   return true;
 }

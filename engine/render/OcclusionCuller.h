@@ -35,7 +35,6 @@ class OcclusionCuller {
     unsigned query = 0;
     bool pending = false;           // a query is in flight; its result is not read yet
     bool visible = true;            // the last result (true until one says otherwise)
-    uint64_t lastQueried = 0;       // frame of the last result's query
     uint64_t lastInFrustum = 0;     // the last frame it was inside the frustum
   };
 
