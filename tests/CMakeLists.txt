@@ -25,7 +25,7 @@ add_executable(teardrop_unit_tests
 )
 target_link_libraries(teardrop_unit_tests PRIVATE teardrop_engine GTest::gtest_main)
 target_compile_definitions(teardrop_unit_tests PRIVATE
-  TEARDROP_TESTDATA_DIR="${CMAKE_SOURCE_DIR}/../shared/testdata"
+  TEARDROP_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   TEARDROP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 gtest_discover_tests(teardrop_unit_tests DISCOVERY_TIMEOUT 60)
 
@@ -47,7 +47,7 @@ target_link_libraries(teardrop_gl_tests PRIVATE teardrop_engine GTest::gtest_mai
 target_compile_definitions(teardrop_gl_tests PRIVATE
   TEARDROP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/goldens"
   TEARDROP_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes"
-  TEARDROP_TESTDATA_DIR="${CMAKE_SOURCE_DIR}/../shared/testdata"
+  TEARDROP_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   TEARDROP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 foreach(api gl gles)
   gtest_discover_tests(teardrop_gl_tests TEST_PREFIX "${api}."
@@ -64,10 +64,14 @@ gtest_discover_tests(teardrop_gl_tests TEST_PREFIX "gles-nofloat."
 foreach(api gl gles)
   add_test(NAME cli.render.${api}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_cli_test.sh $<TARGET_FILE:teardrop> ${api}
-                   ${CMAKE_CURRENT_SOURCE_DIR}/goldens ${CMAKE_SOURCE_DIR}/../shared/testdata
+                   ${CMAKE_CURRENT_SOURCE_DIR}/goldens ${CMAKE_CURRENT_SOURCE_DIR}/data
                    ${CMAKE_BINARY_DIR}/test-output/cli)
   set_tests_properties(cli.render.${api} PROPERTIES LABELS "cli;${api}")
 endforeach()
+
+# The repository stands alone: nothing tracked points at ../shared (the data's origin).
+add_test(NAME repo.standalone COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/standalone_test.sh ${CMAKE_SOURCE_DIR})
+set_tests_properties(repo.standalone PROPERTIES LABELS "cli")
 
 # The example app runs headless through TEARDROP_MAIN on both APIs.
 foreach(api gl gles)

@@ -193,7 +193,7 @@ test("a model fetched by the page loads with progress events and matches the GLE
   // engine reports its loading stages back, and the picture is the native Cornell box golden.
   const models = join(site, "test-models");
   mkdirSync(models, { recursive: true });
-  const corpus = join(root, "..", "shared", "testdata", "obj", "tinyobjloader-models");
+  const corpus = join(root, "tests", "data", "obj", "tinyobjloader-models");
   for (const f of ["cornell_box.obj", "cornell_box.mtl"])
     writeFileSync(join(models, f), readFileSync(join(corpus, f)));
   const { page, logs } = await openPage(

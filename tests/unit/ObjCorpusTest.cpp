@@ -1,4 +1,4 @@
-// Every file of the tinyobjloader model corpus (../shared/testdata/obj): it loads with the
+// Every file of the tinyobjloader model corpus (tests/data/obj): it loads with the
 // counts its README or its own text states, or fails with an error naming the file.
 #include <filesystem>
 #include <map>
