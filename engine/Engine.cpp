@@ -35,7 +35,10 @@ void Engine::createRenderer() {
   renderer_->setSsao(options_.ssao);
   renderer_->setGBufferLayout(options_.gbufferLayout);
   renderer_->setExactSrgb(options_.exactSrgb);
+  renderer_->setTextureAnisotropy(options_.textureAnisotropy);
   renderer_->setOcclusion(options_.occlusion);
+  renderer_->setOcclusionAutoChunks(options_.occlusionAutoChunks);
+  renderer_->setLightRangeCulling(options_.lightRangeCulling);
 }
 
 void Engine::recreateGpuResources() {

@@ -25,8 +25,17 @@ struct EngineOptions {
   // The sRGB encode of 8-bit outputs: a fit within 0.25/255 of the curve (default), or the
   // exact pow() (--srgb exact). docs/srgb.md has the error and the cost.
   bool exactSrgb = false;
+  // Anisotropic filtering of material textures: the most samples along a pixel's footprint
+  // (1 = off: trilinear only, the default; clamped to the context's limit, ignored without
+  // EXT_texture_filter_anisotropic). The report's filtering section has its error and cost.
+  float textureAnisotropy = 1.0f;
   // Occlusion culling of mesh chunks (--occlusion auto|on|off); docs/occlusion.md.
   OcclusionMode occlusion = OcclusionMode::Auto;
+  int occlusionAutoChunks = kAutoOcclusionChunks;  // auto: on from this many chunks in view
+  // Point lights are evaluated only where their range reaches (per object forward, per pixel
+  // deferred). false: every light for every pixel, the reference `teardrop report` measures
+  // the culling against (a point light's ambient term is not attenuated by its range).
+  bool lightRangeCulling = true;
   bool hotReloadShaders = true;
   double shaderPollSeconds = 0.25;
   std::string shaderDirectory;   // empty = the platform's (source tree natively, embedded on web)

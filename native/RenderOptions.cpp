@@ -104,6 +104,21 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
         error = "--ao-samples " + value + ": expected 1 to " + std::to_string(kMaxSsaoSamples);
         return false;
       }
+    } else if (flag == "--ao-estimator") {
+      if (!next()) return false;
+      if (!parseAoEstimator(value, o.engine.ssao.estimator)) {
+        error = "--ao-estimator " + value + ": expected hemisphere or horizon";
+        return false;
+      }
+    } else if (flag == "--ao-slices" || flag == "--ao-steps") {
+      if (!next()) return false;
+      const bool slices = flag == "--ao-slices";
+      int& n = slices ? o.engine.ssao.slices : o.engine.ssao.steps;
+      const int most = slices ? kMaxAoSlices : kMaxAoSteps;
+      if (!parseInt(value, n) || n < 1 || n > most) {
+        error = flag + " " + value + ": expected 1 to " + std::to_string(most);
+        return false;
+      }
     } else if (flag == "--ao-radius") {
       if (!next()) return false;
       char* end = nullptr;

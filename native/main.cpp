@@ -122,6 +122,7 @@ int usage(FILE* to) {
       "         --compact (quantised vertices)  --cache off|read|write (the .tdmesh beside an OBJ)\n"
       "         --api gl|gles  --disable-extensions A,B  --renderer forward|deferred|ssao\n"
       "         --vis lit|normals|positions|albedo|material|ao  --ao-samples N  --ao-radius R  --ao-intensity I\n"
+      "         --ao-estimator hemisphere|horizon  --ao-slices N  --ao-steps N (horizon)\n"
       "         --gbuffer thesis|compact  --srgb fast|exact (8-bit output encode)\n"
       "         --occlusion auto|on|off (skip chunks hidden behind nearer ones)\n"
       "         --size WxH  --frames N  --out FILE.png  --stats FILE.json  --overlay\n",

@@ -40,6 +40,10 @@ void deriveFeatures(Capabilities& caps) {
     caps.colorBufferHalfFloat = {true, "implied by float colour buffers"};
   } else if (isDisabled(caps, "EXT_color_buffer_half_float")) {
     caps.colorBufferHalfFloat = {false, "EXT_color_buffer_half_float disabled by option"};
+  } else if (core) {
+    // Desktop GL renders half floats since 3.0 and lists no EXT_ name for it, so a context
+    // with float targets switched off still has them (as a GLES 3.0 device with the extension).
+    caps.colorBufferHalfFloat = {true, "core in OpenGL 3.0+"};
   } else if (caps.has("EXT_color_buffer_half_float")) {
     caps.colorBufferHalfFloat = {true, "EXT_color_buffer_half_float"};
   } else {
@@ -158,6 +162,11 @@ Capabilities queryCapabilities(Api api, const std::vector<std::string>& disabled
   while (glGetError() != GL_NO_ERROR) {
   }  // a limit unknown to this flavour must not leak an error into the first frame
   deriveFeatures(caps);
+  if (caps.textureFilterAnisotropic.available) {
+    glGetFloatv(GL_MAX_TEXTURE_MAX_ANISOTROPY, &l.maxTextureAnisotropy);
+    while (glGetError() != GL_NO_ERROR) {
+    }  // listed but the query refused: the limit stays 1 and no error reaches a frame
+  }
   if (errorChecks == ErrorChecks::EveryFrame)
     caps.frameErrorChecks = {true, "forced by TEARDROP_GL_ERROR_CHECKS=every-frame"};
   else if (errorChecks == ErrorChecks::OnChange)

@@ -26,6 +26,7 @@ struct Capabilities {
     int maxUniformBlockSize = 0;
     int maxUniformBufferBindings = 0;
     int maxSamples = 0;
+    float maxTextureAnisotropy = 1.0f;  // 1 without EXT_texture_filter_anisotropic
   } limits;
 
   // Extension names as the specs spell them, without the "GL_" prefix (EXT_color_buffer_float),

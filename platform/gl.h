@@ -29,6 +29,12 @@
 #define GL_COMPRESSED_SRGB_ALPHA_S3TC_DXT5_EXT 0x8C4F
 #endif
 
+// Anisotropic filtering: core in GL 4.6, EXT_texture_filter_anisotropic elsewhere (same values).
+#ifndef GL_TEXTURE_MAX_ANISOTROPY
+#define GL_TEXTURE_MAX_ANISOTROPY 0x84FE
+#define GL_MAX_TEXTURE_MAX_ANISOTROPY 0x84FF
+#endif
+
 // Timer queries: core in desktop GL, EXT_disjoint_timer_query on GLES/WebGL2 (same values).
 #ifndef GL_TIME_ELAPSED
 #define GL_TIME_ELAPSED 0x88BF

@@ -71,7 +71,9 @@ void td_accumulateLight(TdSurface s, TdLight light, inout vec3 ambient, inout ve
 //   TD_LIGHT_POINT_MASK=M   bit k set: light k is a point light (else directional);
 //   TD_LIGHT_SPECULAR_MASK=M  bit k set: light k has a specular colour (else black: skipped);
 //   TD_LIGHTS_IN_ORDER      light k is td_lights[k] (else td_lights[td_objectLights[k]]);
-//   TD_PER_PIXEL_RANGE      point lights are skipped where the pixel is out of their range.
+//   TD_PER_PIXEL_RANGE      point lights are skipped where the pixel is out of their range
+//                           (the deferred pass, here and in its general loop; absent only
+//                           when EngineOptions::lightRangeCulling is off).
 // Constant indices and kinds matter on software rasterisers such as SwiftShader: an index
 // from a loop counter is gathered lane by lane and both kinds would be evaluated; GPUs
 // compile the same code to fewer instructions too.
@@ -205,7 +207,9 @@ void td_shadeAllSplit(TdSurface s, out vec3 ambient, out vec3 direct) {
   for (int k = 0; k < TD_MAX_LIGHTS; ++k) {
     if (k >= td_lightCount.x) break;
     TdLight light = td_lights[k];
+#ifdef TD_PER_PIXEL_RANGE
     if (light.position.w > 0.5 && distance(light.position.xyz, s.position) > light.diffuse.a) continue;
+#endif
     td_accumulateLight(s, light, ambient, direct);
   }
 #endif

@@ -42,6 +42,7 @@ add_executable(teardrop_gl_tests
   gl/PackedMeshTest.cpp
   gl/RenderHardCasesTest.cpp
   gl/SsaoTest.cpp
+  gl/TextureFilteringTest.cpp
 )
 target_link_libraries(teardrop_gl_tests PRIVATE teardrop_engine GTest::gtest_main)
 target_compile_definitions(teardrop_gl_tests PRIVATE

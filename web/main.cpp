@@ -311,6 +311,13 @@ int main(int argc, char** argv) {
       o.ssao.samples = std::clamp(std::atoi(value.c_str()), 1, td::kMaxSsaoSamples);
     } else if (flag == "--ao-intensity") {
       o.ssao.intensity = std::max(float(std::atof(value.c_str())), 0.0f);
+    } else if (flag == "--ao-estimator") {
+      if (!td::parseAoEstimator(value, o.ssao.estimator))
+        state.error = "unknown AO estimator '" + value + "' (hemisphere or horizon)";
+    } else if (flag == "--ao-slices") {
+      o.ssao.slices = std::clamp(std::atoi(value.c_str()), 1, td::kMaxAoSlices);
+    } else if (flag == "--ao-steps") {
+      o.ssao.steps = std::clamp(std::atoi(value.c_str()), 1, td::kMaxAoSteps);
     } else if (flag == "--ao-radius") {
       o.ssao.radius = std::max(float(std::atof(value.c_str())), 1e-3f);
     } else {

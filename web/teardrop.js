@@ -321,7 +321,8 @@ export class Viewer extends EventTarget {
 }
 
 // Starts an engine on `canvas`. Options: width, height (pixels; default the canvas's size),
-// renderer (forward|deferred|ssao), vis, gbuffer, aoSamples, aoRadius, aoIntensity, srgb (fast|exact: the
+// renderer (forward|deferred|ssao), vis, gbuffer, aoSamples, aoRadius, aoIntensity,
+// aoEstimator (hemisphere|horizon), aoSlices, aoSteps (horizon), srgb (fast|exact: the
 // 8-bit output encode, docs/srgb.md), occlusion (auto|on|off: skip chunks hidden behind
 // nearer ones, docs/occlusion.md), scene (a built-in
 // scene name), overlay (frame-time text), capture (test mode: fixed 1/60 s steps; frame N
@@ -337,6 +338,7 @@ export async function create(canvas, options = {}) {
   const flags = { renderer: "--renderer", vis: "--vis", gbuffer: "--gbuffer", srgb: "--srgb",
                   occlusion: "--occlusion",
                   aoSamples: "--ao-samples", aoRadius: "--ao-radius", aoIntensity: "--ao-intensity",
+                  aoEstimator: "--ao-estimator", aoSlices: "--ao-slices", aoSteps: "--ao-steps",
                   capture: "--capture",
                   dt: "--dt" };
   for (const [key, flag] of Object.entries(flags))

@@ -55,7 +55,8 @@ std::string RunStats::toJson() const {
   j.endArray();
   j.field("gbuffer_bytes_per_pixel", f.gbufferBytesPerPixel);
   if (f.ssaoSamples > 0)
-    j.key("ssao").beginObject().field("samples", f.ssaoSamples).field("radius", double(f.ssaoRadius)).endObject();
+    j.key("ssao").beginObject().field("estimator", f.ssaoEstimator).field("samples", f.ssaoSamples)
+        .field("radius", double(f.ssaoRadius)).endObject();
   if (!visMode.empty()) j.field("vis", visMode);
   j.key("programs").beginArray();
   for (const auto& p : f.programs) j.value(p);

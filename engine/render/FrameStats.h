@@ -48,8 +48,9 @@ struct FrameStats {
   uint64_t glErrorChecks = 0;      // ... how many frames of this renderer did so far
   std::vector<RenderTargetStat> renderTargets;
   int gbufferBytesPerPixel = 0;  // 0 when the frame has no G-buffer
-  int ssaoSamples = 0;           // 0 when no AO ran
+  int ssaoSamples = 0;           // depth reads a pixel (kernel points, or 2 x slices x steps); 0: no AO
   float ssaoRadius = 0.0f;
+  std::string ssaoEstimator;     // "hemisphere" or "horizon" when AO ran
   GpuMemory memory;
   std::vector<std::string> programs;  // shader variants compiled so far
   std::vector<std::string> shaderErrors;  // hot-reload failures this frame (last good kept)

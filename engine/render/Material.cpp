@@ -99,10 +99,10 @@ void Material::releaseTextures() const {
 }
 
 bool Material::uploadTextures(const platform::Capabilities& caps, GpuMemory& memory,
-                              std::string& error) const {
+                              std::string& error, float maxAnisotropy) const {
   for (const auto& [name, value] : params_) {
     if (const auto* t = std::get_if<std::shared_ptr<Texture>>(&value); t && *t) {
-      if (!(*t)->upload(caps, memory, error)) {
+      if (!(*t)->upload(caps, memory, error, maxAnisotropy)) {
         error = "material '" + name_ + "', texture '" + name + "': " + error;
         return false;
       }

@@ -47,7 +47,7 @@ class Material {
   // Drops the textures' GL objects; uploadTextures() makes them again.
   void releaseTextures() const;
   bool uploadTextures(const platform::Capabilities& caps, GpuMemory& memory,
-                      std::string& error) const;
+                      std::string& error, float maxAnisotropy = 1.0f) const;
   // Sets the parameters (textures on units from `firstUnit` on). Returns the number of
   // glUniform calls made. Call validate() and uploadTextures() first.
   int apply(const Shader& program, unsigned firstUnit) const;

@@ -24,8 +24,9 @@ bool parseVisMode(const std::string& name, VisMode& out);
 
 // Occlusion culling of mesh chunks (OcclusionCuller): chunks hidden behind nearer ones in the
 // last frame's queries are skipped. Auto turns it on for frames with at least
-// kAutoOcclusionChunks chunks in the frustum (a model big enough to hide much of itself).
-// Its cost and its error while the camera moves (one frame late) are in docs/occlusion.md.
+// EngineOptions::occlusionAutoChunks (default kAutoOcclusionChunks) chunks in the frustum (a
+// model big enough to hide much of itself). Its cost and its error while the camera moves
+// (one frame late) are in docs/occlusion.md; the threshold's sweep in `teardrop report`.
 enum class OcclusionMode { Auto, On, Off };
 inline constexpr int kAutoOcclusionChunks = 64;
 const char* occlusionModeName(OcclusionMode m);  // "auto", "on", "off"

@@ -190,9 +190,14 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
     const bool ssaoPath = path_ == RenderPath::DeferredSsao;
     const bool readsAo = ssaoPath && (vis_ == VisMode::Lit || vis_ == VisMode::Ao);
     if (ssaoPath) {
-      const auto aoRaw = graph.createTexture("ao.raw", {"R8"});
-      const auto aoHalf = graph.createTexture("ao.blurred-x", {"R8"});
-      const auto aoBlurred = graph.createTexture("ao.blurred", {"R8"});
+      const bool halfAo = ssao_.halfFloatTarget &&
+                          (caps_.colorBufferHalfFloat.available || caps_.colorBufferFloat.available);
+      const std::string aoFormat = halfAo ? "R16F" : "R8";
+      const auto aoRaw = graph.createTexture("ao.raw", {aoFormat});
+      const auto aoHalf = graph.createTexture("ao.blurred-x", {aoFormat});
+      const auto aoBlurred = graph.createTexture("ao.blurred", {aoFormat});
+      // Without the blur the lighting reads the raw AO, and the blur passes are not set up.
+      const auto aoShown = ssao_.blur ? aoBlurred : aoRaw;
       graph.addPass("ssao",
                     [&](RenderGraph::PassBuilder& b) {
                       b.read(packed);
@@ -202,12 +207,13 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
                     [&] {
                       if (!ssaoKernel_) ssaoKernel_ = std::make_unique<SsaoKernelBuffer>(memory_);
                       ssaoKernel_->update(ssao_);
-                      ok = ok && drawToTarget("ssao", "ao.raw",
+                      const char* estimator = ssao_.estimator == AoEstimator::Horizon ? "gtao" : "ssao";
+                      ok = ok && drawToTarget(estimator, "ao.raw",
                                                 {{"td_gbufferPacked", "gbuffer.packed"}, positionInput()},
                                                 target, error, ssaoDefines());
                     });
       // The blur, separable: along x into ao.blurred-x, then along y into ao.blurred.
-      graph.addPass("ssao-blur-x",
+      if (ssao_.blur) graph.addPass("ssao-blur-x",
                     [&](RenderGraph::PassBuilder& b) {
                       b.read(aoRaw);
                       b.read(packed);
@@ -220,7 +226,7 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
                                                  {"td_gbufferPacked", "gbuffer.packed"}, positionInput()},
                                                 target, error, {"TD_BLUR_X"});
                     });
-      graph.addPass("ssao-blur-y",
+      if (ssao_.blur) graph.addPass("ssao-blur-y",
                     [&](RenderGraph::PassBuilder& b) {
                       b.read(aoHalf);
                       b.read(packed);
@@ -234,10 +240,10 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
                                                 target, error);
                     });
       graph.addPass("lighting",
-                    [&, readsAo, aoBlurred](RenderGraph::PassBuilder& b) {
+                    [&, readsAo, aoShown](RenderGraph::PassBuilder& b) {
                       b.read(packed);
                       b.read(position);
-                      if (readsAo) b.read(aoBlurred);
+                      if (readsAo) b.read(aoShown);
                       b.write(output);
                     },
                     [&, readsAo] { ok = ok && drawLighting(scene, target, readsAo, error); });
@@ -250,8 +256,12 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
                     },
                     [&] { ok = ok && drawLighting(scene, target, false, error); });
     }
-    stats.ssaoSamples = readsAo ? std::clamp(ssao_.samples, 1, kMaxSsaoSamples) : 0;
+    const bool horizon = ssao_.estimator == AoEstimator::Horizon;
+    stats.ssaoSamples = !readsAo ? 0
+                        : horizon ? 2 * std::clamp(ssao_.slices, 1, kMaxAoSlices) * std::clamp(ssao_.steps, 1, kMaxAoSteps)
+                                  : std::clamp(ssao_.samples, 1, kMaxSsaoSamples);
     stats.ssaoRadius = readsAo ? ssao_.radius : 0.0f;
+    stats.ssaoEstimator = readsAo ? aoEstimatorName(ssao_.estimator) : "";
   }
   if (text_.hasText(scene)) {
     graph.addPass("gui",
@@ -343,6 +353,9 @@ std::pair<std::string, std::string> SceneRenderer::positionInput() const {
 std::vector<std::string> SceneRenderer::ssaoDefines() const {
   // A constant-count variant for the usual counts (the panel's steps); any other count runs
   // the general loop, so dragging a slider over 1..256 does not compile 256 programs.
+  if (ssao_.estimator == AoEstimator::Horizon)
+    return {"TD_GTAO_SLICES=" + std::to_string(std::clamp(ssao_.slices, 1, kMaxAoSlices)),
+            "TD_GTAO_STEPS=" + std::to_string(std::clamp(ssao_.steps, 1, kMaxAoSteps))};
   const int n = std::clamp(ssao_.samples, 1, kMaxSsaoSamples);
   if (n <= 64 && (n % 8 == 0 || n == 1 || n == 2 || n == 4))
     return {"TD_SSAO_SAMPLES=" + std::to_string(n)};
@@ -395,12 +408,12 @@ bool SceneRenderer::drawLighting(Scene& scene, const RenderTarget& target, bool 
   // Every light of the frame, in order, each skipped per pixel out of its range.
   for (const auto& d : lightDefines(frameLights_, true, framePointMask_, frameSpecularMask_))
     defines.push_back(d);
-  if (frameLights_ >= 1 && frameLights_ <= kLightVariants) defines.push_back("TD_PER_PIXEL_RANGE");
+  if (lightRangeCulling_) defines.push_back("TD_PER_PIXEL_RANGE");
   Shader* program = shaders_.get("deferred", defines, error);
   if (!program) return false;
   std::vector<std::pair<std::string, std::string>> inputs = {{"td_gbufferPacked", "gbuffer.packed"},
                                                              positionInput()};
-  if (withAo) inputs.push_back({"td_ao", "ao.blurred"});
+  if (withAo) inputs.push_back({"td_ao", ssao_.blur ? "ao.blurred" : "ao.raw"});
   drawFullScreen(*program, target, inputs, [&] {
     glUniform1i(program->uniform("td_visMode"), int(vis_));
     glUniform3fv(program->uniform("td_background"), 1, glm::value_ptr(scene.background));
@@ -411,7 +424,7 @@ bool SceneRenderer::drawLighting(Scene& scene, const RenderTarget& target, bool 
 void SceneRenderer::cullOccluded(const Camera& camera, const glm::vec3& eye, FrameStats& stats) {
   auto& chunks = drawList_.chunks;
   const bool active = occlusionMode_ == OcclusionMode::On ||
-                      (occlusionMode_ == OcclusionMode::Auto && int(chunks.size()) >= kAutoOcclusionChunks);
+                      (occlusionMode_ == OcclusionMode::Auto && int(chunks.size()) >= occlusionAutoChunks_);
   stats.occlusion.active = active;
   if (!active) return;
   if (!occlusionCuller_) occlusionCuller_ = std::make_unique<OcclusionCuller>(caps_);
@@ -557,7 +570,7 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
       unsigned pointMask = 0;    // bit k: the object's k-th light is a point light
       unsigned specularMask = 0;  // ... has a specular colour
       for (int i = 0; i < count; ++i) {
-        if (!reaches(block.lights[i], worldBounds)) {
+        if (lightRangeCulling_ && !reaches(block.lights[i], worldBounds)) {
           ++stats.lightObjectPairsCulled;
           continue;
         }
@@ -619,7 +632,7 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
           if (!program || !m->validate(*program, error)) return false;
           key = std::make_tuple(m, m->revision(), static_cast<const Shader*>(program));
         }
-        if (!m->uploadTextures(caps_, memory_, error)) return false;
+        if (!m->uploadTextures(caps_, memory_, error, textureAnisotropy_)) return false;
         validated_[key] = true;
       }
       glUseProgram(program->program());

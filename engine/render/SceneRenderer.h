@@ -54,11 +54,21 @@ class SceneRenderer {
   void setSsao(const SsaoSettings& s) { ssao_ = s; }
   void setGBufferLayout(GBufferLayout l) { layout_ = l; }
   void setExactSrgb(bool on) { exactSrgb_ = on; }
+  // Anisotropic filtering of material textures (1 = off); textures uploaded from then on.
+  void setTextureAnisotropy(float maxAnisotropy) { textureAnisotropy_ = maxAnisotropy; }
   void setOcclusion(OcclusionMode m) { occlusionMode_ = m; }
   OcclusionMode occlusion() const { return occlusionMode_; }
+  void setOcclusionAutoChunks(int chunks) { occlusionAutoChunks_ = chunks; }
+  // false: every light for every pixel (EngineOptions::lightRangeCulling).
+  void setLightRangeCulling(bool on) { lightRangeCulling_ = on; }
 
   GpuMemory& memory() { return memory_; }
   ShaderLibrary& shaders() { return shaders_; }
+  // For tools that decode the G-buffer themselves (the report's gbuffer section): a render
+  // graph target's texture as the last frame left it (0 when it has none), and the defines
+  // under which a shader reads the G-buffer as it was written (gbuffer_read.glsl).
+  unsigned graphTexture(const std::string& name) const { return targets_.texture(name); }
+  std::vector<std::string> gbufferReadDefines() const { return gbufferDefines(); }
 
  private:
   // Forward programs come in variants by the number of lights an object receives (a constant
@@ -106,6 +116,7 @@ class SceneRenderer {
   uint64_t validatedGeneration_ = 0;
   bool linearOutput_ = false;
   bool exactSrgb_ = false;
+  float textureAnisotropy_ = 1.0f;
   // What drawScene found visible this frame, then drew front to back: per object its
   // transforms and light list, per shape its nearest visible chunk, per chunk its distance.
   struct DrawList {
@@ -138,7 +149,9 @@ class SceneRenderer {
   // Decides, after the frustum test, which chunks the occlusion culler hides this frame.
   void cullOccluded(const Camera& camera, const glm::vec3& eye, FrameStats& stats);
   OcclusionMode occlusionMode_ = OcclusionMode::Auto;
+  int occlusionAutoChunks_ = kAutoOcclusionChunks;
   std::unique_ptr<OcclusionCuller> occlusionCuller_;
+  bool lightRangeCulling_ = true;
   int frameLights_ = 0;  // lights in this frame's block (the deferred program's variant)
   unsigned framePointMask_ = 0;     // ... bit k: light k is a point light
   unsigned frameSpecularMask_ = 0;  // ... bit k: light k has a specular colour

@@ -37,6 +37,17 @@ void buildSsaoKernel(int samples, glm::vec4* out) {
   }
 }
 
+const char* aoEstimatorName(AoEstimator e) {
+  return e == AoEstimator::Horizon ? "horizon" : "hemisphere";
+}
+
+bool parseAoEstimator(const std::string& name, AoEstimator& out) {
+  if (name == "hemisphere") out = AoEstimator::Hemisphere;
+  else if (name == "horizon") out = AoEstimator::Horizon;
+  else return false;
+  return true;
+}
+
 SsaoKernelBuffer::SsaoKernelBuffer(GpuMemory& memory) : memory_(memory) {
   glGenBuffers(1, &buffer_);
   glBindBuffer(GL_UNIFORM_BUFFER, buffer_);

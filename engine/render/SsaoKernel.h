@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <string>
 
 #include <glm/glm.hpp>
 
@@ -9,16 +10,35 @@ namespace td {
 
 constexpr int kMaxSsaoSamples = 256;  // as in the thesis' points_buffer
 
+// How AO is estimated from the G-buffer. Hemisphere: kernel points in the normal's hemisphere
+// tested against the depth buffer (the thesis' SSAO, shaders_es/ssao.frag). Horizon: per-pixel
+// slices whose horizons are found by marching the depth and whose visible arc is integrated,
+// cosine-weighted (GTAO, shaders_es/gtao.frag). Their errors against ray-traced AO and their
+// costs are in the report's ao section.
+enum class AoEstimator { Hemisphere, Horizon };
+const char* aoEstimatorName(AoEstimator e);  // "hemisphere", "horizon"
+bool parseAoEstimator(const std::string& name, AoEstimator& out);
+inline constexpr int kMaxAoSlices = 8, kMaxAoSteps = 16;
+
 // The knobs of screen-space ambient occlusion: more samples cost time linearly and lower the
 // noise; the radius is in world units (how far occluders count).
 struct SsaoSettings {
-  int samples = 16;
+  AoEstimator estimator = AoEstimator::Hemisphere;
+  int samples = 16;  // hemisphere: kernel points
+  int slices = 2;    // horizon: slices a pixel (1..kMaxAoSlices)
+  int steps = 4;     // horizon: depth reads per side of a slice (1..kMaxAoSteps)
   float radius = 0.5f;
   float bias = 0.02f;      // fraction of the radius: tolerance for depth precision
   // 0 = no darkening. 2: the kernel's fraction of occluded points is about half the occluded
   // fraction of cosine-weighted rays, so 2 matches ray-traced AO (fitted slope 0.97 on the
   // city; raw error 0.046 -> 0.027 against 1; docs/ao-reference.md).
   float intensity = 2.0f;
+  // The depth-aware blur after the raw pass (two separable 5-tap passes). Off, the lighting
+  // reads the raw AO with the rotated kernel's per-pixel grain.
+  bool blur = true;
+  // The AO targets' format: R8 (1/255 steps), or R16F where half floats are colour-renderable
+  // (R8 elsewhere). R16F resolves AO below an 8-bit step: what the report measures AO on.
+  bool halfFloatTarget = false;
 };
 
 // std140 block TdSsao (shaders_es/ssao.frag): kernel then parameters, all vec4.

@@ -159,7 +159,8 @@ bool Texture::uploadDds(const platform::Capabilities& caps, std::string& error) 
   return true;
 }
 
-bool Texture::upload(const platform::Capabilities& caps, GpuMemory& memory, std::string& error) {
+bool Texture::upload(const platform::Capabilities& caps, GpuMemory& memory, std::string& error,
+                     float maxAnisotropy) {
   if (id_) return true;
   if (width() <= 0 || height() <= 0) {
     error = name_ + ": empty image";
@@ -175,6 +176,9 @@ bool Texture::upload(const platform::Capabilities& caps, GpuMemory& memory, std:
     bytes_ = 0;
     return false;
   }
+  if (maxAnisotropy > 1.0f && caps.textureFilterAnisotropic.available)
+    glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY,
+                    std::min(maxAnisotropy, caps.limits.maxTextureAnisotropy));
   memory_ = &memory;
   memory_->textureBytes += bytes_;
   return true;

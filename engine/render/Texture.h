@@ -47,7 +47,10 @@ class Texture {
   int height() const;
   // Creates the GL texture on first call. False with `error` when the context cannot take it
   // (BC data without S3TC support: names the file, the format and the missing extension).
-  bool upload(const platform::Capabilities& caps, GpuMemory& memory, std::string& error);
+  // `maxAnisotropy` > 1 turns on anisotropic filtering, where the context has it, up to the
+  // context's limit; 1 (the default) is trilinear only.
+  bool upload(const platform::Capabilities& caps, GpuMemory& memory, std::string& error,
+              float maxAnisotropy = 1.0f);
   bool uploaded() const { return id_ != 0; }
   void bind(unsigned unit) const;  // after upload()
   // Drops the GL texture (after a lost context: the next upload() makes it again).

@@ -464,7 +464,18 @@ bool SceneReader::renderer(const JsonValue& v, const std::string& path, bool eng
   if (const JsonValue* s = v.find("ssao")) {
     const std::string spath = path + ".ssao";
     if (!section(*s, spath)) return false;
-    checkKeys(*s, spath, {"samples", "radius", "bias", "intensity"});
+    checkKeys(*s, spath, {"estimator", "samples", "slices", "steps", "radius", "bias", "intensity"});
+    std::string estimatorName;
+    AoEstimator estimator = AoEstimator::Hemisphere;
+    if (!string(*s, "estimator", spath, estimatorName)) return false;
+    if (s->has("estimator") && !parseAoEstimator(estimatorName, estimator))
+      return fail(s->get("estimator"), spath + ".estimator", "expected \"hemisphere\" or \"horizon\"");
+    int slices = 2, steps = 4;
+    if (!integer(*s, "slices", spath, slices, 1, kMaxAoSlices) || !integer(*s, "steps", spath, steps, 1, kMaxAoSteps))
+      return false;
+    if (s->has("estimator")) settings_.ssaoEstimator = estimator;
+    if (s->has("slices")) settings_.ssaoSlices = slices;
+    if (s->has("steps")) settings_.ssaoSteps = steps;
     int samples = 16;
     float radius = 0.5f, bias = 0.02f, intensity = 1.0f;
     if (!integer(*s, "samples", spath, samples, 1, kMaxSsaoSamples) ||
@@ -1059,6 +1070,9 @@ void applySceneFileSettings(const SceneFileSettings& s, EngineOptions& options) 
   if (s.visMode) options.visMode = *s.visMode;
   if (s.gbufferLayout) options.gbufferLayout = *s.gbufferLayout;
   if (s.occlusion) options.occlusion = *s.occlusion;
+  if (s.ssaoEstimator) options.ssao.estimator = *s.ssaoEstimator;
+  if (s.ssaoSlices) options.ssao.slices = *s.ssaoSlices;
+  if (s.ssaoSteps) options.ssao.steps = *s.ssaoSteps;
   if (s.ssaoSamples) options.ssao.samples = *s.ssaoSamples;
   if (s.ssaoRadius) options.ssao.radius = *s.ssaoRadius;
   if (s.ssaoBias) options.ssao.bias = *s.ssaoBias;
@@ -1088,6 +1102,9 @@ std::vector<std::string> applySceneFileSettings(const SceneFileSettings& s, Scen
   }
   if (s.gbufferLayout) late.push_back("renderer.gbuffer");
   if (s.occlusion) late.push_back("renderer.occlusion");
+  if (s.ssaoEstimator) late.push_back("renderer.ssao.estimator");
+  if (s.ssaoSlices) late.push_back("renderer.ssao.slices");
+  if (s.ssaoSteps) late.push_back("renderer.ssao.steps");
   if (s.ssaoSamples) late.push_back("renderer.ssao.samples");
   if (s.ssaoRadius) late.push_back("renderer.ssao.radius");
   if (s.ssaoBias) late.push_back("renderer.ssao.bias");

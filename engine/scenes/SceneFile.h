@@ -8,6 +8,7 @@
 #include "assets/ModelLoader.h"
 #include "core/JsonReader.h"
 #include "render/RenderSettings.h"
+#include "render/SsaoKernel.h"
 #include "scene/Scene.h"
 
 namespace td {
@@ -27,6 +28,8 @@ struct SceneFileSettings {
   std::optional<OcclusionMode> occlusion;
   std::optional<int> ssaoSamples;
   std::optional<float> ssaoRadius, ssaoBias, ssaoIntensity;
+  std::optional<AoEstimator> ssaoEstimator;
+  std::optional<int> ssaoSlices, ssaoSteps;
   // Unknown keys, missing textures (shown as the placeholder) and the model loader's warnings,
   // each naming the file and where: "FILE:LINE:COL: objects[2].light: unknown key 'colour'".
   std::vector<std::string> warnings;

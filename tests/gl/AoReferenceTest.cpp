@@ -98,5 +98,29 @@ TEST(AoReference, SsaoFollowsTheRayTracedReference) {
   }
 }
 
+// The horizon estimator against the same reference: closer than the hemisphere estimator's
+// default, raw and after the best affine fit, at its default slices and steps.
+TEST(AoReference, HorizonEstimatorIsCloserThanTheHemisphere) {
+  const AoReferenceImage ref = reference(true, 1.0f);
+  AoError errors[2];
+  for (AoEstimator estimator : {AoEstimator::Hemisphere, AoEstimator::Horizon}) {
+    EngineOptions o = test::optionsUnderTest(kW, kH, 1);
+    o.renderPath = RenderPath::DeferredSsao;
+    o.visMode = VisMode::Ao;
+    o.ssao.estimator = estimator;
+    o.ssao.radius = 1.0f;
+    const test::Capture c = test::runHeadless(o, [](Scene& s) { floorScene(s, true); });
+    ASSERT_EQ(c.exitCode, 0) << c.error;
+    AoError& e = errors[estimator == AoEstimator::Horizon];
+    e = compareAo(ref, c.image.pixels, c.image.width, c.image.height);
+    std::printf("%s vs ray-traced: mean |AO - ref| %.4f, p95 %.4f; fitted %.3f + %.3f AO: mean %.4f, "
+                "correlation %.3f\n",
+                aoEstimatorName(estimator), e.meanAbs, e.p95Abs, e.fitA, e.fitB, e.fittedMeanAbs, e.correlation);
+  }
+  EXPECT_LT(errors[1].meanAbs, errors[0].meanAbs);
+  EXPECT_LT(errors[1].fittedMeanAbs, errors[0].fittedMeanAbs);
+  EXPECT_GT(errors[1].correlation, 0.9);
+}
+
 }  // namespace
 }  // namespace td

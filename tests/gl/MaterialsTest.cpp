@@ -199,6 +199,49 @@ TEST(FrameUniforms, LightsOutOfRangeAreSkipped) {
   EXPECT_EQ(c.stats.lastFrame.lightObjectPairsCulled, 1);
 }
 
+// Range culling against every light for every pixel (EngineOptions::lightRangeCulling off),
+// on both paths: a lamp out of range adds exactly nothing through its diffuse and specular
+// terms (the attenuation is 0 at the range), but its ambient term is not attenuated, so
+// culling drops it: that is the whole of the approximation.
+TEST(FrameUniforms, LightRangeCullingDropsOnlyTheAmbientOfLightsOutOfRange) {
+  for (RenderPath path : {RenderPath::Forward, RenderPath::Deferred}) {
+    SCOPED_TRACE(renderPathName(path));
+    auto render = [&](bool culling, float farAmbient) {
+      EngineOptions o = test::optionsUnderTest(32, 32, 1);
+      o.renderPath = path;
+      o.lightRangeCulling = culling;
+      return test::runHeadless(o, [&](Scene& s) {
+        addObject(s, "ball", primitives::uvSphere(1, 16, 8), Material::phong(glm::vec3(0.5f)));
+        GameObject& sun = s.createObject("sun");
+        sun.addComponent<Light>()->ambient = glm::vec3(0.0f);
+        sun.transform().lookAt({-0.5f, -0.5f, -1.0f});
+        GameObject& far = s.createObject("far-lamp");
+        Light* l = far.addComponent<Light>();
+        l->type = Light::Type::Point;
+        l->range = 5.0f;
+        l->ambient = glm::vec3(farAmbient);
+        far.transform().setPosition(100, 0, 0);
+        addCameraAt(s, {0, 0, 4});
+      });
+    };
+    const test::Capture culled = render(true, 0.2f), all = render(false, 0.2f);
+    const test::Capture culledDark = render(true, 0.0f), allDark = render(false, 0.0f);
+    for (const test::Capture* c : {&culled, &all, &culledDark, &allDark}) ASSERT_EQ(c->exitCode, 0) << c->error;
+    EXPECT_EQ(culled.stats.lastFrame.lightObjectPairsCulled, 1);
+    EXPECT_EQ(culled.stats.lastFrame.lightsSkipped, 1);
+    EXPECT_EQ(all.stats.lastFrame.lightObjectPairsCulled, 0);
+    EXPECT_EQ(all.stats.lastFrame.lightsSkipped, 0);
+    // The ball's centre: brighter by the far lamp's ambient (0.2 x albedo 0.5, linear: about
+    // 16 sRGB steps over the sun's light there) when every light is evaluated.
+    const auto centre = [](const Image& img) { return int(img.at(img.width / 2, img.height / 2)[1]); };
+    EXPECT_GT(centre(all.image), centre(culled.image) + 8);
+    // Without an ambient term the two agree exactly.
+    const ImageTolerance exact{0, 0.0};
+    const ImageComparison cmp = compareImages(allDark.image, culledDark.image, exact);
+    EXPECT_TRUE(cmp.passes(exact)) << cmp.describe();
+  }
+}
+
 // ---- hot reload ----
 
 std::string copyShadersToTemp(const char* tag) {

@@ -180,6 +180,30 @@ TEST(Occlusion, AutoRunsOnlyForFramesWithManyChunks) {
   EXPECT_FALSE(builtin.stats.lastFrame.occlusion.active);
 }
 
+TEST(Occlusion, AutoThresholdIsASetting) {
+  // The wall scene has 22 chunks in view (the wall, 20 spheres behind it, one beside it):
+  // a threshold of 23 keeps Auto off, 22 turns it on and it hides the spheres behind.
+  const auto still = [](int) { return glm::vec3(0, 0, 6); };
+  EngineOptions above = options(OcclusionMode::Auto, RenderPath::Forward, 3);
+  above.occlusionAutoChunks = kHiddenSpheres + 3;
+  EngineOptions at = above;
+  at.occlusionAutoChunks = kHiddenSpheres + 2;
+  const Frames off = record(above, still);
+  const Frames on = record(at, still);
+  ASSERT_EQ(off.exitCode, 0) << off.error;
+  ASSERT_EQ(on.exitCode, 0) << on.error;
+  ASSERT_EQ(off.stats.size(), 3u);
+  ASSERT_EQ(on.stats.size(), 3u);
+  EXPECT_EQ(off.stats.back().chunksDrawn, kHiddenSpheres + 2);
+  for (size_t k = 0; k < 3; ++k) {
+    EXPECT_FALSE(off.stats[k].occlusion.active) << k;
+    EXPECT_EQ(off.stats[k].occlusion.queries, 0) << k;
+    EXPECT_TRUE(on.stats[k].occlusion.active) << k;
+  }
+  EXPECT_EQ(on.stats.back().occlusion.chunksHidden, kHiddenSpheres);
+  EXPECT_EQ(differingPixels(off.frames.back(), on.frames.back()), 0u);
+}
+
 TEST(Occlusion, ExactQueriesWhereConservativeOnesAreMissing) {
   // Desktop GL 4.2 has only the exact kind without ARB_ES3_compatibility; GLES 3.0 has both.
   EngineOptions o = options(OcclusionMode::On, RenderPath::Forward, 3);

@@ -90,6 +90,28 @@ TEST(Ssao, FlatFloorHasNoSelfOcclusionAtAnyAngle) {
   }
 }
 
+// The horizon estimator on the same floor: every pixel is exactly open. Its samples are whole
+// pixels off the slice's line; without the tangent-plane test they lifted a flat surface's own
+// pixels above its horizon, and a floor read 0.97.
+TEST(Ssao, HorizonEstimatorLeavesAFlatFloorExactlyOpen) {
+  for (float degrees : {0.0f, 30.0f, 60.0f, 75.0f, 85.0f}) {
+    EngineOptions o = ssao(VisMode::Ao, 96, 64);
+    o.ssao.estimator = AoEstimator::Horizon;
+    o.ssao.slices = 4;
+    o.ssao.steps = 8;
+    const test::Capture c = test::runHeadless(o, [&](Scene& s) {
+      addPlane(s, 400.0f);
+      s.createObject("camera").addComponent<Camera>();
+      const float a = glm::radians(std::max(degrees, 0.01f));
+      placeCamera(s, glm::vec3(0, std::cos(a), std::sin(a)) * 6.0f, {0, 0, 0});
+    });
+    ASSERT_EQ(c.exitCode, 0) << c.error;
+    int darkest = 255;
+    for (size_t i = 0; i < c.image.pixels.size(); i += 4) darkest = std::min<int>(darkest, c.image.pixels[i]);
+    EXPECT_EQ(darkest, 255) << "at " << degrees << " degrees";
+  }
+}
+
 // A floor and, on it, a wall 1 high whose face is the plane x = 0; a camera at `eye`.
 void buildFloorAndWall(Scene& s, const glm::vec3& eye, const glm::vec3& target) {
   addPlane(s, 40.0f);
@@ -132,10 +154,16 @@ TEST(Ssao, UnrolledAndGeneralSampleCountsAgree) {
 }
 
 // The floor in front of a wall: AO falls monotonically towards the crease (no banding), and is
-// clearly below 1 there. Seen from above, so screen x is floor x.
-TEST(Ssao, OcclusionFallsMonotonicallyTowardsACrease) {
+// clearly below 1 there, with either estimator. Seen from above, so screen x is floor x.
+class SsaoCrease : public ::testing::TestWithParam<AoEstimator> {};
+INSTANTIATE_TEST_SUITE_P(Estimators, SsaoCrease, ::testing::Values(AoEstimator::Hemisphere, AoEstimator::Horizon),
+                         [](const auto& info) { return std::string(aoEstimatorName(info.param)); });
+TEST_P(SsaoCrease, OcclusionFallsMonotonicallyTowardsACrease) {
   EngineOptions o = ssao(VisMode::Ao, 160, 80);
+  o.ssao.estimator = GetParam();
   o.ssao.samples = 64;
+  o.ssao.slices = 4;
+  o.ssao.steps = 8;
   o.ssao.radius = 1.0f;
   const test::Capture c = test::runHeadless(
       o, [](Scene& s) { buildFloorAndWall(s, {-1.0f, 8.0f, 0.001f}, {-1.0f, 0.0f, 0.0f}); });
@@ -165,6 +193,39 @@ TEST(Ssao, OcclusionFallsMonotonicallyTowardsACrease) {
     EXPECT_LE(columnMean(x), columnMean(x - 1) + 1.5) << "column " << x;
   EXPECT_LT(columnMean(darkestX), 0.9 * 255);
   EXPECT_GT(columnMean(from), 0.97 * 255);
+}
+
+// The horizon estimator compiles its own program with its slice and step counts, and the
+// statistics say which estimator ran and how many depth reads a pixel it made.
+TEST(Ssao, HorizonEstimatorRunsItsOwnProgram) {
+  EngineOptions o = ssao(VisMode::Ao, 64, 48);
+  o.ssao.estimator = AoEstimator::Horizon;
+  o.ssao.slices = 3;
+  o.ssao.steps = 5;
+  const test::Capture c = test::runHeadless(o, buildPrimitives);
+  ASSERT_EQ(c.exitCode, 0) << c.error;
+  EXPECT_EQ(c.stats.lastFrame.ssaoEstimator, "horizon");
+  EXPECT_EQ(c.stats.lastFrame.ssaoSamples, 2 * 3 * 5);
+  bool gtao = false;
+  for (const auto& p : c.stats.lastFrame.programs)
+    gtao = gtao || (p.rfind("gtao", 0) == 0 && p.find("TD_GTAO_SLICES=3") != std::string::npos &&
+                    p.find("TD_GTAO_STEPS=5") != std::string::npos);
+  EXPECT_TRUE(gtao);
+}
+
+// Without the blur the lighting reads the raw AO: the blur passes and their targets are not set
+// up. With halfFloatTarget the AO targets are R16F (float colour targets exist here).
+TEST(Ssao, BlurOffSkipsTheBlurPassesAndHalfFloatTargetsAreR16F) {
+  EngineOptions o = ssao(VisMode::Ao, 64, 48);
+  o.ssao.blur = false;
+  o.ssao.halfFloatTarget = true;
+  const test::Capture c = test::runHeadless(o, buildPrimitives);
+  ASSERT_EQ(c.exitCode, 0) << c.error;
+  EXPECT_EQ(c.stats.lastFrame.passes, (std::vector<std::string>{"gbuffer", "ssao", "lighting"}));
+  EXPECT_FALSE(hasTarget(c.stats.lastFrame, "ao.blurred"));
+  bool r16f = false;
+  for (const auto& t : c.stats.lastFrame.renderTargets) r16f = r16f || (t.name == "ao.raw" && t.format == "R16F");
+  EXPECT_TRUE(r16f);
 }
 
 // Every pass that ran has a time: GPU queries where the context has them (here: GL core and

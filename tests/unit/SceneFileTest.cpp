@@ -207,6 +207,27 @@ TEST(SceneFile, EveryMaterialTypeAndGeneratedTexture) {
   EXPECT_EQ(scene.find("d")->getComponent<Renderer>()->materialFor(0), nullptr);
 }
 
+TEST(SceneFile, TheAoEstimatorIsASetting) {
+  Scene scene;
+  const Loaded r = load(R"({"renderer": {"path": "ssao", "ssao": {"estimator": "horizon", "slices": 3, "steps": 6}},
+                            "objects": [{"name": "cam", "camera": {}}]})",
+                        scene);
+  ASSERT_TRUE(r.ok) << r.error;
+  EngineOptions options;
+  applySceneFileSettings(r.settings, options);
+  EXPECT_EQ(options.ssao.estimator, AoEstimator::Horizon);
+  EXPECT_EQ(options.ssao.slices, 3);
+  EXPECT_EQ(options.ssao.steps, 6);
+  Scene other;
+  const Loaded bad = load(R"({"renderer": {"ssao": {"estimator": "gtao"}}})", other);
+  ASSERT_FALSE(bad.ok);
+  EXPECT_NE(bad.error.find("renderer.ssao.estimator: expected \"hemisphere\" or \"horizon\""), std::string::npos)
+      << bad.error;
+  const Loaded many = load(R"({"renderer": {"ssao": {"slices": 9}}})", other);
+  ASSERT_FALSE(many.ok);
+  EXPECT_NE(many.error.find("expected an integer from 1 to 8"), std::string::npos) << many.error;
+}
+
 TEST(SceneFile, RendererSettingsAreReturnedForTheCallerToApply) {
   Scene scene;
   const Loaded r = load(R"({"renderer": {"path": "ssao", "vis": "ao", "gbuffer": "compact",

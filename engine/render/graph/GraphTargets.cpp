@@ -19,6 +19,7 @@ bool formatInfo(const std::string& f, FormatInfo& out) {
   else if (f == "RGBA32F") out = {GL_RGBA32F, GL_RGBA, GL_FLOAT, 16, false};
   else if (f == "RGBA16F") out = {GL_RGBA16F, GL_RGBA, GL_HALF_FLOAT, 8, false};
   else if (f == "R8") out = {GL_R8, GL_RED, GL_UNSIGNED_BYTE, 1, false};
+  else if (f == "R16F") out = {GL_R16F, GL_RED, GL_HALF_FLOAT, 2, false};
   else if (f == "DEPTH_COMPONENT24") out = {GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, 4, true};
   else return false;
   return true;
