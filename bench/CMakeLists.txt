@@ -26,3 +26,21 @@ if(embree_FOUND)
 else()
   message(STATUS "Embree 3 not found (apt-get install libembree-dev): no AO reference")
 endif()
+
+# The measuring half of `teardrop report` (tools/report/report.py writes the page).
+# Each section is one report/*Section.cpp that registers itself (report/ReportSection.h).
+file(GLOB TEARDROP_REPORT_SECTIONS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report/*Section.cpp)
+add_executable(teardrop-report-bench
+  report/ReportMain.cpp
+  report/ReportRender.cpp
+  report/SectionJson.cpp
+  report/ReportWorkloads.cpp
+  ${TEARDROP_REPORT_SECTIONS}
+)
+target_link_libraries(teardrop-report-bench PRIVATE teardrop_engine)
+target_include_directories(teardrop-report-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/report)
+if(TARGET teardrop_ao_reference)  # the ray-traced AO reference, for the ao section
+  target_link_libraries(teardrop-report-bench PRIVATE teardrop_ao_reference)
+  target_compile_definitions(teardrop-report-bench PRIVATE TEARDROP_HAVE_AO_REFERENCE=1)
+endif()
+set_target_properties(teardrop-report-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -15,29 +15,16 @@
 #include <string>
 #include <vector>
 
-#include <glm/gtc/constants.hpp>
-
+#include "CityWalk.h"
 #include "Engine.h"
 #include "core/Image.h"
 #include "core/Json.h"
-#include "core/JsonReader.h"
 #include "scenes/BuiltinScenes.h"
 
 namespace {
 
 using namespace td;
-
-struct Walk {
-  glm::vec3 eye, forward;
-  float step;
-  glm::vec3 at(int k) const { return eye + forward * (step * float(k)); }
-  glm::vec3 target(int k) const {
-    const float yaw = glm::radians(25.0f) * std::sin(glm::two_pi<float>() * float(k) / 240.0f);
-    const glm::vec3 f(forward.x * std::cos(yaw) - forward.z * std::sin(yaw), 0.0f,
-                      forward.x * std::sin(yaw) + forward.z * std::cos(yaw));
-    return at(k) + f * 10.0f;
-  }
-};
+using Walk = bench::CityWalk;
 
 class WalkApp final : public Engine {
  public:
@@ -88,20 +75,6 @@ struct Config {
   std::vector<FrameStats> stats;
 };
 
-bool readView(const std::string& path, Walk& walk, std::string& error) {
-  JsonValue v;
-  if (!readJsonFile(path, v, error)) return false;  // names the file (run gen-city into it)
-  const JsonValue& eye = v.get("eye");
-  const JsonValue& target = v.get("target");
-  if (eye.size() != 3 || target.size() != 3)
-    return error = path + ": expected {\"eye\": [x,y,z], \"target\": [x,y,z]}", false;
-  const glm::vec3 e(float(eye[0].asNumber()), float(eye[1].asNumber()), float(eye[2].asNumber()));
-  const glm::vec3 t(float(target[0].asNumber()), float(target[1].asNumber()), float(target[2].asNumber()));
-  walk.eye = e;
-  walk.forward = glm::normalize(glm::vec3(t.x - e.x, 0.0f, t.z - e.z));
-  return true;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -111,8 +84,7 @@ int main(int argc, char** argv) {
   }
   const std::string dir = argv[1];
   int runs = 3, frames = 60, width = 1280, height = 720;
-  Walk walk{};
-  walk.step = 0.15f;
+  Walk walk;
   std::string jsonPath;
   for (int i = 2; i < argc; ++i) {
     const std::string f = argv[i];
@@ -124,7 +96,7 @@ int main(int argc, char** argv) {
     else if (f == "--json") jsonPath = v, ++i;
   }
   std::string error;
-  if (!readView(dir + "/city.view.json", walk, error)) {
+  if (!bench::readCityWalk(dir + "/city.view.json", walk, error)) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return 1;
   }
@@ -163,15 +135,10 @@ int main(int argc, char** argv) {
     int framesWrong = 0;
     const size_t n = std::min(c.frames.size(), reference.frames.size());
     for (size_t k = 0; k < n; ++k) {
-      size_t wrong = 0;
-      const auto& a = c.frames[k].pixels;
-      const auto& b = reference.frames[k].pixels;
-      for (size_t p = 0; p + 3 < a.size(); p += 4)
-        wrong += a[p] != b[p] || a[p + 1] != b[p + 1] || a[p + 2] != b[p + 2];
-      const double share = double(wrong) / double(width * height);
+      const double share = bench::differingPixelShare(c.frames[k], reference.frames[k]);
       meanWrong += share / double(n);
       worstWrong = std::max(worstWrong, share);
-      framesWrong += wrong > 0;
+      framesWrong += share > 0;
       triangles += double(c.stats[k].triangles) / double(n);
       hidden += double(c.stats[k].occlusion.chunksHidden) / double(n);
       draws += double(c.stats[k].drawCalls) / double(n);

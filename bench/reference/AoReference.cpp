@@ -161,13 +161,47 @@ bool traceAmbientOcclusion(const TriangleSoup& soup, const AoReferenceOptions& o
   return true;
 }
 
+namespace {
+
+// Mean SSIM over 7x7 windows (Wang et al. 2004; constants for values in [0, 1]).
+double structuralSimilarity(const std::vector<float>& a, const std::vector<float>& b, int w, int h) {
+  const int r = 3;
+  const double c1 = 0.01 * 0.01, c2 = 0.03 * 0.03;
+  double sum = 0;
+  long windows = 0;
+  for (int y = r; y + r < h; y += 2)
+    for (int x = r; x + r < w; x += 2) {
+      double ma = 0, mb = 0, aa = 0, bb = 0, ab = 0;
+      for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx) {
+          const size_t k = size_t(y + dy) * w + (x + dx);
+          ma += a[k], mb += b[k], aa += double(a[k]) * a[k], bb += double(b[k]) * b[k], ab += double(a[k]) * b[k];
+        }
+      const double n = (2 * r + 1) * (2 * r + 1);
+      ma /= n, mb /= n;
+      const double va = aa / n - ma * ma, vb = bb / n - mb * mb, cov = ab / n - ma * mb;
+      sum += (2 * ma * mb + c1) * (2 * cov + c2) / ((ma * ma + mb * mb + c1) * (va + vb + c2));
+      ++windows;
+    }
+  return windows ? sum / double(windows) : 1.0;
+}
+
+}  // namespace
+
 AoError compareAo(const AoReferenceImage& ref, const std::vector<uint8_t>& rgba, int width, int height) {
+  if (width != ref.width || height != ref.height || rgba.size() < size_t(width) * height * 4) return {};
+  std::vector<float> ao(size_t(width) * height);
+  for (size_t k = 0; k < ao.size(); ++k) ao[k] = float(rgba[4 * k]) / 255.0f;
+  return compareAoValues(ref, ao);
+}
+
+AoError compareAoValues(const AoReferenceImage& ref, const std::vector<float>& ao) {
   AoError e;
-  if (width != ref.width || height != ref.height || rgba.size() < size_t(width) * height * 4) return e;
+  if (ao.size() != ref.ao.size()) return e;
   std::vector<double> a, r, diffs;
   for (size_t k = 0; k < ref.ao.size(); ++k) {
     if (!ref.hit[k]) continue;
-    a.push_back(rgba[4 * k] / 255.0);
+    a.push_back(ao[k]);
     r.push_back(ref.ao[k]);
   }
   e.pixels = a.size();
@@ -186,6 +220,7 @@ AoError compareAo(const AoReferenceImage& ref, const std::vector<uint8_t>& rgba,
   e.fitA = (sr - e.fitB * sa) / n;
   e.correlation = va > 0 && vr > 0 ? cov / std::sqrt(va * vr) : 0.0;
   for (size_t i = 0; i < a.size(); ++i) e.fittedMeanAbs += std::abs(e.fitA + e.fitB * a[i] - r[i]) / n;
+  e.ssim = structuralSimilarity(ao, ref.ao, ref.width, ref.height);
   return e;
 }
 

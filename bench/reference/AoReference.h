@@ -45,12 +45,17 @@ bool traceAmbientOcclusion(const TriangleSoup& soup, const AoReferenceOptions& o
 // reference over the pixels with a surface: the mean and the 95th percentile of |AO - ref|,
 // and the same after the best affine fit a + b * AO (least squares; for engines whose AO
 // has another strength or bias), with the correlation.
+// ssim: the structural similarity of the two AO maps (7x7 windows over the whole picture,
+// background included as 1 in both; 1 = the same structure).
 struct AoError {
   double meanAbs = 0, p95Abs = 0;
   double fittedMeanAbs = 0, fitA = 0, fitB = 1, correlation = 0;
+  double ssim = 0;
   size_t pixels = 0;
 };
 AoError compareAo(const AoReferenceImage& reference, const std::vector<uint8_t>& rgba, int width,
                   int height);
+// The same for AO values as floats, one per pixel (row 0 = top): below an 8-bit step.
+AoError compareAoValues(const AoReferenceImage& reference, const std::vector<float>& ao);
 
 }  // namespace td

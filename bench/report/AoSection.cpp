@@ -1,0 +1,307 @@
+// ao: screen-space ambient occlusion's knobs (samples, radius, bias, intensity, blur, the AO
+// target's precision) against ambient occlusion ray-traced with Embree (bench/reference), on
+// the city at scale 0.1: a short walk down the street and one view from above the roofs.
+// AO is read as floats (the lighting pass's AO view into a float output; the AO targets R16F)
+// so errors below an 8-bit step resolve; the shipped default (R8 targets) is measured as such.
+// Error keys, over the pixels with a surface, averaged over the frames:
+//   mean, p95: |AO - reference|;  fitted: mean error after the best affine fit ref ~ a + b AO;
+//   ssim: 1 - structural similarity (lower is better, as for the others);
+//   temporal: along the walk, |mean frame-to-frame change of AO - the reference's change|
+//             (flicker and swimming of the noise);
+//   noise: mean |AO - AO with the most samples measured| (what more samples remove).
+// Cost: the GPU time of the AO passes (ssao + the two blur passes), timer queries.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+
+#include "ReportRender.h"
+#include "ReportWorkloads.h"
+#include "scene/Camera.h"
+#include "scenes/BuiltinScenes.h"
+
+#ifdef TEARDROP_HAVE_AO_REFERENCE
+#include "reference/AoReference.h"
+#endif
+
+namespace td::report {
+namespace {
+
+#ifdef TEARDROP_HAVE_AO_REFERENCE
+
+constexpr double kCityScale = 0.1;
+constexpr float kWalkStep = 0.15f;  // units a frame: 9 units a second at 60 fps, a run
+
+struct Setting {
+  SsaoSettings ao;
+  bool shipped = false;  // measured exactly as the engine ships it (R8 targets)
+};
+
+std::string labelOf(const Setting& s) {
+  const SsaoSettings d;
+  char buf[160];
+  if (s.ao.estimator == AoEstimator::Horizon) std::snprintf(buf, sizeof buf, "horizon %dx%d", s.ao.slices, s.ao.steps);
+  else std::snprintf(buf, sizeof buf, "s%d", s.ao.samples);
+  std::string label = buf;
+  if (s.ao.radius != d.radius) std::snprintf(buf, sizeof buf, " radius %g", double(s.ao.radius)), label += buf;
+  if (s.ao.bias != d.bias) std::snprintf(buf, sizeof buf, " bias %g", double(s.ao.bias)), label += buf;
+  if (s.ao.intensity != d.intensity) std::snprintf(buf, sizeof buf, " intensity %g", double(s.ao.intensity)), label += buf;
+  if (!s.ao.blur) label += " no blur";
+  if (!s.ao.halfFloatTarget) label += " R8";
+  return label;
+}
+
+struct Frames {
+  std::vector<std::vector<float>> ao;  // one AO value a pixel, row 0 = top
+  std::vector<glm::mat4> viewProjection;
+  std::vector<double> passMs;          // AO passes' GPU time per timed frame
+};
+
+// The walk's camera for timed frame k (street view, stepping along it); the last frame is the
+// view from above.
+struct Walk {
+  CityFiles city;
+  int streetFrames = 0;
+  void place(Scene& scene, int k) const {
+    if (k >= streetFrames) {
+      placeCityView(city, scene, "above");
+      return;
+    }
+    const glm::vec3 forward = glm::normalize(glm::vec3(city.streetTarget.x - city.streetEye.x, 0.0f,
+                                                       city.streetTarget.z - city.streetEye.z));
+    const glm::vec3 eye = city.streetEye + forward * (kWalkStep * float(k));
+    placeCamera(scene, eye, eye + (city.streetTarget - city.streetEye));
+    fitClipPlanes(scene, sceneBounds(scene));
+  }
+};
+
+bool renderFrames(const RunSettings& run, const Walk& walk, const SsaoSettings& ao, Frames& out,
+                  std::string& error) {
+  RenderJob job;
+  job.options.renderPath = RenderPath::DeferredSsao;
+  job.options.visMode = VisMode::Ao;
+  job.options.ssao = ao;
+  job.options.context.floatOutput = true;
+  job.build = [&](Engine& e, std::string& err) {
+    if (!buildModelScene(walk.city.obj, e.scene(), err)) return false;
+    walk.place(e.scene(), 0);
+    return true;
+  };
+  const int frames = walk.streetFrames + 1;
+  job.beforeFrame = [&](Engine& e, int frame) { walk.place(e.scene(), std::max(0, frame - kWarmupFrames)); };
+  job.afterFrame = [&](Engine& e, int frame) {
+    if (frame < kWarmupFrames) return;
+    std::vector<float> rgba;
+    e.context()->readOutputFloat(rgba);
+    std::vector<float> values(rgba.size() / 4);
+    for (size_t k = 0; k < values.size(); ++k) values[k] = rgba[4 * k];
+    out.ao.push_back(std::move(values));
+    Camera* camera = e.scene().currentCamera();
+    out.viewProjection.push_back(camera->projectionMatrix() * camera->viewMatrix());
+    double ms = 0;
+    for (const PassTime& t : e.stats().lastFrame.passTimes)
+      if (t.pass == "ssao" || t.pass == "ssao-blur-x" || t.pass == "ssao-blur-y") ms += t.ms;
+    out.passMs.push_back(ms);
+  };
+  RenderResult result;
+  return renderJob(run, job, frames, result, error);
+}
+
+double meanChange(const std::vector<float>& a, const std::vector<float>& b, const std::vector<uint8_t>& hitA,
+                  const std::vector<uint8_t>& hitB) {
+  double sum = 0;
+  long n = 0;
+  for (size_t k = 0; k < a.size(); ++k) {
+    if (!hitA[k] || !hitB[k]) continue;
+    sum += std::abs(double(a[k]) - double(b[k]));
+    ++n;
+  }
+  return n ? sum / double(n) : 0.0;
+}
+
+bool measureAo(const RunSettings& run, Section& s, std::string& error) {
+  s.title = "Ambient occlusion";
+  s.question = "How close is each SSAO setting to ray-traced ambient occlusion, and what do its passes cost?";
+  Walk walk;
+  walk.streetFrames = run.quick ? 2 : 6;
+  if (!cityAtScale(run, kCityScale, walk.city, error)) return false;
+  s.workload = "the generated city at scale 0.1 (seed 1), " + std::to_string(run.width) + "x" +
+               std::to_string(run.height) + ": " + std::to_string(walk.streetFrames) +
+               " frames walking down the street (city.view.json, " + std::to_string(kWalkStep) +
+               " units a frame) and the view from above the roofs; reference: Embree, 256 cosine-weighted "
+               "rays a pixel within the same radius (0.5)";
+  s.cost = "GPU time of the AO passes (ssao + blur x + blur y; timer queries), median over frames and runs, ms";
+  s.metric = "mean";
+  s.metricText = "mean |AO - ray-traced AO| over surface pixels";
+  // Within 10 % of the best mean error, among settings that flicker by at most half an 8-bit
+  // step a frame more than the reference changes (0.002): the mean error alone cannot see grain
+  // that crawls as the camera moves, and the cheapest settings have most of it.
+  s.knee.kind = "relative";
+  s.knee.tolerance = 0.10;
+  s.knee.limits = {{"temporal", 0.002}};
+
+  std::vector<Setting> settings;
+  const std::vector<int> counts = run.quick ? std::vector<int>{1, 4, 16, 64}
+                                            : std::vector<int>{1, 2, 4, 8, 16, 32, 64, 128, 256};
+  for (int n : counts) {
+    Setting st;
+    st.ao.samples = n;
+    st.ao.halfFloatTarget = true;
+    settings.push_back(st);
+  }
+  auto variant = [&](auto change) {
+    Setting st;
+    st.ao.halfFloatTarget = true;
+    change(st.ao);
+    settings.push_back(st);
+  };
+  variant([](SsaoSettings& a) { a.blur = false; });
+  // The horizon estimator: slices x steps per side.
+  const std::vector<std::pair<int, int>> horizons =
+      run.quick ? std::vector<std::pair<int, int>>{{1, 2}, {2, 4}}
+                : std::vector<std::pair<int, int>>{{1, 2}, {1, 4}, {2, 2}, {2, 4}, {2, 8}, {3, 4}, {4, 4}, {4, 8}};
+  for (const auto& [slices, steps] : horizons)
+    variant([&, slices = slices, steps = steps](SsaoSettings& a) {
+      a.estimator = AoEstimator::Horizon;
+      a.slices = slices;
+      a.steps = steps;
+    });
+  variant([](SsaoSettings& a) {
+    a.estimator = AoEstimator::Horizon;
+    a.blur = false;
+  });
+  if (!run.quick) {
+    variant([](SsaoSettings& a) { a.radius = 0.35f; });
+    variant([](SsaoSettings& a) { a.radius = 0.7f; });
+    variant([](SsaoSettings& a) { a.intensity = 1.5f; });
+    variant([](SsaoSettings& a) { a.intensity = 2.5f; });
+    variant([](SsaoSettings& a) { a.bias = 0.005f; });
+    variant([](SsaoSettings& a) { a.bias = 0.05f; });
+  }
+  Setting shipped;
+  shipped.shipped = true;  // SsaoSettings{} as it is
+  settings.push_back(shipped);
+  s.defaultLabel = labelOf(shipped);
+
+  // Interleaved runs, the order rotated each round.
+  std::vector<std::vector<Frames>> measured(settings.size());
+  const int runs = std::max(1, run.quick ? run.runs : std::min(run.runs, 3));
+  for (int r = 0; r < runs; ++r)
+    for (size_t i = 0; i < settings.size(); ++i) {
+      const size_t c = (i + size_t(r)) % settings.size();
+      Frames f;
+      if (!renderFrames(run, walk, settings[c].ao, f, error)) return false;
+      measured[c].push_back(std::move(f));
+    }
+
+  // The reference for every frame's camera (the same cameras in every run).
+  Scene scene;
+  if (!buildModelScene(walk.city.obj, scene, error)) return false;
+  const TriangleSoup soup = soupFromScene(scene);
+  const Frames& cameras = measured[0][0];
+  std::vector<AoReferenceImage> reference(cameras.viewProjection.size());
+  double traceMs = 0;
+  for (size_t k = 0; k < reference.size(); ++k) {
+    AoReferenceOptions o;
+    o.width = run.width;
+    o.height = run.height;
+    o.viewProjection = cameras.viewProjection[k];
+    o.radius = SsaoSettings{}.radius;
+    if (!traceAmbientOcclusion(soup, o, reference[k], error)) return false;
+    traceMs += reference[k].milliseconds;
+  }
+  // Per estimator, its most expensive blurred setting: the estimator's noise-free limit (not
+  // the reference), which `noise` measures against.
+  auto reads = [](const SsaoSettings& a) {
+    return a.estimator == AoEstimator::Horizon ? 2 * a.slices * a.steps : a.samples;
+  };
+  auto mostOf = [&](AoEstimator e) {
+    size_t best = 0;
+    bool found = false;
+    for (size_t i = 0; i < settings.size(); ++i) {
+      const SsaoSettings& a = settings[i].ao;
+      if (a.estimator != e || !a.halfFloatTarget || !a.blur) continue;
+      if (!found || reads(a) > reads(settings[best].ao)) best = i, found = true;
+    }
+    return best;
+  };
+
+  for (size_t i = 0; i < settings.size(); ++i) {
+    const Setting& st = settings[i];
+    const Frames& f = measured[i][0];
+    const size_t most = mostOf(st.ao.estimator);
+    double mean = 0, p95 = 0, fitted = 0, ssim = 0, noise = 0, temporal = 0, fitB = 0;
+    const size_t n = f.ao.size();
+    for (size_t k = 0; k < n; ++k) {
+      const AoError e = compareAoValues(reference[k], f.ao[k]);
+      mean += e.meanAbs / n, p95 += e.p95Abs / n, fitted += e.fittedMeanAbs / n, fitB += e.fitB / n;
+      ssim += (1.0 - e.ssim) / n;
+      noise += meanChange(f.ao[k], measured[most][0].ao[k], reference[k].hit, reference[k].hit) / n;
+    }
+    const int steps = walk.streetFrames - 1;
+    for (int k = 1; k <= steps; ++k) {
+      const double mine = meanChange(f.ao[k], f.ao[k - 1], reference[k].hit, reference[k - 1].hit);
+      const double ref = meanChange(reference[k].ao, reference[k - 1].ao, reference[k].hit, reference[k - 1].hit);
+      temporal += std::abs(mine - ref) / steps;
+    }
+    std::vector<double> ms;
+    for (const Frames& fr : measured[i]) ms.insert(ms.end(), fr.passMs.begin(), fr.passMs.end());
+    Point p;
+    p.label = labelOf(st);
+    const bool horizon = st.ao.estimator == AoEstimator::Horizon;
+    if (horizon) p.params = {{"slices", st.ao.slices}, {"steps", st.ao.steps}};
+    else p.params = {{"samples", st.ao.samples}, {"bias", st.ao.bias}};
+    p.params.insert(p.params.end(), {{"radius", st.ao.radius}, {"intensity", st.ao.intensity},
+                                     {"blur", st.ao.blur ? 1.0 : 0.0}, {"depth_reads", reads(st.ao)}});
+    p.textParams = {{"estimator", aoEstimatorName(st.ao.estimator)},
+                    {"target", st.ao.halfFloatTarget ? "R16F" : "R8"}};
+    p.error = {{"mean", mean}, {"p95", p95}, {"fitted", fitted}, {"ssim", ssim},
+               {"temporal", temporal}, {"noise", noise}, {"fit_strength", fitB}};
+    p.ms = median(ms);
+    s.points.push_back(p);
+  }
+  // Noise must fall as samples grow (the estimator's bias does not, so `mean` is not checked).
+  s.checks.push_back({"samples", "noise", 0.003});
+  s.checks.push_back({"steps", "noise", 0.003});
+
+  Curve curve{"error against samples (hemisphere, R16F, the other knobs at their defaults)", "samples",
+              "error", true, false, {}};
+  Curve::Series meanSeries{"mean |AO - ref|", {}, {}}, fittedSeries{"fitted", {}, {}}, noiseSeries{"noise", {}, {}};
+  for (const Point& p : s.points) {
+    const bool plain = p.label == "s" + std::to_string(int(p.params[0].second));
+    if (!plain) continue;
+    const double samples = p.params[0].second;  // "samples" comes first for the hemisphere
+    meanSeries.x.push_back(samples), meanSeries.y.push_back(p.error[0].second);
+    fittedSeries.x.push_back(samples), fittedSeries.y.push_back(p.error[2].second);
+    noiseSeries.x.push_back(samples), noiseSeries.y.push_back(p.error[5].second);
+  }
+  curve.series = {meanSeries, fittedSeries, noiseSeries};
+  s.curves.push_back(curve);
+  char note[256];
+  std::snprintf(note, sizeof note, "The reference took %.1f s for %zu frames (%zu triangles).", traceMs / 1000.0,
+                reference.size(), soup.indices.size() / 3);
+  s.notes.push_back(note);
+  s.notes.push_back("The distance from the most-samples point to the reference is the estimator's bias "
+                    "(occluders only where the depth buffer has them, volume points instead of rays): "
+                    "more samples do not remove it.");
+  s.notes.push_back("Not measured yet: half-resolution AO, the browser (WebGL2) path and the browser "
+                    "peers' AO.");
+  return true;
+}
+
+#else
+
+bool measureAo(const RunSettings&, Section& s, std::string&) {
+  s.title = "Ambient occlusion";
+  s.question = "How close is each SSAO setting to ray-traced ambient occlusion, and what do its passes cost?";
+  s.metric = "mean";
+  s.skipped = "Embree (libembree-dev) is missing: no ray-traced reference to measure AO against";
+  return true;
+}
+
+#endif
+
+const bool registered = registerSection("ao", measureAo);
+
+}  // namespace
+}  // namespace td::report

@@ -1,0 +1,39 @@
+#pragma once
+// Headless runs for the report's sections: a scene built by a callback, rendered for a number
+// of frames with glFinish each frame (so on llvmpipe a frame's time is the GPU's too), the
+// frame times, the last frame's statistics and its picture kept.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "Engine.h"
+#include "ReportSection.h"
+#include "core/Image.h"
+
+namespace td::report {
+
+struct RenderJob {
+  EngineOptions options;  // the API, frames and timing settings are filled from RunSettings
+  int width = 0, height = 0;  // 0: the run's size
+  std::function<bool(Engine&, std::string& error)> build;     // in setup()
+  std::function<void(Engine&, int frame)> beforeFrame;         // optional: move the camera
+  std::function<void(Engine&, int frame)> afterFrame;          // optional: read the picture
+};
+
+struct RenderResult {
+  std::vector<double> frameMs;  // timed frames only (the warm-up dropped)
+  FrameStats last;
+  Image picture;             // the last frame, RGBA8 (empty with a float output)
+  std::vector<float> floats;  // the last frame, RGBA32F (float outputs only)
+};
+
+// Renders `frames` timed frames after kWarmupFrames at the run's size and API.
+bool renderJob(const RunSettings& run, RenderJob job, int frames, RenderResult& out,
+               std::string& error);
+
+// The median of a pass's GPU time over the given results (0 when no result timed it).
+double passMs(const std::vector<RenderResult>& runs, const std::string& pass);
+// The median over runs of each run's median frame time.
+double frameMs(const std::vector<RenderResult>& runs);
+
+}  // namespace td::report

@@ -1,0 +1,99 @@
+"""The report's plots, drawn with matplotlib as SVG text (no timestamps, fixed ids, so a rerun
+on the same numbers writes the same file)."""
+
+import io
+import math
+
+import matplotlib
+
+matplotlib.use("svg")
+import matplotlib.pyplot as plt  # noqa: E402  (the backend must be chosen first)
+
+from knee import usable  # noqa: E402
+
+matplotlib.rcParams["svg.hashsalt"] = "teardrop-report"
+matplotlib.rcParams["svg.fonttype"] = "none"  # text stays text: smaller, searchable
+matplotlib.rcParams["font.size"] = 9
+
+API_STYLE = {"gl": ("#1f77b4", "o"), "gles": ("#ff7f0e", "s")}
+
+
+def _svg(fig):
+    buf = io.StringIO()
+    fig.savefig(buf, format="svg", metadata={"Date": None}, bbox_inches="tight")
+    plt.close(fig)
+    text = buf.getvalue()
+    return text[text.index("<svg"):]  # drop the XML prologue: the SVG is inlined in HTML
+
+
+def _scale(ax, axis, values):
+    positive = [v for v in values if math.isfinite(v) and v > 0]
+    if len(positive) < 2 or max(positive) / min(positive) < 30:
+        return
+    if any(math.isfinite(v) and v <= 0 for v in values):
+        getattr(ax, "set_%sscale" % axis)("symlog", linthresh=min(positive))
+    else:
+        getattr(ax, "set_%sscale" % axis)("log")
+
+
+def error_vs_cost(section):
+    """Primary error against ms for every API, the primary API's Pareto front, knee, default."""
+    metric = section["metric"]
+    fig, ax = plt.subplots(figsize=(6.4, 3.8))
+    xs, ys = [], []
+    for api, data in section["by_api"].items():
+        colour, marker = API_STYLE.get(api, ("#555555", "^"))
+        pts = [p for p in data["points"] if usable(p, metric)]
+        x = [p["ms"] for p in pts]
+        y = [p["error"][metric] for p in pts]
+        xs += x
+        ys += y
+        ax.scatter(x, y, c=colour, marker=marker, s=22, label="%s points" % api, zorder=3)
+        front = data["front"]
+        ax.plot([p["ms"] for p in front], [p["error"][metric] for p in front], c=colour,
+                lw=1, alpha=0.7, drawstyle="steps-post", label="%s Pareto front" % api, zorder=2)
+        by_label = {p["label"]: p for p in pts}
+        if api == section["primary_api"]:
+            for p in pts:
+                ax.annotate(p["label"], (p["ms"], p["error"][metric]), fontsize=7,
+                            xytext=(3, 3), textcoords="offset points", color="#333333")
+            if data["knee"] in by_label:
+                k = by_label[data["knee"]]
+                ax.scatter([k["ms"]], [k["error"][metric]], marker="*", s=220, c="#d62728",
+                           label="knee (%s)" % k["label"], zorder=4)
+            if section["default"] in by_label:
+                d = by_label[section["default"]]
+                ax.scatter([d["ms"]], [d["error"][metric]], marker="o", s=150, facecolors="none",
+                           edgecolors="#2ca02c", linewidths=2, label="default (%s)" % d["label"],
+                           zorder=5)
+    _scale(ax, "x", xs)
+    _scale(ax, "y", ys)
+    ax.set_xlabel("cost: " + section["cost"])
+    ax.set_ylabel(section["metric_text"])
+    ax.set_title(section["title"] + ": error against cost")
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7, loc="best")
+    return _svg(fig)
+
+
+def curve(c):
+    fig, ax = plt.subplots(figsize=(6.4, 3.4))
+    values_x, values_y = [], []
+    for s in c["series"]:
+        pairs = [(x, y) for x, y in zip(s["x"], s["y"])
+                 if x is not None and y is not None and math.isfinite(x) and math.isfinite(y)]
+        ax.plot([p[0] for p in pairs], [p[1] for p in pairs], lw=1.2, label=s["name"],
+                marker="." if len(pairs) < 40 else None)
+        values_x += [p[0] for p in pairs]
+        values_y += [p[1] for p in pairs]
+    if c.get("log_x"):
+        _scale(ax, "x", values_x)
+    if c.get("log_y"):
+        _scale(ax, "y", values_y)
+    ax.set_xlabel(c["x_label"])
+    ax.set_ylabel(c["y_label"])
+    ax.set_title(c["title"])
+    ax.grid(True, alpha=0.3)
+    if len(c["series"]) > 1:
+        ax.legend(fontsize=7, loc="best")
+    return _svg(fig)

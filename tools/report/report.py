@@ -1,0 +1,256 @@
+#!/usr/bin/python3
+"""`teardrop report`: runs every section of teardrop-report-bench through GL 4.2 and GLES 3.0,
+finds each section's Pareto front and knee, and writes index.html, report.json, a CSV per
+section and the SVG plots into --out. README.md beside this file has the contract."""
+
+import argparse
+import csv
+import datetime
+import json
+import math
+import os
+import platform
+import subprocess
+import sys
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import knee  # noqa: E402
+import page  # noqa: E402
+import plots  # noqa: E402
+from text import fmt  # noqa: E402
+
+APIS = ["gl", "gles"]
+PRIMARY_API = "gl"
+
+
+def machine(root, teardrop):
+    cpu = "unknown"
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    cpu = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    info = {}
+    try:
+        info = json.loads(subprocess.run([teardrop, "info"], capture_output=True, text=True,
+                                         check=True).stdout)
+    except (OSError, subprocess.CalledProcessError, json.JSONDecodeError):
+        pass
+
+    def git(*args):
+        try:
+            return subprocess.run(["git", "-C", root] + list(args), capture_output=True,
+                                  text=True, check=True).stdout.strip()
+        except (OSError, subprocess.CalledProcessError):
+            return ""
+    return {
+        "cpu": cpu,
+        "cores": os.cpu_count(),
+        "os": platform.platform(),
+        "gl_renderer": info.get("renderer", "unknown"),
+        "gl_version": info.get("version", "unknown"),
+        "commit": git("rev-parse", "--short", "HEAD") or "unknown",
+        "dirty": bool(git("status", "--porcelain", "--untracked-files=no")),
+    }
+
+
+def run_bench(bench, name, api, quick, data_dir, out_json):
+    cmd = [bench, name, "--api", api, "--data", data_dir, "--out", out_json]
+    if quick:
+        cmd.append("--quick")
+    started = time.monotonic()
+    result = subprocess.run(cmd, capture_output=True, text=True)
+    seconds = time.monotonic() - started
+    if result.returncode != 0:
+        raise RuntimeError("section %s (%s) failed (exit %d): %s" % (
+            name, api, result.returncode, (result.stderr or result.stdout).strip()[-2000:]))
+    with open(out_json) as f:
+        return json.load(f), seconds
+
+
+def reading(section):
+    """One sentence written from the numbers."""
+    if section["skipped"]:
+        return "Not measured here: %s." % section["skipped"]
+    data = section["by_api"][PRIMARY_API]
+    metric = section["metric"]
+    pts = {p["label"]: p for p in data["points"]}
+    k, d = pts.get(data["knee"]), pts.get(section["default"])
+    if k is None:
+        return "No point meets the rule (%s)." % section["rule_text"]
+    text = "The knee is %s (%s %s at %s ms)" % (k["label"], metric, fmt(k["error"][metric]),
+                                                fmt(k["ms"]))
+    if d is None:
+        return text + "; the default %r is not among the measured points." % section["default"]
+    if d["label"] == k["label"]:
+        return text + ", which is the default."
+    cost = d["ms"] / k["ms"] if k["ms"] > 0 else math.nan
+    text += "; the default %s has %s %s at %s ms (%s× the knee's cost)" % (
+        d["label"], metric, fmt(d["error"][metric]), fmt(d["ms"]), fmt(cost))
+    if section["default_reason"]:
+        text += ". It stays off the knee on purpose: " + section["default_reason"]
+    return text + "."
+
+
+def check_monotone(section):
+    """The section's `checks`, on the primary API: results as a list of failures (strings)."""
+    failures = []
+    for api, data in section["by_api"].items():
+        for c in section["checks"]:
+            groups = {}
+            for p in data["points"]:
+                if c["param"] not in p["params"]:
+                    continue
+                rest = tuple(sorted((k, str(v)) for k, v in p["params"].items() if k != c["param"]))
+                groups.setdefault(rest, []).append(p)
+            for pts in groups.values():
+                pts.sort(key=lambda p: p["params"][c["param"]])
+                for a, b in zip(pts, pts[1:]):
+                    ea, eb = a["error"].get(c["metric"]), b["error"].get(c["metric"])
+                    if ea is None or eb is None:
+                        continue
+                    if eb > ea + c["slack"]:
+                        failures.append("%s %s: %s grows from %s (%s) to %s (%s)" % (
+                            api, section["name"], c["metric"], fmt(ea), a["label"], fmt(eb),
+                            b["label"]))
+    return failures
+
+
+def merge(name, per_api):
+    first = per_api[PRIMARY_API]
+    section = {k: first[k] for k in ("title", "question", "workload", "cost", "metric",
+                                     "metric_text", "rule", "default", "default_reason",
+                                     "skipped", "curves", "checks", "notes")}
+    section["name"] = name
+    section["primary_api"] = PRIMARY_API
+    section["rule_text"] = knee.describe_rule(first["metric"], first["rule"])
+    section["run"] = {k: first[k] for k in ("quick", "width", "height", "runs", "frames")}
+    section["by_api"] = {}
+    for api, s in per_api.items():
+        front = knee.pareto_front(s["points"], s["metric"])
+        section["by_api"][api] = {
+            "points": s["points"],
+            "front": front,
+            "knee": knee.knee(s["points"], s["metric"], s["rule"]),
+            "seconds": s["_seconds"],
+        }
+    section["points"] = first["points"]
+    section["knee"] = section["by_api"][PRIMARY_API]["knee"]
+    section["default_at_knee"] = section["knee"] == section["default"]
+    section["reading"] = reading(section)
+    section["check_failures"] = check_monotone(section)
+    return section
+
+
+def write_csv(path, section):
+    params, errors = [], []
+    for data in section["by_api"].values():
+        for p in data["points"]:
+            params += [k for k in p["params"] if k not in params]
+            errors += [k for k in p["error"] if k not in errors]
+    with open(path, "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["api", "label"] + params + ["error." + e for e in errors] +
+                   ["ms", "knee", "default"])
+        for api, data in section["by_api"].items():
+            for p in data["points"]:
+                w.writerow([api, p["label"]] + [p["params"].get(k, "") for k in params] +
+                           [p["error"].get(e, "") for e in errors] +
+                           [p["ms"], int(p["label"] == data["knee"]),
+                            int(p["label"] == section["default"])])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--out", default="out/report")
+    ap.add_argument("--sections", default="")
+    ap.add_argument("--bench", required=True, help="teardrop-report-bench")
+    ap.add_argument("--teardrop", required=True, help="the teardrop CLI (for `info`)")
+    ap.add_argument("--data", required=True, help="where generated inputs are kept")
+    ap.add_argument("--root", default=os.getcwd())
+    args = ap.parse_args()
+
+    known = subprocess.run([args.bench, "--list"], capture_output=True, text=True,
+                           check=True).stdout.split()
+    wanted = [s for s in args.sections.split(",") if s] or known
+    unknown = [s for s in wanted if s not in known]
+    if unknown:
+        print("report: unknown section(s) %s (known: %s)" % (", ".join(unknown), ", ".join(known)),
+              file=sys.stderr)
+        return 2
+    os.makedirs(args.out, exist_ok=True)
+    os.makedirs(args.data, exist_ok=True)
+    raw_dir = os.path.join(args.out, "raw")
+    os.makedirs(raw_dir, exist_ok=True)
+
+    report = {
+        "generator": "teardrop report",
+        "quick": args.quick,
+        "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+        "machine": machine(args.root, args.teardrop),
+        "load_average_before": list(os.getloadavg()),
+        "method": ("Every section runs natively through GL 4.2 core and GLES 3.0 (headless EGL on "
+                   "the machine's driver). Timed configurations run several times, interleaved "
+                   "run by run so drift on the machine hits all alike; the first frames of a run "
+                   "(shader compiles, uploads) are dropped; figures are medians. The knee is the "
+                   "cheapest point on the Pareto front (no other point both cheaper and more "
+                   "accurate) whose primary error passes the section's rule; the primary API ("
+                   + PRIMARY_API + ") decides it."),
+        "sections": {},
+        "skipped": {},
+    }
+    started = time.monotonic()
+    failed = False
+    for name in wanted:
+        per_api = {}
+        try:
+            for api in APIS:
+                s, seconds = run_bench(args.bench, name, api, args.quick, args.data,
+                                       os.path.join(raw_dir, "%s-%s.json" % (name, api)))
+                s["_seconds"] = seconds
+                per_api[api] = s
+                print("report: %s (%s) %.1f s" % (name, api, seconds), file=sys.stderr)
+        except RuntimeError as e:
+            print("report: %s" % e, file=sys.stderr)
+            failed = True
+            continue
+        section = merge(name, per_api)
+        if section["skipped"]:
+            report["skipped"][name] = section["skipped"]
+            if args.sections:  # asked for by name: a skip is a failure, with its reason
+                print("report: section %s is skipped here: %s" % (name, section["skipped"]),
+                      file=sys.stderr)
+                failed = True
+        else:
+            section["csv"] = "%s.csv" % name
+            write_csv(os.path.join(args.out, section["csv"]), section)
+            section["plots"] = ["%s.svg" % name]
+            with open(os.path.join(args.out, section["plots"][0]), "w") as f:
+                f.write(plots.error_vs_cost(section))
+            for i, c in enumerate(section["curves"]):
+                svg = "%s-curve%d.svg" % (name, i + 1)
+                with open(os.path.join(args.out, svg), "w") as f:
+                    f.write(plots.curve(c))
+                section["plots"].append(svg)
+        report["sections"][name] = section
+    report["seconds"] = round(time.monotonic() - started, 1)
+    report["load_average_after"] = list(os.getloadavg())
+
+    with open(os.path.join(args.out, "report.json"), "w") as f:
+        json.dump(report, f, indent=1, sort_keys=False, allow_nan=False,
+                  default=lambda o: None)
+        f.write("\n")
+    with open(os.path.join(args.out, "index.html"), "w") as f:
+        f.write(page.render(report, args.out))
+    print("report: wrote %s (%.0f s)" % (os.path.join(args.out, "index.html"), report["seconds"]),
+          file=sys.stderr)
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
