@@ -55,10 +55,19 @@ foreach(api gl gles)
                        PROPERTIES ENVIRONMENT "TEARDROP_API=${api}" LABELS "${api}"
                        DISCOVERY_TIMEOUT 60)
 endforeach()
-# The fallback path: float colour targets switched off, as on a GLES 3.0 device without them.
+# The fallback paths, forced as on devices without the extensions. Two properties, not one
+# ENVIRONMENT list: gtest_discover_tests splits a list at its semicolons and drops all but the
+# first variable, which left these runs with every extension on.
+#   gles-nofloat: float colour targets off (RGBA16F positions);
+#   gles-fallbacks: float and half-float targets (RGBA32UI position bits), timer queries (CPU
+#   pass times) and S3TC (DDS decoded on the CPU) all off.
 gtest_discover_tests(teardrop_gl_tests TEST_PREFIX "gles-nofloat."
-                     PROPERTIES ENVIRONMENT
-                     "TEARDROP_API=gles;TEARDROP_DISABLE_EXTENSIONS=EXT_color_buffer_float"
+                     PROPERTIES ENVIRONMENT "TEARDROP_API=gles"
+                     ENVIRONMENT_MODIFICATION "TEARDROP_DISABLE_EXTENSIONS=set:EXT_color_buffer_float"
+                     LABELS "fallback" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(teardrop_gl_tests TEST_PREFIX "gles-fallbacks."
+                     PROPERTIES ENVIRONMENT "TEARDROP_API=gles"
+                     ENVIRONMENT_MODIFICATION "TEARDROP_DISABLE_EXTENSIONS=set:EXT_color_buffer_float,EXT_color_buffer_half_float,EXT_disjoint_timer_query,EXT_texture_compression_s3tc,EXT_texture_compression_s3tc_srgb"
                      LABELS "fallback" DISCOVERY_TIMEOUT 60)
 
 # The command-line renderer end to end (PNG vs golden, statistics JSON, bad input).

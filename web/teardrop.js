@@ -218,7 +218,7 @@ export class Viewer extends EventTarget {
     if (!this._withString(name, (p) => this._core._teardrop_set_vis(p)))
       throw new Error(`unknown visualisation '${name}'`);
   }
-  setSsao({ samples = 16, radius = 0.5 } = {}) {
+  setSsao({ samples = 4, radius = 0.5 } = {}) {  // the engine's defaults (SsaoSettings)
     this._check();
     this._core._teardrop_set_ssao(samples, radius);
   }

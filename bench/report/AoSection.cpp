@@ -2,7 +2,8 @@
 // target's precision) against ambient occlusion ray-traced with Embree (bench/reference), on
 // the city at scale 0.1: a short walk down the street and one view from above the roofs.
 // AO is read as floats (the lighting pass's AO view into a float output; the AO targets R16F)
-// so errors below an 8-bit step resolve; the shipped default (R8 targets) is measured as such.
+// so errors below an 8-bit step resolve; the default settings are also measured with the R8
+// targets the engine ships, and the page says how much that quantisation adds.
 // Error keys, over the pixels with a surface, averaged over the frames:
 //   mean, p95: |AO - reference|;  fitted: mean error after the best affine fit ref ~ a + b AO;
 //   ssim: 1 - structural similarity (lower is better, as for the others);
@@ -34,7 +35,7 @@ constexpr float kWalkStep = 0.15f;  // units a frame: 9 units a second at 60 fps
 
 struct Setting {
   SsaoSettings ao;
-  bool shipped = false;  // measured exactly as the engine ships it (R8 targets)
+  bool shipped = false;  // the defaults with the R8 targets the engine ships: a note, not a point
 };
 
 std::string labelOf(const Setting& s) {
@@ -57,14 +58,15 @@ struct Frames {
   std::vector<double> passMs;          // AO passes' GPU time per timed frame
 };
 
-// The walk's camera for timed frame k (street view, stepping along it); the last frame is the
-// view from above.
+// The walk's camera for timed frame k (street view, stepping along it); then the view from
+// above the roofs and the far view of the whole town, one frame each.
 struct Walk {
   CityFiles city;
   int streetFrames = 0;
+  static constexpr int kStillViews = 2;
   void place(Scene& scene, int k) const {
     if (k >= streetFrames) {
-      placeCityView(city, scene, "above");
+      placeCityView(city, scene, k == streetFrames ? "above" : "far");
       return;
     }
     const glm::vec3 forward = glm::normalize(glm::vec3(city.streetTarget.x - city.streetEye.x, 0.0f,
@@ -87,7 +89,7 @@ bool renderFrames(const RunSettings& run, const Walk& walk, const SsaoSettings& 
     walk.place(e.scene(), 0);
     return true;
   };
-  const int frames = walk.streetFrames + 1;
+  const int frames = walk.streetFrames + Walk::kStillViews;
   job.beforeFrame = [&](Engine& e, int frame) { walk.place(e.scene(), std::max(0, frame - kWarmupFrames)); };
   job.afterFrame = [&](Engine& e, int frame) {
     if (frame < kWarmupFrames) return;
@@ -128,7 +130,7 @@ bool measureAo(const RunSettings& run, Section& s, std::string& error) {
   s.workload = "the generated city at scale 0.1 (seed 1), " + std::to_string(run.width) + "x" +
                std::to_string(run.height) + ": " + std::to_string(walk.streetFrames) +
                " frames walking down the street (city.view.json, " + std::to_string(kWalkStep) +
-               " units a frame) and the view from above the roofs; reference: Embree, 256 cosine-weighted "
+               " units a frame), the view from above the roofs and the far view of the whole town; reference: Embree, 256 cosine-weighted "
                "rays a pixel within the same radius (0.5)";
   s.cost = "GPU time of the AO passes (ssao + blur x + blur y; timer queries), median over frames and runs, ms";
   s.metric = "mean";
@@ -181,7 +183,9 @@ bool measureAo(const RunSettings& run, Section& s, std::string& error) {
   Setting shipped;
   shipped.shipped = true;  // SsaoSettings{} as it is
   settings.push_back(shipped);
-  s.defaultLabel = labelOf(shipped);
+  Setting defaults;
+  defaults.ao.halfFloatTarget = true;
+  s.defaultLabel = labelOf(defaults);
 
   // Interleaved runs, the order rotated each round.
   std::vector<std::vector<Frames>> measured(settings.size());
@@ -226,6 +230,7 @@ bool measureAo(const RunSettings& run, Section& s, std::string& error) {
     return best;
   };
 
+  Point shippedPoint;
   for (size_t i = 0; i < settings.size(); ++i) {
     const Setting& st = settings[i];
     const Frames& f = measured[i][0];
@@ -258,7 +263,8 @@ bool measureAo(const RunSettings& run, Section& s, std::string& error) {
     p.error = {{"mean", mean}, {"p95", p95}, {"fitted", fitted}, {"ssim", ssim},
                {"temporal", temporal}, {"noise", noise}, {"fit_strength", fitB}};
     p.ms = median(ms);
-    s.points.push_back(p);
+    if (st.shipped) shippedPoint = p;
+    else s.points.push_back(p);
   }
   // Noise must fall as samples grow (the estimator's bias does not, so `mean` is not checked).
   s.checks.push_back({"samples", "noise", 0.003});
@@ -277,7 +283,16 @@ bool measureAo(const RunSettings& run, Section& s, std::string& error) {
   }
   curve.series = {meanSeries, fittedSeries, noiseSeries};
   s.curves.push_back(curve);
-  char note[256];
+  char note[512];
+  for (const Point& p : s.points) {
+    if (p.label != s.defaultLabel) continue;
+    std::snprintf(note, sizeof note,
+                  "With the R8 targets the engine ships, the default's mean error is %.4f and its fitted error "
+                  "%.4f (%.4f and %.4f on R16F); its AO passes took %.1f ms (%.1f ms on R16F).",
+                  shippedPoint.error[0].second, shippedPoint.error[2].second, p.error[0].second, p.error[2].second,
+                  shippedPoint.ms, p.ms);
+    s.notes.push_back(note);
+  }
   std::snprintf(note, sizeof note, "The reference took %.1f s for %zu frames (%zu triangles).", traceMs / 1000.0,
                 reference.size(), soup.indices.size() / 3);
   s.notes.push_back(note);

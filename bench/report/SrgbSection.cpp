@@ -66,10 +66,11 @@ bool measureSrgb(const RunSettings& run, Section& s, std::string& error) {
   codes.series.push_back(share);
   s.curves = {sweep, codes};
 
-  // Both curves on the GPU, interleaved run by run.
+  // Both curves on the GPU, interleaved run by run, which goes first alternating.
   std::vector<RenderResult> fast, exact;
   for (int r = 0; r < run.runs; ++r) {
-    for (bool isExact : {false, true}) {
+    for (bool second : {false, true}) {
+      const bool isExact = second != (r % 2 == 1);
       RenderJob job;
       job.options.renderPath = RenderPath::Forward;
       job.options.exactSrgb = isExact;

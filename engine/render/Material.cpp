@@ -98,7 +98,7 @@ void Material::releaseTextures() const {
     if (const auto* t = std::get_if<std::shared_ptr<Texture>>(&value); t && *t) (*t)->releaseGpu();
 }
 
-bool Material::uploadTextures(const platform::Capabilities& caps, GpuMemory& memory,
+bool Material::uploadTextures(const platform::Capabilities& caps, const std::shared_ptr<GpuMemory>& memory,
                               std::string& error, float maxAnisotropy) const {
   for (const auto& [name, value] : params_) {
     if (const auto* t = std::get_if<std::shared_ptr<Texture>>(&value); t && *t) {

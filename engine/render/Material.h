@@ -46,7 +46,7 @@ class Material {
   // Uploads the material's textures to the GPU (once). False with `error` naming the texture.
   // Drops the textures' GL objects; uploadTextures() makes them again.
   void releaseTextures() const;
-  bool uploadTextures(const platform::Capabilities& caps, GpuMemory& memory,
+  bool uploadTextures(const platform::Capabilities& caps, const std::shared_ptr<GpuMemory>& memory,
                       std::string& error, float maxAnisotropy = 1.0f) const;
   // Sets the parameters (textures on units from `firstUnit` on). Returns the number of
   // glUniform calls made. Call validate() and uploadTextures() first.

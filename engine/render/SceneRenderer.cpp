@@ -632,7 +632,7 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
           if (!program || !m->validate(*program, error)) return false;
           key = std::make_tuple(m, m->revision(), static_cast<const Shader*>(program));
         }
-        if (!m->uploadTextures(caps_, memory_, error, textureAnisotropy_)) return false;
+        if (!m->uploadTextures(caps_, memoryOwner_, error, textureAnisotropy_)) return false;
         validated_[key] = true;
       }
       glUseProgram(program->program());

@@ -98,7 +98,10 @@ class SceneRenderer {
   // The sampler and target that give positions: the position target, or depth when compact.
   std::pair<std::string, std::string> positionInput() const;
   const platform::Capabilities& caps_;
-  GpuMemory memory_;
+  // Shared so that textures, which users may hold past the engine, can tell that their
+  // renderer (and its context) is gone: they keep a weak_ptr to it (Texture::upload).
+  std::shared_ptr<GpuMemory> memoryOwner_ = std::make_shared<GpuMemory>();
+  GpuMemory& memory_ = *memoryOwner_;
   ShaderLibrary shaders_;
   std::unique_ptr<FrameUniforms> frameUniforms_;
   TextRenderer text_;

@@ -24,14 +24,17 @@ inline constexpr int kMaxAoSlices = 8, kMaxAoSteps = 16;
 // noise; the radius is in world units (how far occluders count).
 struct SsaoSettings {
   AoEstimator estimator = AoEstimator::Hemisphere;
-  int samples = 16;  // hemisphere: kernel points
+  // Hemisphere: kernel points. 4 is the knee of the report's ao section: within 10% of the
+  // best mean error against ray-traced AO among settings that do not flicker more than the
+  // reference changes; more points lower the grain but not that error (the estimator's bias).
+  int samples = 4;
   int slices = 2;    // horizon: slices a pixel (1..kMaxAoSlices)
   int steps = 4;     // horizon: depth reads per side of a slice (1..kMaxAoSteps)
   float radius = 0.5f;
   float bias = 0.02f;      // fraction of the radius: tolerance for depth precision
   // 0 = no darkening. 2: the kernel's fraction of occluded points is about half the occluded
-  // fraction of cosine-weighted rays, so 2 matches ray-traced AO (fitted slope 0.97 on the
-  // city; raw error 0.046 -> 0.027 against 1; docs/ao-reference.md).
+  // fraction of cosine-weighted rays, so 2 matches ray-traced AO (the report's ao section
+  // sweeps it; docs/ao-reference.md).
   float intensity = 2.0f;
   // The depth-aware blur after the raw pass (two separable 5-tap passes). Off, the lighting
   // reads the raw AO with the rotated kernel's per-pixel grain.

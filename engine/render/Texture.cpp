@@ -55,11 +55,15 @@ int Texture::width() const { return isDds_ ? dds_.width : image_.width; }
 int Texture::height() const { return isDds_ ? dds_.height : image_.height; }
 
 void Texture::release() {
-  if (id_) glDeleteTextures(1, &id_);
-  if (memory_) memory_->textureBytes -= bytes_;
+  // Only while the renderer that made it lives: after it, its context is gone too, and the
+  // name means nothing (deleting it could delete another context's texture).
+  if (const std::shared_ptr<GpuMemory> owner = memory_.lock()) {
+    if (id_) glDeleteTextures(1, &id_);
+    owner->textureBytes -= bytes_;
+  }
   id_ = 0;
   bytes_ = 0;
-  memory_ = nullptr;
+  memory_.reset();
 }
 
 std::shared_ptr<Texture> Texture::fromFile(const std::string& path, std::string& error,
@@ -159,9 +163,10 @@ bool Texture::uploadDds(const platform::Capabilities& caps, std::string& error) 
   return true;
 }
 
-bool Texture::upload(const platform::Capabilities& caps, GpuMemory& memory, std::string& error,
-                     float maxAnisotropy) {
-  if (id_) return true;
+bool Texture::upload(const platform::Capabilities& caps, const std::shared_ptr<GpuMemory>& memory,
+                     std::string& error, float maxAnisotropy) {
+  if (id_ && !memory_.expired()) return true;
+  release();  // a name left by a renderer that is gone
   if (width() <= 0 || height() <= 0) {
     error = name_ + ": empty image";
     return false;
@@ -179,8 +184,8 @@ bool Texture::upload(const platform::Capabilities& caps, GpuMemory& memory, std:
   if (maxAnisotropy > 1.0f && caps.textureFilterAnisotropic.available)
     glTexParameterf(GL_TEXTURE_2D, GL_TEXTURE_MAX_ANISOTROPY,
                     std::min(maxAnisotropy, caps.limits.maxTextureAnisotropy));
-  memory_ = &memory;
-  memory_->textureBytes += bytes_;
+  memory_ = memory;
+  memory->textureBytes += bytes_;
   return true;
 }
 

@@ -47,11 +47,14 @@ class Texture {
   int height() const;
   // Creates the GL texture on first call. False with `error` when the context cannot take it
   // (BC data without S3TC support: names the file, the format and the missing extension).
+  // The texture belongs to the renderer whose `memory` it was uploaded with, and may outlive
+  // it: once that renderer (and its context) is gone, the GL name is dropped without a GL call
+  // and the next upload, to another engine, makes the texture again.
   // `maxAnisotropy` > 1 turns on anisotropic filtering, where the context has it, up to the
   // context's limit; 1 (the default) is trilinear only.
-  bool upload(const platform::Capabilities& caps, GpuMemory& memory, std::string& error,
+  bool upload(const platform::Capabilities& caps, const std::shared_ptr<GpuMemory>& memory, std::string& error,
               float maxAnisotropy = 1.0f);
-  bool uploaded() const { return id_ != 0; }
+  bool uploaded() const { return id_ != 0 && !memory_.expired(); }
   void bind(unsigned unit) const;  // after upload()
   // Drops the GL texture (after a lost context: the next upload() makes it again).
   void releaseGpu() { release(); }
@@ -67,7 +70,7 @@ class Texture {
   ColorSpace space_;
   unsigned id_ = 0;
   int64_t bytes_ = 0;
-  GpuMemory* memory_ = nullptr;
+  std::weak_ptr<GpuMemory> memory_;  // the owning renderer's accounting; expired: it is gone
 };
 
 }  // namespace td

@@ -476,7 +476,7 @@ bool SceneReader::renderer(const JsonValue& v, const std::string& path, bool eng
     if (s->has("estimator")) settings_.ssaoEstimator = estimator;
     if (s->has("slices")) settings_.ssaoSlices = slices;
     if (s->has("steps")) settings_.ssaoSteps = steps;
-    int samples = 16;
+    int samples = SsaoSettings{}.samples;
     float radius = 0.5f, bias = 0.02f, intensity = 1.0f;
     if (!integer(*s, "samples", spath, samples, 1, kMaxSsaoSamples) ||
         !positive(*s, "radius", spath, radius) || !number(*s, "bias", spath, bias) ||

@@ -105,17 +105,19 @@ TEST(Deferred, GBufferFormatsFollowTheCapabilities) {
   for (const auto& t : f.renderTargets) formats[t.name] = t.format;
   EXPECT_EQ(formats["gbuffer.packed"], "RGBA32UI");
   EXPECT_EQ(formats["gbuffer.depth"], "DEPTH_COMPONENT24");
-  const platform::ContextOptions ctx = test::contextUnderTest(1, 1);
-  const bool floatDisabled = std::find(ctx.disabledExtensions.begin(), ctx.disabledExtensions.end(),
-                                       "EXT_color_buffer_float") != ctx.disabledExtensions.end();
-  // GL core and GLES with float targets: RGBA32F; without them the RGBA16F fallback.
-  EXPECT_EQ(formats["gbuffer.position"], floatDisabled ? "RGBA16F" : "RGBA32F");
-  EXPECT_EQ(f.gbufferBytesPerPixel, floatDisabled ? 16 + 8 + 4 : 16 + 16 + 4);
+  const bool floatDisabled = test::disabledUnderTest("EXT_color_buffer_float");
+  const bool halfDisabled = floatDisabled && test::disabledUnderTest("EXT_color_buffer_half_float");
+  // GL core and GLES with float targets: RGBA32F; without them the RGBA16F fallback; without
+  // half floats either, the float bits in RGBA32UI.
+  EXPECT_EQ(formats["gbuffer.position"], halfDisabled ? "RGBA32UI" : floatDisabled ? "RGBA16F" : "RGBA32F");
+  EXPECT_EQ(f.gbufferBytesPerPixel, halfDisabled ? 16 + 16 + 4 : floatDisabled ? 16 + 8 + 4 : 16 + 16 + 4);
   EXPECT_EQ(c.stats.renderer, "deferred");
 }
 
 // Every light of the frame in one pass, at distance -> 0 and intensity 1e6: finite.
 TEST(Deferred, SixtyFourExtremeLightsStayFinite) {
+  if (!test::floatOutputUnderTest())
+    GTEST_SKIP() << "float and half-float colour targets are disabled here: no float readback (the other runs cover it)";
   EngineOptions o = deferred(VisMode::Lit, 64, 48, 1);
   o.context.floatOutput = true;
   const test::Capture c = test::runHeadless(o, [](Scene& s) {

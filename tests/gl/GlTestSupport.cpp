@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -19,6 +20,15 @@ platform::ContextOptions contextUnderTest(int width, int height) {
 }
 
 std::string apiUnderTest() { return platform::apiName(contextUnderTest(1, 1).api); }
+
+bool disabledUnderTest(const std::string& extension) {
+  const auto d = contextUnderTest(1, 1).disabledExtensions;
+  return std::find(d.begin(), d.end(), extension) != d.end();
+}
+
+bool floatOutputUnderTest() {
+  return !(disabledUnderTest("EXT_color_buffer_float") && disabledUnderTest("EXT_color_buffer_half_float"));
+}
 
 namespace {
 class CaptureApp final : public Engine {

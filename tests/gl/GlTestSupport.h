@@ -14,6 +14,9 @@ namespace td::test {
 // (CTest runs the GL suite once per API, and once with float targets disabled).
 platform::ContextOptions contextUnderTest(int width, int height);
 std::string apiUnderTest();  // "gl" or "gles"
+bool disabledUnderTest(const std::string& extension);  // listed in TEARDROP_DISABLE_EXTENSIONS
+// A float output (RGBA32F or RGBA16F) can exist: not both float colour extensions disabled.
+bool floatOutputUnderTest();
 
 struct Capture {
   int exitCode = -1;

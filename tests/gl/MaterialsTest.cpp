@@ -348,6 +348,8 @@ size_t countNonFinite(const std::vector<float>& px) {
 }
 
 TEST(LightingHardCases, ExtremeSpecularAndZeroDistanceLightsGiveNoNaNOrInf) {
+  if (!test::floatOutputUnderTest())
+    GTEST_SKIP() << "float and half-float colour targets are disabled here: no float readback (the other runs cover it)";
   EngineOptions o = test::optionsUnderTest(96, 64, 1);
   o.context.floatOutput = true;
   const test::Capture c = test::runHeadless(o, [](Scene& s) {
@@ -413,6 +415,23 @@ test::Capture renderQuad(std::shared_ptr<Texture> tex, platform::ContextOptions*
   });
 }
 
+// A texture the user holds past its engine: the engine's renderer is gone, so the texture must
+// neither touch it (it once decremented the freed renderer's memory counters) nor keep its GL
+// name; a second engine draws it afresh, and dropping it afterwards is safe.
+TEST(TextureLifetime, ATextureOutlivesItsEngineAndServesTheNext) {
+  auto tex = std::make_shared<Texture>(Image{2, 2, {255, 0, 0, 255, 255, 0, 0, 255, 255, 0, 0, 255, 255, 0, 0, 255}},
+                                       "red.png", ColorSpace::Srgb);
+  for (int engine = 0; engine < 2; ++engine) {
+    SCOPED_TRACE(engine);
+    const test::Capture c = renderQuad(tex);
+    ASSERT_EQ(c.exitCode, 0) << c.error;
+    EXPECT_GT(c.image.at(16, 16)[0], 200);  // red, not the black of a name from a dead context
+    EXPECT_LT(c.image.at(16, 16)[2], 40);
+    EXPECT_FALSE(tex->uploaded());  // its renderer is gone with the engine
+  }
+  tex.reset();  // after both engines: no GL call, no renderer touched
+}
+
 TEST(DdsTextures, UncompressedTopRowIsAtTheTop) {
   DdsImage img;
   img.format = DdsFormat::RGBA8;
@@ -448,6 +467,8 @@ DdsImage bc1TwoBands() {
 }
 
 TEST(DdsTextures, Bc1DecodesAndIsOrientedLikeOtherImages) {
+  if (test::disabledUnderTest("EXT_texture_compression_s3tc"))
+    GTEST_SKIP() << "S3TC is disabled here: Bc1WithoutS3tcIsAClearError covers this context";
   const std::string path = writeDds("teardrop-bc1-test.dds", bc1TwoBands());
   std::string error;
   auto tex = Texture::fromFile(path, error);

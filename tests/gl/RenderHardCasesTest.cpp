@@ -28,9 +28,16 @@ TEST(Context, ReportsTheRequestedApiAndHonoursDisabledExtensions) {
   const platform::ContextOptions o = test::contextUnderTest(4, 4);
   for (const std::string& ext : o.disabledExtensions) {
     const std::string name = platform::canonicalExtensionName(ext);
-    // Listed as disabled, absent from the extension list.
-    EXPECT_NE(c.capabilitiesJson.find("\"disabled_extensions\":[\"" + name), std::string::npos);
-    EXPECT_EQ(c.capabilitiesJson.find("\"" + name + "\",\""), c.capabilitiesJson.rfind("\"" + name));
+    // Listed as disabled (anywhere in that array), absent from the extension list.
+    const size_t list = c.capabilitiesJson.find("\"disabled_extensions\":[");
+    ASSERT_NE(list, std::string::npos);
+    const std::string disabled =
+        c.capabilitiesJson.substr(list, c.capabilitiesJson.find(']', list) - list);
+    EXPECT_NE(disabled.find("\"" + name + "\""), std::string::npos) << disabled;
+    const size_t all = c.capabilitiesJson.find("\"extensions\":[");
+    ASSERT_NE(all, std::string::npos);
+    const std::string present = c.capabilitiesJson.substr(all, c.capabilitiesJson.find(']', all) - all);
+    EXPECT_EQ(present.find("\"" + name + "\""), std::string::npos) << name;
   }
   if (std::find(o.disabledExtensions.begin(), o.disabledExtensions.end(),
                 "EXT_color_buffer_float") != o.disabledExtensions.end()) {

@@ -36,7 +36,7 @@ TEST(Ssao, LitAndAoViewsMatchTheirGoldens) {
     const test::Capture c = test::runHeadless(ssao(vis, 320, 180, 3), buildPrimitives);
     ASSERT_EQ(c.exitCode, 0) << c.error;
     EXPECT_EQ(c.stats.lastFrame.passes, (std::vector<std::string>{"gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "lighting"}));
-    EXPECT_EQ(c.stats.lastFrame.ssaoSamples, 16);
+    EXPECT_EQ(c.stats.lastFrame.ssaoSamples, SsaoSettings{}.samples);
     EXPECT_TRUE(test::matchesGolden(c.image, std::string("ssao_") + visModeName(vis) + "_" + test::apiUnderTest(),
                                     kAoTolerance));
   }
@@ -214,7 +214,7 @@ TEST(Ssao, HorizonEstimatorRunsItsOwnProgram) {
 }
 
 // Without the blur the lighting reads the raw AO: the blur passes and their targets are not set
-// up. With halfFloatTarget the AO targets are R16F (float colour targets exist here).
+// up. With halfFloatTarget the AO targets are R16F where half floats render.
 TEST(Ssao, BlurOffSkipsTheBlurPassesAndHalfFloatTargetsAreR16F) {
   EngineOptions o = ssao(VisMode::Ao, 64, 48);
   o.ssao.blur = false;
@@ -223,9 +223,12 @@ TEST(Ssao, BlurOffSkipsTheBlurPassesAndHalfFloatTargetsAreR16F) {
   ASSERT_EQ(c.exitCode, 0) << c.error;
   EXPECT_EQ(c.stats.lastFrame.passes, (std::vector<std::string>{"gbuffer", "ssao", "lighting"}));
   EXPECT_FALSE(hasTarget(c.stats.lastFrame, "ao.blurred"));
-  bool r16f = false;
-  for (const auto& t : c.stats.lastFrame.renderTargets) r16f = r16f || (t.name == "ao.raw" && t.format == "R16F");
-  EXPECT_TRUE(r16f);
+  // R8 where neither float colour extension is there (the gles-fallbacks run).
+  const std::string expected = test::floatOutputUnderTest() ? "R16F" : "R8";
+  std::string format;
+  for (const auto& t : c.stats.lastFrame.renderTargets)
+    if (t.name == "ao.raw") format = t.format;
+  EXPECT_EQ(format, expected);
 }
 
 // Every pass that ran has a time: GPU queries where the context has them (here: GL core and
@@ -256,12 +259,21 @@ TEST(Ssao, CompactLayoutAgreesWithTheThesisLayout) {
   ASSERT_EQ(b.exitCode, 0) << b.error;
   EXPECT_EQ(b.stats.lastFrame.gbufferBytesPerPixel, 20);
   EXPECT_FALSE(hasTarget(b.stats.lastFrame, "gbuffer.position"));
-  const ImageTolerance t{3, 0.002};
+  // Where the thesis layout keeps float32 positions (RGBA32F, or their bits in RGBA32UI), the
+  // two pictures differ by the compact layout's depth rebuild alone: at most 1/255 on any pixel
+  // (docs/gbuffer.md). The no-float fallback's thesis layout stores half-float positions, whose
+  // own error is larger than the depth rebuild's: 3/255 there (llvmpipe measures 2 at 160x90).
+  std::string position;
+  for (const auto& target : a.stats.lastFrame.renderTargets)
+    if (target.name == "gbuffer.position") position = target.format;
+  const ImageTolerance t{position == "RGBA16F" ? 3 : 1, 0.0};
   const ImageComparison cmp = compareImages(a.image, b.image, t);
-  EXPECT_TRUE(cmp.passes(t)) << cmp.describe();
+  EXPECT_TRUE(cmp.passes(t)) << "thesis position target " << position << ": " << cmp.describe();
 }
 
 TEST(Ssao, NaNNormalsAndExtremeLightsGiveNoNaN) {
+  if (!test::floatOutputUnderTest())
+    GTEST_SKIP() << "float and half-float colour targets are disabled here: no float readback (the other runs cover it)";
   EngineOptions o = ssao(VisMode::Lit, 64, 48);
   o.context.floatOutput = true;
   const test::Capture c = test::runHeadless(o, [](Scene& s) {

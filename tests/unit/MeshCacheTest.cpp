@@ -93,28 +93,75 @@ TEST(MeshCache, ExactRoundTripIsBitIdentical) {
   }
 }
 
+// The largest |du| or |dv| between two packings of the same model: docs/mesh-cache.md states
+// the uv bound per component (encodingError's uv is the length of the difference).
+double largestUvComponentError(const PackedMesh& reference, const PackedMesh& other) {
+  double worst = 0;
+  for (size_t s = 0; s < reference.shapes.size() && s < other.shapes.size(); ++s) {
+    const PackedShape &a = reference.shapes[s], &b = other.shapes[s];
+    for (uint32_t i = 0; i < a.vertexCount && i < b.vertexCount; ++i) {
+      Vertex va, vb;
+      readVertex(a.vertices + size_t(i) * a.format.stride, a.format, reference.grid, va);
+      readVertex(b.vertices + size_t(i) * b.format.stride, b.format, other.grid, vb);
+      worst = std::max({worst, double(std::abs(va.uv.x - vb.uv.x)), double(std::abs(va.uv.y - vb.uv.y))});
+    }
+  }
+  return worst;
+}
+
+// Triangles whose uvs lie in [0,1] half a unorm16 step off the lattice, near 0, 1/2 and 1
+// (where float32's rounding is largest): the corpus models have no such uvs (cornell_box and
+// issue-319-002 have none, map-bump's lie outside [0,1] and stay float32).
+std::string halfStepUvObj() {
+  std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  int n = 0;
+  for (int base : {0, 32767, 65400}) {
+    for (int k = 0; k < 134; k += 2) {
+      char line[96];
+      std::snprintf(line, sizeof line, "vt %.9g %.9g\n", (base + k + 0.5) / 65535.0, (base + k + 1.5) / 65535.0);
+      obj += line;
+      ++n;
+    }
+  }
+  for (int i = 1; i + 2 <= n; i += 3)
+    obj += "f 1/" + std::to_string(i) + " 2/" + std::to_string(i + 1) + " 3/" + std::to_string(i + 2) + "\n";
+  return obj;
+}
+
 TEST(MeshCache, CompactStaysWithinTheStatedBound) {
   const fs::path dir = tempDir("compact");
-  for (const char* model : {"cornell_box.obj", "issue-319-002.obj", "map-bump.obj"}) {
+  writeAll(dir / "half-step-uvs.obj", halfStepUvObj());
+  for (const std::string& model : {kModels + "/cornell_box.obj", kModels + "/issue-319-002.obj",
+                                   kModels + "/map-bump.obj", (dir / "half-step-uvs.obj").string()}) {
     SCOPED_TRACE(model);
     PackedMesh exact, compact, cached;
     ObjLoadReport report;
     std::string error;
     ObjLoadOptions options;
-    ASSERT_TRUE(loadObjPacked(kModels + "/" + model, options, exact, error)) << error;
+    ASSERT_TRUE(loadObjPacked(model, options, exact, error)) << error;
     options.encoding = VertexEncoding::Compact;
-    ASSERT_TRUE(loadObjPacked(kModels + "/" + model, options, compact, error, &report)) << error;
+    ASSERT_TRUE(loadObjPacked(model, options, compact, error, &report)) << error;
     EXPECT_LT(compact.gpuBytes(), exact.gpuBytes());
-    const std::string cache = (dir / (std::string(model) + ".tdmesh")).string();
+    const std::string cache = (dir / (fs::path(model).filename().string() + ".tdmesh")).string();
     ASSERT_TRUE(writeMeshCache(cache, compact, report, error)) << error;
     ASSERT_TRUE(readMeshCache(cache, cached, error)) << error;
     expectSameGeometry(compact, cached);
     // The bound stated in docs/mesh-cache.md: half a grid step for positions, the snorm8
-    // rounding for normals (< 0.5 degrees), half a unorm16 step for uvs in [0,1].
+    // rounding for normals (< 0.5 degrees), half a unorm16 step (1/131070) per uv component
+    // in [0,1], plus float32 rounding: the product u * 65535 before it is rounded and the decode
+    // q / 65535 each add up to half an ulp, together under 0.8 % of the half step (the city
+    // measures 1.008 x 1/131070); 2 % is the margin.
     const EncodingError e = encodingError(exact, cached);
     EXPECT_LE(e.position, 0.5 * cached.grid.step * std::sqrt(3.0) * 1.0001);
     EXPECT_LE(e.normalDegrees, 0.5);
-    EXPECT_LE(e.uv, 1.0 / 65535.0);
+    const double uvBound = 1.02 / 131070.0;
+    const double uv = largestUvComponentError(exact, cached);
+    std::printf("%s: largest uv error per component %.4g = %.4f x 1/131070\n",
+                fs::path(model).filename().c_str(), uv, uv * 131070.0);
+    EXPECT_LE(uv, uvBound);
+    EXPECT_LE(e.uv, std::sqrt(2.0) * uvBound);  // the length of the uv difference
+    if (fs::path(model).filename() == "half-step-uvs.obj")
+      EXPECT_GT(uv, 0.99 / 131070.0) << "the model must reach the bound, or it tests nothing";
   }
 }
 

@@ -39,7 +39,7 @@ def _scale(ax, axis, values):
 def error_vs_cost(section):
     """Primary error against ms for every API, the primary API's Pareto front, knee, default."""
     metric = section["metric"]
-    fig, ax = plt.subplots(figsize=(6.4, 3.8))
+    fig, ax = plt.subplots(figsize=(8.0, 4.8))
     xs, ys = [], []
     for api, data in section["by_api"].items():
         colour, marker = API_STYLE.get(api, ("#555555", "^"))
@@ -54,7 +54,11 @@ def error_vs_cost(section):
                 lw=1, alpha=0.7, drawstyle="steps-post", label="%s Pareto front" % api, zorder=2)
         by_label = {p["label"]: p for p in pts}
         if api == section["primary_api"]:
+            # Labels on the front, the knee and the default only: the rest are in the table.
+            named = {p["label"] for p in front} | {data["knee"], section["default"]}
             for p in pts:
+                if p["label"] not in named:
+                    continue
                 ax.annotate(p["label"], (p["ms"], p["error"][metric]), fontsize=7,
                             xytext=(3, 3), textcoords="offset points", color="#333333")
             if data["knee"] in by_label:
@@ -68,7 +72,7 @@ def error_vs_cost(section):
                            zorder=5)
     _scale(ax, "x", xs)
     _scale(ax, "y", ys)
-    ax.set_xlabel("cost: " + section["cost"])
+    ax.set_xlabel("cost, ms (what is timed: the section's Cost line)")
     ax.set_ylabel(section["metric_text"])
     ax.set_title(section["title"] + ": error against cost")
     ax.grid(True, alpha=0.3)
@@ -77,7 +81,7 @@ def error_vs_cost(section):
 
 
 def curve(c):
-    fig, ax = plt.subplots(figsize=(6.4, 3.4))
+    fig, ax = plt.subplots(figsize=(8.0, 4.0))
     values_x, values_y = [], []
     for s in c["series"]:
         pairs = [(x, y) for x, y in zip(s["x"], s["y"])
