@@ -109,6 +109,12 @@ bool renderFrames(const RunSettings& run, const Walk& walk, const SsaoSettings& 
   return renderJob(run, job, frames, result, error);
 }
 
+double paramOf(const Point& p, const std::string& name) {
+  for (const auto& [k, v] : p.params)
+    if (k == name) return v;
+  return 0.0;
+}
+
 double meanChange(const std::vector<float>& a, const std::vector<float>& b, const std::vector<uint8_t>& hitA,
                   const std::vector<uint8_t>& hitB) {
   double sum = 0;
@@ -291,6 +297,29 @@ bool measureAo(const RunSettings& run, Section& s, std::string& error) {
                   "%.4f (%.4f and %.4f on R16F); its AO passes took %.1f ms (%.1f ms on R16F).",
                   shippedPoint.error[0].second, shippedPoint.error[2].second, p.error[0].second, p.error[2].second,
                   shippedPoint.ms, p.ms);
+    s.notes.push_back(note);
+  }
+  // The horizon estimator's goal: a default whose mean and fitted errors are below today's
+  // default's (and every browser peer's) at no more than its cost. Written from the numbers.
+  const Point* shippedDefault = nullptr;
+  const Point* bestHorizon = nullptr;
+  for (const Point& p : s.points) {
+    if (p.label == s.defaultLabel) shippedDefault = &p;
+    if (p.textParams[0].second == "horizon" && paramOf(p, "blur") == 1.0 &&
+        (!bestHorizon || p.error[0].second < bestHorizon->error[0].second))
+      bestHorizon = &p;
+  }
+  if (shippedDefault && bestHorizon) {
+    const bool met = bestHorizon->error[0].second < shippedDefault->error[0].second &&
+                     bestHorizon->error[2].second < shippedDefault->error[2].second &&
+                     bestHorizon->ms <= shippedDefault->ms;
+    std::snprintf(note, sizeof note,
+                  "Horizon estimator goal (mean and fitted error below the default's at no more than its cost): %s. "
+                  "Its most accurate setting, %s, has mean %.4f and fitted %.4f at %.1f ms, against the default "
+                  "%s's %.4f and %.4f at %.1f ms. The browser peers' AO is not measured here yet.",
+                  met ? "met" : "not met", bestHorizon->label.c_str(), bestHorizon->error[0].second,
+                  bestHorizon->error[2].second, bestHorizon->ms, shippedDefault->label.c_str(),
+                  shippedDefault->error[0].second, shippedDefault->error[2].second, shippedDefault->ms);
     s.notes.push_back(note);
   }
   std::snprintf(note, sizeof note, "The reference took %.1f s for %zu frames (%zu triangles).", traceMs / 1000.0,

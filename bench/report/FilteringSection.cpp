@@ -156,7 +156,7 @@ bool measureBleeding(Engine& e, Bleeding& b, std::string& error) {
   for (size_t k = 0; k < linear.size(); ++k)
     for (int ch = 0; ch < 3; ++ch) linear[k][ch] = decodeSrgb(atlas.pixels[k * 4 + ch] / 255.0);
 
-  GpuMemory memory;
+  const auto memory = std::make_shared<GpuMemory>();  // the textures below account into it
   bool ok = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
   std::vector<float> sampled, leaked(size_t(width) * height * 4, 0.0f);
   b.errorMean.assign(kLevels, 0.0), b.errorMax.assign(kLevels, 0.0);

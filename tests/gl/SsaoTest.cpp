@@ -73,43 +73,38 @@ GameObject& addPlane(Scene& s, float size) {
   return o;
 }
 
-// A flat floor seen from straight above to 85 degrees off its normal: nothing occludes it, so
-// every floor pixel keeps AO >= 0.98 (no self-occlusion from depth precision or the angle).
+// The darkest AO (0..255) over a flat floor seen `degrees` off its normal, where nothing
+// occludes it.
+int darkestOpenFloor(EngineOptions o, float degrees) {
+  const test::Capture c = test::runHeadless(o, [&](Scene& s) {
+    addPlane(s, 400.0f);
+    s.createObject("camera").addComponent<Camera>();
+    const float a = glm::radians(std::max(degrees, 0.01f));
+    placeCamera(s, glm::vec3(0, std::cos(a), std::sin(a)) * 6.0f, {0, 0, 0});
+  });
+  EXPECT_EQ(c.exitCode, 0) << c.error;
+  int darkest = 255;
+  for (size_t i = 0; i < c.image.pixels.size(); i += 4) darkest = std::min<int>(darkest, c.image.pixels[i]);
+  return darkest;
+}
+
+// From straight above to 85 degrees off its normal, every floor pixel keeps AO >= 0.98 (no
+// self-occlusion from depth precision or the angle).
 TEST(Ssao, FlatFloorHasNoSelfOcclusionAtAnyAngle) {
-  for (float degrees : {0.0f, 30.0f, 60.0f, 75.0f, 85.0f}) {
-    const test::Capture c = test::runHeadless(ssao(VisMode::Ao, 96, 64), [&](Scene& s) {
-      addPlane(s, 400.0f);
-      s.createObject("camera").addComponent<Camera>();
-      const float a = glm::radians(std::max(degrees, 0.01f));
-      placeCamera(s, glm::vec3(0, std::cos(a), std::sin(a)) * 6.0f, {0, 0, 0});
-    });
-    ASSERT_EQ(c.exitCode, 0) << c.error;
-    int darkest = 255;
-    for (size_t i = 0; i < c.image.pixels.size(); i += 4) darkest = std::min<int>(darkest, c.image.pixels[i]);
-    EXPECT_GE(darkest, int(0.98 * 255)) << "at " << degrees << " degrees";
-  }
+  for (float degrees : {0.0f, 30.0f, 60.0f, 75.0f, 85.0f})
+    EXPECT_GE(darkestOpenFloor(ssao(VisMode::Ao, 96, 64), degrees), int(0.98 * 255)) << "at " << degrees << " degrees";
 }
 
 // The horizon estimator on the same floor: every pixel is exactly open. Its samples are whole
 // pixels off the slice's line; without the tangent-plane test they lifted a flat surface's own
 // pixels above its horizon, and a floor read 0.97.
 TEST(Ssao, HorizonEstimatorLeavesAFlatFloorExactlyOpen) {
-  for (float degrees : {0.0f, 30.0f, 60.0f, 75.0f, 85.0f}) {
-    EngineOptions o = ssao(VisMode::Ao, 96, 64);
-    o.ssao.estimator = AoEstimator::Horizon;
-    o.ssao.slices = 4;
-    o.ssao.steps = 8;
-    const test::Capture c = test::runHeadless(o, [&](Scene& s) {
-      addPlane(s, 400.0f);
-      s.createObject("camera").addComponent<Camera>();
-      const float a = glm::radians(std::max(degrees, 0.01f));
-      placeCamera(s, glm::vec3(0, std::cos(a), std::sin(a)) * 6.0f, {0, 0, 0});
-    });
-    ASSERT_EQ(c.exitCode, 0) << c.error;
-    int darkest = 255;
-    for (size_t i = 0; i < c.image.pixels.size(); i += 4) darkest = std::min<int>(darkest, c.image.pixels[i]);
-    EXPECT_EQ(darkest, 255) << "at " << degrees << " degrees";
-  }
+  EngineOptions o = ssao(VisMode::Ao, 96, 64);
+  o.ssao.estimator = AoEstimator::Horizon;
+  o.ssao.slices = 4;
+  o.ssao.steps = 8;
+  for (float degrees : {0.0f, 30.0f, 60.0f, 75.0f, 85.0f})
+    EXPECT_EQ(darkestOpenFloor(o, degrees), 255) << "at " << degrees << " degrees";
 }
 
 // A floor and, on it, a wall 1 high whose face is the plane x = 0; a camera at `eye`.
