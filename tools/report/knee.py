@@ -10,9 +10,14 @@ The knee is the cheapest front point whose error is acceptable under the rule:
 `floor` (optional, default 0) keeps a relative rule meaningful where the best error is 0 or
 below what the metric resolves (an exact reference point). `limits` (optional) bounds other
 metrics a knee must also keep: {"temporal": 0.002} leaves out points that flicker more.
+
+Costs within `tie` (default 5 %) of the cheapest acceptable point are a tie, which the more
+accurate point wins: timing noise must not pick between settings that cost the same.
 """
 
 import math
+
+DEFAULT_TIE = 0.05
 
 
 def value(point, metric):
@@ -59,10 +64,12 @@ def knee(points, metric, rule):
     and the best error are taken over the points within them."""
     allowed = [p for p in points if within_limits(p, rule)]
     limit = acceptable_error(allowed, metric, rule)
-    for p in pareto_front(allowed, metric):
-        if p["error"][metric] <= limit:
-            return p["label"]
-    return None
+    acceptable = [p for p in pareto_front(allowed, metric) if p["error"][metric] <= limit]
+    if not acceptable:
+        return None
+    cheapest = acceptable[0]["ms"]
+    tied = [p for p in acceptable if p["ms"] <= cheapest * (1.0 + rule.get("tie", DEFAULT_TIE))]
+    return min(tied, key=lambda p: (p["error"][metric], p["ms"]))["label"]
 
 
 def describe_rule(metric, rule):
@@ -75,4 +82,6 @@ def describe_rule(metric, rule):
         text += " (plus %g, below which the metric does not resolve)" % rule["floor"]
     for m, bound in rule.get("limits", {}).items():
         text += ", among the points whose %s error is at most %g" % (m, bound)
+    text += "; costs within %g %% of it count as a tie, won by the more accurate point" % (
+        100.0 * rule.get("tie", DEFAULT_TIE))
     return text

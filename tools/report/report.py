@@ -173,6 +173,8 @@ def main():
     ap.add_argument("--teardrop", required=True, help="the teardrop CLI (for `info`)")
     ap.add_argument("--data", required=True, help="where generated inputs are kept")
     ap.add_argument("--root", default=os.getcwd())
+    ap.add_argument("--reuse-raw", action="store_true",
+                    help="redraw from OUT/raw/*.json where present instead of measuring again")
     args = ap.parse_args()
 
     known = subprocess.run([args.bench, "--list"], capture_output=True, text=True,
@@ -206,12 +208,28 @@ def main():
     }
     started = time.monotonic()
     failed = False
+    # How long each section took to measure, kept beside the raw data so that a redraw
+    # (--reuse-raw) still states it.
+    timing_path = os.path.join(raw_dir, "timing.json")
+    timing = {}
+    if args.reuse_raw and os.path.isfile(timing_path):
+        with open(timing_path) as f:
+            timing = json.load(f)
+    reused = False
     for name in wanted:
         per_api = {}
         try:
             for api in APIS:
-                s, seconds = run_bench(args.bench, name, api, args.quick, args.data,
-                                       os.path.join(raw_dir, "%s-%s.json" % (name, api)))
+                raw = os.path.join(raw_dir, "%s-%s.json" % (name, api))
+                key = "%s-%s" % (name, api)
+                if args.reuse_raw and os.path.isfile(raw):
+                    with open(raw) as f:
+                        s = json.load(f)
+                    seconds = timing.get(key, math.nan)
+                    reused = True
+                else:
+                    s, seconds = run_bench(args.bench, name, api, args.quick, args.data, raw)
+                    timing[key] = round(seconds, 1)
                 s["_seconds"] = seconds
                 per_api[api] = s
                 print("report: %s (%s) %.1f s" % (name, api, seconds), file=sys.stderr)
@@ -238,7 +256,22 @@ def main():
                     f.write(plots.curve(c))
                 section["plots"].append(svg)
         report["sections"][name] = section
-    report["seconds"] = round(time.monotonic() - started, 1)
+    with open(timing_path, "w") as f:
+        json.dump(timing, f, indent=1, sort_keys=True)
+    report["seconds"] = round(sum(v for v in timing.values() if math.isfinite(v)), 1) if reused \
+        else round(time.monotonic() - started, 1)
+    report["redrawn_from_raw"] = reused
+    # The measuring run's date, machine and load: what a redraw must keep stating.
+    run_path = os.path.join(raw_dir, "run.json")
+    run_keys = ("date", "machine", "load_average_before", "load_average_after")
+    if reused and os.path.isfile(run_path):
+        redraw_commit = report["machine"]["commit"]
+        with open(run_path) as f:
+            report.update(json.load(f))
+        report["redrawn_at_commit"] = redraw_commit
+    else:
+        with open(run_path, "w") as f:
+            json.dump({k: report[k] for k in run_keys}, f, indent=1)
     report["load_average_after"] = list(os.getloadavg())
 
     with open(os.path.join(args.out, "report.json"), "w") as f:

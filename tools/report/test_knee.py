@@ -39,6 +39,12 @@ class KneeTest(unittest.TestCase):
         self.assertEqual(knee.knee(pts, "e", rule), "s2")
         self.assertEqual(knee.knee(pts, "e", dict(rule, limits={"t": 0.002})), "s4")
 
+    def test_a_cost_tie_goes_to_the_more_accurate_point(self):
+        pts = [pt("noisy-cheap", 10.0, 0.105), pt("accurate", 10.3, 0.100), pt("slow", 20, 0.099)]
+        rule = {"kind": "relative", "tolerance": 0.1}
+        self.assertEqual(knee.knee(pts, "e", rule), "accurate")
+        self.assertEqual(knee.knee(pts, "e", dict(rule, tie=0.0)), "noisy-cheap")
+
     def test_non_finite_points_are_left_out(self):
         pts = [pt("nan", 0.5, math.nan), {"label": "null", "ms": 0.1, "error": {"e": None}},
                pt("ok", 1, 0.2)]
