@@ -37,6 +37,9 @@ bool measureSrgb(const RunSettings& run, Section& s, std::string& error) {
   s.knee.kind = "absolute";
   s.knee.bound = 0.5;
   s.defaultLabel = "fast";
+  s.defaultReason = "this native section cannot see what the fast curve is for: in the browser "
+                    "(SwiftShader) pow() costs an exp2 and a log2 per channel, which llvmpipe "
+                    "vectorises away (the browser measurement is in docs/srgb.md)";
 
   const int samples = 2000000;
   double worst = 0;

@@ -12,7 +12,9 @@ below what the metric resolves (an exact reference point). `limits` (optional) b
 metrics a knee must also keep: {"temporal": 0.002} leaves out points that flicker more.
 
 Costs within `tie` (default 5 %) of the cheapest acceptable point are a tie, which the more
-accurate point wins: timing noise must not pick between settings that cost the same.
+accurate point wins: timing noise must not pick between settings that cost the same. Among
+those, errors within `tie` of the most accurate one are equivalent too, and the shipped
+default, when it is one of them, stays the knee: a default is not moved for noise.
 """
 
 import math
@@ -59,7 +61,7 @@ def within_limits(point, rule):
     return all(value(point, m) <= bound for m, bound in rule.get("limits", {}).items())
 
 
-def knee(points, metric, rule):
+def knee(points, metric, rule, default=None):
     """The label of the knee point, or None when no point qualifies. With `limits`, the front
     and the best error are taken over the points within them."""
     allowed = [p for p in points if within_limits(p, rule)]
@@ -68,8 +70,16 @@ def knee(points, metric, rule):
     if not acceptable:
         return None
     cheapest = acceptable[0]["ms"]
-    tied = [p for p in acceptable if p["ms"] <= cheapest * (1.0 + rule.get("tie", DEFAULT_TIE))]
-    return min(tied, key=lambda p: (p["error"][metric], p["ms"]))["label"]
+    tie = rule.get("tie", DEFAULT_TIE)
+    # The tie is judged among all allowed points, not only the front: a default a hair slower
+    # or a hair less accurate than a front point is still its equal.
+    tied = [p for p in allowed if usable(p, metric) and p["error"][metric] <= limit and
+            p["ms"] <= cheapest * (1.0 + tie)]
+    best = min(tied, key=lambda p: (p["error"][metric], p["ms"]))
+    for p in tied:
+        if p["label"] == default and p["error"][metric] <= best["error"][metric] * (1.0 + tie):
+            return default
+    return best["label"]
 
 
 def describe_rule(metric, rule):
@@ -82,6 +92,7 @@ def describe_rule(metric, rule):
         text += " (plus %g, below which the metric does not resolve)" % rule["floor"]
     for m, bound in rule.get("limits", {}).items():
         text += ", among the points whose %s error is at most %g" % (m, bound)
-    text += "; costs within %g %% of it count as a tie, won by the more accurate point" % (
+    text += ("; costs within %g %% of it count as a tie, won by the more accurate point, and the "
+             "default stands among points that tie on cost and on error") % (
         100.0 * rule.get("tie", DEFAULT_TIE))
     return text

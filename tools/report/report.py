@@ -135,7 +135,7 @@ def merge(name, per_api):
         section["by_api"][api] = {
             "points": s["points"],
             "front": front,
-            "knee": knee.knee(s["points"], s["metric"], s["rule"]),
+            "knee": knee.knee(s["points"], s["metric"], s["rule"], s["default"]),
             "seconds": s["_seconds"],
         }
     section["points"] = first["points"]

@@ -45,6 +45,13 @@ class KneeTest(unittest.TestCase):
         self.assertEqual(knee.knee(pts, "e", rule), "accurate")
         self.assertEqual(knee.knee(pts, "e", dict(rule, tie=0.0)), "noisy-cheap")
 
+    def test_the_default_stands_among_equals(self):
+        pts = [pt("s4 bias 0.005", 36.6, 0.0298), pt("s4", 35.6, 0.0299), pt("s16", 55, 0.0304)]
+        rule = {"kind": "relative", "tolerance": 0.1}
+        self.assertEqual(knee.knee(pts, "e", rule), "s4 bias 0.005")
+        self.assertEqual(knee.knee(pts, "e", rule, default="s4"), "s4")
+        self.assertEqual(knee.knee(pts, "e", rule, default="s16"), "s4 bias 0.005")
+
     def test_non_finite_points_are_left_out(self):
         pts = [pt("nan", 0.5, math.nan), {"label": "null", "ms": 0.1, "error": {"e": None}},
                pt("ok", 1, 0.2)]
