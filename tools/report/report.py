@@ -261,6 +261,7 @@ def main():
     report["seconds"] = round(sum(v for v in timing.values() if math.isfinite(v)), 1) if reused \
         else round(time.monotonic() - started, 1)
     report["redrawn_from_raw"] = reused
+    report["load_average_after"] = list(os.getloadavg())
     # The measuring run's date, machine and load: what a redraw must keep stating.
     run_path = os.path.join(raw_dir, "run.json")
     run_keys = ("date", "machine", "load_average_before", "load_average_after")
@@ -272,7 +273,6 @@ def main():
     else:
         with open(run_path, "w") as f:
             json.dump({k: report[k] for k in run_keys}, f, indent=1)
-    report["load_average_after"] = list(os.getloadavg())
 
     with open(os.path.join(args.out, "report.json"), "w") as f:
         json.dump(report, f, indent=1, sort_keys=False, allow_nan=False,
