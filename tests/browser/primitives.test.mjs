@@ -125,7 +125,12 @@ for (const vis of ["lit", "ao"]) {
       const golden = readPng(join(root, "tests", "goldens", `ssao_${vis}_gles.png`));
       const cmp = compare(captured, golden, kMaxChannel);
       assert.ok(cmp.sameSize);
-      assert.ok(cmp.fraction <= kMaxFraction,
+      // The AO view shows the raw estimate of 4 kernel points (the default), each worth half the
+      // AO at intensity 2: where the rasterisers disagree on a silhouette, a neighbour's sample
+      // flips and moves its AO by a large step. Measured at 4 points: 0.67% of pixels by more
+      // than 4 (max 66); 1% leaves room, and a missing occluder changes several percent.
+      const maxFraction = vis === "ao" ? 0.01 : kMaxFraction;
+      assert.ok(cmp.fraction <= maxFraction,
                 `WebGL2 ssao ${vis} vs GLES golden: ${(cmp.fraction * 100).toFixed(2)}% differ by more ` +
                 `than ${kMaxChannel} (max ${cmp.max}); see ${outDir}`);
     } finally {
