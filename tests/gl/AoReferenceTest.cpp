@@ -69,15 +69,21 @@ TEST(AoReference, OpenFloorIsUnoccludedAndACreaseIsDark) {
   EXPECT_GE(darkest, 0.0f);
 }
 
+// The AO-only view at the reference's radius, the options every comparison starts from.
+EngineOptions aoView() {
+  EngineOptions o = test::optionsUnderTest(kW, kH, 1);
+  o.renderPath = RenderPath::DeferredSsao;
+  o.visMode = VisMode::Ao;
+  o.ssao.radius = 1.0f;
+  return o;
+}
+
 TEST(AoReference, SsaoFollowsTheRayTracedReference) {
   const AoReferenceImage ref = reference(true, 1.0f);
   for (int samples : {16, 64}) {
     SCOPED_TRACE(samples);
-    EngineOptions o = test::optionsUnderTest(kW, kH, 1);
-    o.renderPath = RenderPath::DeferredSsao;
-    o.visMode = VisMode::Ao;
+    EngineOptions o = aoView();
     o.ssao.samples = samples;
-    o.ssao.radius = 1.0f;
     const test::Capture c = test::runHeadless(o, [](Scene& s) { floorScene(s, true); });
     ASSERT_EQ(c.exitCode, 0) << c.error;
     const AoError e = compareAo(ref, c.image.pixels, c.image.width, c.image.height);
@@ -104,11 +110,8 @@ TEST(AoReference, HorizonEstimatorIsCloserThanTheHemisphere) {
   const AoReferenceImage ref = reference(true, 1.0f);
   AoError errors[2];
   for (AoEstimator estimator : {AoEstimator::Hemisphere, AoEstimator::Horizon}) {
-    EngineOptions o = test::optionsUnderTest(kW, kH, 1);
-    o.renderPath = RenderPath::DeferredSsao;
-    o.visMode = VisMode::Ao;
+    EngineOptions o = aoView();
     o.ssao.estimator = estimator;
-    o.ssao.radius = 1.0f;
     const test::Capture c = test::runHeadless(o, [](Scene& s) { floorScene(s, true); });
     ASSERT_EQ(c.exitCode, 0) << c.error;
     AoError& e = errors[estimator == AoEstimator::Horizon];
