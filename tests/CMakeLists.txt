@@ -7,10 +7,12 @@ add_executable(teardrop_unit_tests
   unit/CityGeneratorTest.cpp
   unit/FontAtlasTest.cpp
   unit/FPSControllerTest.cpp
+  unit/FuzzRegressionTest.cpp
   unit/InputTest.cpp
   unit/JsonReaderTest.cpp
   unit/DdsTest.cpp
   unit/GBufferEncodingTest.cpp
+  unit/ImageTest.cpp
   unit/MaterialTest.cpp
   unit/MeshCacheTest.cpp
   unit/ObjCorpusTest.cpp

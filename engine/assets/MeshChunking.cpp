@@ -21,6 +21,14 @@ uint32_t spreadBits(uint32_t v) {
 
 // Sorts (key << 32 | triangle) values by key: two 16-bit LSD radix passes over the key.
 void radixSortByKey(LargeVector<uint64_t>& values, LargeVector<uint64_t>& scratch) {
+  // Each pass clears and sums 65537 counters (512 KiB), which costs more than sorting a few
+  // thousand values outright (small shapes, and every fuzz input). The order is the same: the
+  // values start in triangle order, so the stable passes leave ties by triangle, as the
+  // whole-value comparison does.
+  if (values.size() < 4096) {
+    std::sort(values.begin(), values.end());
+    return;
+  }
   scratch.resize(values.size());
   std::vector<size_t> count(65537);
   for (int shift = 32; shift < 64; shift += 16) {

@@ -34,15 +34,57 @@ bool fileExists(const std::string& path) {
 
 // tinyobjloader reads through an istream; this one reads the mapped file in place, and lets
 // the callbacks see where the parser is (for line numbers and the lines the callback API
-// skips, like `s`) and stop it early on an error.
+// skips, like `s`) and stop it early on an error. tinyobjloader copies each whole line into a
+// std::string before parsing it, so lines are bounded: the get area is at most `maxLine` + 1
+// bytes and ends just after a line break ('\n', or '\r' for old Mac files), so no line in it
+// is longer; a stretch of `maxLine` + 1 bytes without a break stops the parse, and
+// overlongLine() says where that line starts. One window covers many lines: the bound costs
+// a backward scan per window, not a call per line.
 class MemoryStreambuf : public std::streambuf {
  public:
-  MemoryStreambuf(const char* begin, size_t size) {
+  MemoryStreambuf(const char* begin, size_t size, size_t maxLine)
+      : end_(begin + size), maxLine_(maxLine) {
     char* b = const_cast<char*>(begin);  // read-only: std::streambuf only reads the get area
-    setg(b, b, b + size);
+    setg(b, b, b);
   }
   const char* position() const { return gptr(); }
-  void stop() { setg(egptr(), egptr(), egptr()); }
+  void stop() {
+    stopped_ = true;
+    char* e = const_cast<char*>(end_);
+    setg(e, e, e);
+  }
+  const char* overlongLine() const { return overlong_; }
+
+ protected:
+  int_type underflow() override {
+    const char* from = gptr();
+    if (stopped_ || from >= end_) return traits_type::eof();
+    const char* windowEnd = end_;  // the rest is no longer than a line may be
+    if (size_t(end_ - from) > maxLine_) {
+      windowEnd = lastBreakAfter(from, from + maxLine_ + 1, '\n');
+      if (!windowEnd) windowEnd = lastBreakAfter(from, from + maxLine_ + 1, '\r');
+      if (!windowEnd) {
+        overlong_ = from;
+        stop();
+        return traits_type::eof();
+      }
+    }
+    setg(const_cast<char*>(from), const_cast<char*>(from), const_cast<char*>(windowEnd));
+    return traits_type::to_int_type(*from);
+  }
+
+ private:
+  // Just after the last `c` in [from, to), or null.
+  static const char* lastBreakAfter(const char* from, const char* to, char c) {
+    for (const char* p = to; p > from; --p)
+      if (p[-1] == c) return p;
+    return nullptr;
+  }
+
+  const char* end_;
+  size_t maxLine_;
+  bool stopped_ = false;
+  const char* overlong_ = nullptr;
 };
 
 // A unique vertex: indices into the file's arrays. vn < -1 means "normal generated", with
@@ -105,8 +147,20 @@ struct ObjParse {
   uint32_t faceCounter = 0;
   ObjLoadReport report;
 
-  size_t lineOf(const char* at) const {
-    return size_t(std::count(begin, std::max(begin, std::min(at, begin + size)), '\n')) + 1;
+  // Line numbers for messages, counted on from the last one asked for: the parser only goes
+  // forward, and counting from the start each time made a file with a warning on every line
+  // (an unknown `usemtl` per line) quadratic: 80000 such lines took minutes.
+  const char* countedTo = nullptr;
+  size_t countedLines = 1;
+  size_t lineOf(const char* at) {
+    at = std::max(begin, std::min(at, begin + size));
+    if (!countedTo || at < countedTo) {
+      countedTo = begin;
+      countedLines = 1;
+    }
+    countedLines += size_t(std::count(countedTo, at, '\n'));
+    countedTo = at;
+    return countedLines;
   }
   // The start of the line the parser just finished.
   const char* lastLineStart() const {
@@ -313,9 +367,17 @@ class RecordingMaterialReader : public tinyobj::MaterialReader {
                   std::map<std::string, int>* map, std::string* warn,
                   std::string* err) override {
     const size_t before = materials->size();
+    const std::string file = p_.folder + name;
+    // tinyobjloader reads whatever opens, and a device never ends: `mtllib ../../dev/zero`
+    // grew one line until memory ran out. Only regular files are material libraries.
+    if (!fileExists(file)) {
+      p_.warnings += file + ": cannot read the material library (not found, or not a regular "
+                            "file); its materials use the default\n";
+      if (err) err->clear();
+      return false;
+    }
     std::string w, e;
     const bool ok = inner_(name, materials, map, &w, &e);
-    const std::string file = p_.folder + name;
     if (!ok) {
       p_.warnings += file + ": cannot read the material library (" +
                      (e.empty() ? std::string("not found") : trim(e)) +
@@ -446,7 +508,7 @@ bool loadObjBytes(const char* data, size_t size, const std::string& path,
   p.positions.reserve(p.size / 48);
   p.head.reserve(p.size / 48);
 
-  MemoryStreambuf buf(p.begin, p.size);
+  MemoryStreambuf buf(p.begin, p.size, options.maxLineBytes);
   p.buf = &buf;
   std::istream in(&buf);
   tinyobj::callback_t cb;
@@ -501,6 +563,12 @@ bool loadObjBytes(const char* data, size_t size, const std::string& path,
   tinyobj::LoadObjWithCallback(in, cb, &p, mtlReader, &warn, &err);
   p.report.parseMs = msSince(parseStart);
   if (mapping) mapping->releaseBefore(size);  // the text is parsed: its pages can go
+  if (const char* line = buf.overlongLine()) {
+    error = path + ":" + std::to_string(p.lineOf(line)) + ": a line longer than " +
+            std::to_string(options.maxLineBytes) +
+            " bytes (ObjLoadOptions::maxLineBytes): not an OBJ file, or a corrupt one";
+    return false;
+  }
   if (!p.error.empty()) {
     error = p.error;
     return false;

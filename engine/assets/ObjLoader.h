@@ -22,6 +22,10 @@ struct ObjLoadOptions {
   // Tangents cost 16 B (4 B compact) per vertex: by default only shapes whose material has a
   // bump map get them.
   bool tangentsForAll = false;
+  // The parser holds a whole line in memory (and a face line's corners besides), so a line
+  // is bounded: a 200 MB line with no line break is a corrupt file, not a model. 1 MiB is
+  // over a hundred thousand corners on one face, far past what exporters write.
+  size_t maxLineBytes = size_t(1) << 20;
   ProgressCallback progress;
 };
 

@@ -11,7 +11,8 @@ namespace td::procedural {
 // Names: "clay" (warm diffuse), "porcelain" (white, sharp highlight), "bronze" (metallic,
 // coloured highlight and dark rim), "toon" (three flat bands).
 std::vector<std::string> matcapNames();
-std::shared_ptr<Texture> matcap(const std::string& name, int size = 256);
+constexpr int kMatcapSize = 256;  // texels per side
+std::shared_ptr<Texture> matcap(const std::string& name, int size = kMatcapSize);
 
 // A tangent-space normal map (Linear): `cells` x `cells` rounded studs on a flat plate, the
 // height field differentiated into normals. Also its height field as an image, for checks.

@@ -12,8 +12,26 @@ struct Image {
   const uint8_t* at(int x, int y) const { return &pixels[(static_cast<size_t>(y) * width + x) * 4]; }
 };
 
-// Loads PNG/JPG/BMP/TGA through stb_image as RGBA8. False with `error` naming the file.
-bool loadImage(const std::string& path, Image& out, std::string& error);
+// What an image header may claim before decoding is refused. Checked from the header alone
+// (stbi_info_from_memory), because a PNG or JPG of a few hundred bytes can claim 100000 x
+// 100000 pixels: 40 GB of RGBA8 that stb_image would try to allocate and fill.
+struct ImageLimits {
+  // The per-side limit of the DDS reader (engine/assets/Dds.cpp) and of GL_MAX_TEXTURE_SIZE on
+  // the drivers we run on; a larger image could not be uploaded as one texture anyway.
+  int maxSide = 16384;
+  // 64 Mpx = 256 MiB of RGBA8 (~340 MiB on the GPU with mips): an 8192 x 8192 texture, above
+  // anything the scenes use, and what a WebGL tab can still afford.
+  int64_t maxPixels = int64_t(1) << 26;
+};
+
+// Decodes PNG/JPG/BMP/TGA bytes through stb_image as RGBA8. False with `error` naming `name`
+// ("cannot decode image 'NAME': cause"), also when the header is over `limits`.
+bool decodeImage(const uint8_t* bytes, size_t size, const std::string& name, Image& out,
+                 std::string& error, const ImageLimits& limits = {});
+
+// Reads the file, then decodeImage with the path as the name.
+bool loadImage(const std::string& path, Image& out, std::string& error,
+               const ImageLimits& limits = {});
 
 // Writes a PNG atomically: to a temporary beside `path`, then renamed over it, so a failed
 // write never replaces a good file with a truncated one.

@@ -20,8 +20,15 @@ std::shared_ptr<const MappedFile> MappedFile::open(const std::string& path, std:
     return nullptr;
   }
   struct stat st{};
-  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    error = path + ": cannot read: " + (S_ISDIR(st.st_mode) ? "it is a directory" : std::strerror(errno));
+  if (fstat(fd, &st) != 0) {
+    error = path + ": cannot read: " + std::strerror(errno);
+    ::close(fd);
+    return nullptr;
+  }
+  // A device or pipe (/dev/zero) has no size to map and might never end: refused too.
+  if (!S_ISREG(st.st_mode)) {
+    error = path + ": cannot read: " +
+            (S_ISDIR(st.st_mode) ? "it is a directory" : "not a regular file (a device or a pipe)");
     ::close(fd);
     return nullptr;
   }

@@ -170,10 +170,11 @@ std::string child(const std::string& path, const std::string& key) {
 class SceneReader {
  public:
   SceneReader(std::string name, std::string baseFolder, const ModelLoadOptions& load,
-              SceneFileSettings& settings, std::string& error)
+              const SceneFileLimits& limits, SceneFileSettings& settings, std::string& error)
       : name_(std::move(name)),
         base_(std::move(baseFolder)),
         load_(load),
+        limits_(limits),
         settings_(settings),
         error_(error) {}
 
@@ -217,6 +218,25 @@ class SceneReader {
   }
   bool section(const JsonValue& v, const std::string& path) {
     return v.isObject() || typeError(v, path, "an object");
+  }
+  // Counts what the file generates against its budget before it is made, so a file over
+  // SceneFileLimits costs nothing.
+  bool charge(const JsonValue& at, const std::string& path, const char* what, int64_t amount,
+              int64_t budget, int64_t& used) {
+    if (amount <= budget - used) {
+      used += amount;
+      return true;
+    }
+    return fail(at, path,
+                "the file's generated " + std::string(what) + " would reach " +
+                    std::to_string(used + amount) + ", over the budget of " +
+                    std::to_string(budget) + " (SceneFileLimits)");
+  }
+  bool texels(const JsonValue& at, const std::string& path, int size) {
+    return charge(at, path, "texels", int64_t(size) * size, limits_.generatedTexels, texelsUsed_);
+  }
+  bool vertices(const JsonValue& at, const std::string& path, int64_t count) {
+    return charge(at, path, "vertices", count, limits_.generatedVertices, verticesUsed_);
   }
 
   // Optional members: an absent key leaves `out` as it is; a present one must be right.
@@ -330,6 +350,8 @@ class SceneReader {
 
   std::string name_, base_;
   ModelLoadOptions load_;
+  SceneFileLimits limits_;
+  int64_t texelsUsed_ = 0, verticesUsed_ = 0;
   SceneFileSettings& settings_;
   std::string& error_;
   std::string object_;  // the object being read, for messages
@@ -525,7 +547,8 @@ bool SceneReader::texture(const JsonValue& v, const std::string& path, ColorSpac
     if (!section(*c, cpath)) return false;
     checkKeys(*c, cpath, {"size", "cells", "colors"});
     int size = 64, cells = 8;
-    if (!integer(*c, "size", cpath, size, 1, 4096) || !integer(*c, "cells", cpath, cells, 1, size))
+    if (!integer(*c, "size", cpath, size, 1, 4096) ||
+        !integer(*c, "cells", cpath, cells, 1, size) || !texels(*c, cpath, size))
       return false;
     glm::u8vec4 a(255), b(0, 0, 0, 255);
     if (const JsonValue* colors = c->find("colors")) {
@@ -542,6 +565,7 @@ bool SceneReader::texture(const JsonValue& v, const std::string& path, ColorSpac
     const auto names = procedural::matcapNames();
     if (!m->isString() || std::find(names.begin(), names.end(), m->asString()) == names.end())
       return fail(*m, path + ".matcap", "expected one of the generated matcaps: " + joined(names));
+    if (!texels(*m, path + ".matcap", procedural::kMatcapSize)) return false;
     out = procedural::matcap(m->asString());
     return true;
   } else if (const JsonValue* s = v.find("normal_studs")) {
@@ -550,7 +574,8 @@ bool SceneReader::texture(const JsonValue& v, const std::string& path, ColorSpac
     if (!section(*s, spath)) return false;
     checkKeys(*s, spath, {"size", "cells"});
     int size = 256, cells = 4;
-    if (!integer(*s, "size", spath, size, 8, 4096) || !integer(*s, "cells", spath, cells, 1, 64))
+    if (!integer(*s, "size", spath, size, 8, 4096) || !integer(*s, "cells", spath, cells, 1, 64) ||
+        !texels(*s, spath, size))
       return false;
     out = procedural::studNormalMap(size, cells);
     return true;
@@ -739,7 +764,8 @@ bool SceneReader::mesh(const JsonValue& v, const std::string& path, ObjectSpec& 
     float radius = 0.5f;
     int segments = 32, rings = 16;
     if (!positive(v, "radius", path, radius) || !integer(v, "segments", path, segments, 3, 4096) ||
-        !integer(v, "rings", path, rings, 2, 4096) || !gridOk(segments, rings))
+        !integer(v, "rings", path, rings, 2, 4096) || !gridOk(segments, rings) ||
+        !vertices(v, path, int64_t(segments + 1) * (rings + 1)))
       return false;
     shape = primitives::uvSphere(radius, segments, rings);
   } else if (primitive == "torus") {
@@ -750,7 +776,8 @@ bool SceneReader::mesh(const JsonValue& v, const std::string& path, ObjectSpec& 
     if (!positive(v, "major_radius", path, major) || !positive(v, "minor_radius", path, minor) ||
         !integer(v, "major_segments", path, majorSegments, 3, 4096) ||
         !integer(v, "minor_segments", path, minorSegments, 3, 4096) ||
-        !gridOk(majorSegments, minorSegments))
+        !gridOk(majorSegments, minorSegments) ||
+        !vertices(v, path, int64_t(majorSegments + 1) * (minorSegments + 1)))
       return false;
     shape = primitives::torus(major, minor, majorSegments, minorSegments);
   } else if (primitive == "cylinder") {
@@ -758,7 +785,8 @@ bool SceneReader::mesh(const JsonValue& v, const std::string& path, ObjectSpec& 
     float radius = 0.5f, height = 1.0f;
     int segments = 32;
     if (!positive(v, "radius", path, radius) || !positive(v, "height", path, height) ||
-        !integer(v, "segments", path, segments, 3, 1 << 20))
+        !integer(v, "segments", path, segments, 3, 1 << 20) ||
+        !vertices(v, path, 4 * int64_t(segments) + 6))  // the side's grid and two capped fans
       return false;
     shape = primitives::cylinder(radius, height, segments);
   } else {
@@ -996,6 +1024,24 @@ bool SceneReader::resolveParents() {
     }
     for (int k : walk) state[size_t(k)] = 2;
   }
+  // Ancestors per object, from the root down (each walk stops at one already counted).
+  std::vector<int> depth(specs_.size(), -1);
+  for (size_t start = 0; start < specs_.size(); ++start) {
+    std::vector<int> walk;
+    for (int j = int(start); j >= 0 && depth[size_t(j)] < 0; j = specs_[size_t(j)].parent)
+      walk.push_back(j);
+    for (auto it = walk.rbegin(); it != walk.rend(); ++it) {
+      const int parent = specs_[size_t(*it)].parent;
+      depth[size_t(*it)] = parent < 0 ? 0 : depth[size_t(parent)] + 1;
+      if (depth[size_t(*it)] > limits_.parentDepth) {
+        const ObjectSpec& deep = specs_[size_t(*it)];
+        object_ = deep.name;
+        return fail(*deep.parentAt, child(deep.path, "parent"),
+                    "more than " + std::to_string(limits_.parentDepth) +
+                        " ancestors (SceneFileLimits::parentDepth)");
+      }
+    }
+  }
   object_.clear();
   return true;
 }
@@ -1114,21 +1160,23 @@ std::vector<std::string> applySceneFileSettings(const SceneFileSettings& s, Scen
 
 bool loadSceneText(std::string_view text, const std::string& nameForErrors,
                    const std::string& baseFolder, Scene& scene, SceneFileSettings& settings,
-                   std::string& error, const ModelLoadOptions& load) {
+                   std::string& error, const ModelLoadOptions& load,
+                   const SceneFileLimits& limits) {
   settings = SceneFileSettings{};
   JsonValue root;
   if (!parseJson(text, root, error, nameForErrors)) return false;
-  SceneReader reader(nameForErrors, baseFolder, load, settings, error);
+  SceneReader reader(nameForErrors, baseFolder, load, limits, settings, error);
   return reader.read(root) && reader.build(scene);
 }
 
 bool loadSceneFile(const std::string& path, Scene& scene, SceneFileSettings& settings,
-                   std::string& error, const ModelLoadOptions& load) {
+                   std::string& error, const ModelLoadOptions& load,
+                   const SceneFileLimits& limits) {
   settings = SceneFileSettings{};
   JsonValue root;
   if (!readJsonFile(path, root, error)) return false;
-  SceneReader reader(path, std::filesystem::path(path).parent_path().string(), load, settings,
-                     error);
+  SceneReader reader(path, std::filesystem::path(path).parent_path().string(), load, limits,
+                     settings, error);
   return reader.read(root) && reader.build(scene);
 }
 

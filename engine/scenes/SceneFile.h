@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -36,6 +37,19 @@ struct SceneFileSettings {
   std::vector<ObjLoadReport> models;  // one per model file loaded, in file order
 };
 
+// What one file may ask for. Generated meshes and textures, summed over all its objects: each
+// primitive and generated texture has its own bound (4 M vertices, 4096 x 4096 texels), but a
+// file could ask for the largest in every object, gigabytes from kilobytes; over a budget is
+// an error naming the object. Models and texture files are bounded by their own size instead.
+struct SceneFileLimits {
+  int64_t generatedVertices = int64_t(1) << 23;  // 8 M: twice the largest single primitive
+  int64_t generatedTexels = int64_t(1) << 26;    // 64 M: ImageLimits::maxPixels, four 4096^2
+  // How long a chain of parents may be: Transform::worldMatrix recurses up it and setParent
+  // walks it, so a file of 100000 chained objects would load in quadratic time and then
+  // recurse 100000 deep.
+  int parentDepth = 1024;
+};
+
 // Before the engine starts: copies what the file set into `options`, as the command-line
 // flags --renderer, --vis, --gbuffer, --ao-samples and --ao-radius would.
 void applySceneFileSettings(const SceneFileSettings& settings, EngineOptions& options);
@@ -57,13 +71,15 @@ std::vector<std::string> applySceneFileSettings(const SceneFileSettings& setting
 // before the scene is touched, so a bad file leaves the scene as it was; only a script
 // factory failing (bad script parameters) can leave the objects built so far behind.
 bool loadSceneFile(const std::string& path, Scene& scene, SceneFileSettings& settings,
-                   std::string& error, const ModelLoadOptions& load = {});
+                   std::string& error, const ModelLoadOptions& load = {},
+                   const SceneFileLimits& limits = {});
 
 // The same for text in memory (the browser page): `nameForErrors` names it in messages and
 // relative paths resolve against `baseFolder` ("" = the working directory).
 bool loadSceneText(std::string_view text, const std::string& nameForErrors,
                    const std::string& baseFolder, Scene& scene, SceneFileSettings& settings,
-                   std::string& error, const ModelLoadOptions& load = {});
+                   std::string& error, const ModelLoadOptions& load = {},
+                   const SceneFileLimits& limits = {});
 
 // Scripts in scene files are made by name: a factory adds its Script to the object, reading
 // its parameters from `params` (the script's JSON object, "type" included). False with `error`

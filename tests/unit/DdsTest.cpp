@@ -289,6 +289,13 @@ TEST(Dds, RejectsMipCountBeyondTheFullChain) {
   expectRejected(rawDds(h, pattern(64, 0)), "mip count 5 exceeds the full chain of 4");
 }
 
+TEST(Dds, AHeaderClaiming2To31MipsIsRefusedBeforeReadingAnyLevel) {
+  RawHeader h = dxt1(16384, 16384);  // the largest size: a chain of 15 levels
+  h.flags |= DDSD_MIPMAPCOUNT;
+  h.mipCount = 0x80000000u;
+  expectRejected(rawDds(h), "mip count 2147483648 exceeds the full chain of 15 levels");
+}
+
 TEST(Dds, RejectsDx10Header) {
   RawHeader h = dxt1(4, 4);
   h.fourCC = fourCC("DX10");

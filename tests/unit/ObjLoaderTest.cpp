@@ -354,5 +354,67 @@ TEST(ObjLoaderSmoothing, GroupsShareGeneratedNormalsAndOffFacets) {
   EXPECT_NEAR(glm::length(n), 1.0f, 1e-5f);
 }
 
+// The line bound (ObjLoadOptions::maxLineBytes): a file that never breaks its line is refused
+// after reading one limit's worth, not copied whole into the parser's line buffer.
+TEST(ObjLoaderBounds, ALineWithoutABreakPastTheLimitIsRefusedNamingTheLine) {
+  const std::string text = "v 0 0 0\nv 1 0 0\n# " + std::string((size_t(2) << 20), 'x');
+  PackedMesh mesh;
+  std::string error;
+  EXPECT_FALSE(loadObjFromMemory(text.data(), text.size(), "long.obj", {}, mesh, error));
+  EXPECT_EQ(error, "long.obj:3: a line longer than 1048576 bytes (ObjLoadOptions::maxLineBytes): "
+                   "not an OBJ file, or a corrupt one");
+}
+
+TEST(ObjLoaderBounds, LinesUpToTheLimitLoadWhateverTheirLineBreak) {
+  ObjLoadOptions options;
+  options.maxLineBytes = 16;
+  PackedMesh mesh;
+  std::string error;
+  // Old Mac files break lines with '\r' alone; Windows ones with "\r\n".
+  for (const std::string text : {"v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3\r",
+                                 "v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3",
+                                 "v 0 0 0\nv 1 0 0\nv 0 1 0\nf  1  2   3   \n"}) {
+    ASSERT_TRUE(loadObjFromMemory(text.data(), text.size(), "short.obj", options, mesh, error))
+        << error;
+    EXPECT_EQ(mesh.triangleCount(), 1u);
+  }
+  const std::string longer = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3 # seventeen+\n";
+  EXPECT_FALSE(loadObjFromMemory(longer.data(), longer.size(), "short.obj", options, mesh, error));
+  EXPECT_EQ(error.rfind("short.obj:4: a line longer than 16 bytes", 0), 0u) << error;
+}
+
+TEST(ObjLoaderBounds, AWarningOnEveryLineNamesEachLineAndStaysLinear) {
+  // Line numbers were counted from the file's start for every message: 80000 unknown
+  // `usemtl` lines took minutes. They are counted on from the previous message now.
+  std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+  const int n = 50000;
+  for (int i = 0; i < n; ++i) text += "usemtl nothing\n";
+  text += "f 1 2 3\n";
+  PackedMesh mesh;
+  ObjLoadReport report;
+  std::string error;
+  ASSERT_TRUE(loadObjFromMemory(text.data(), text.size(), "m.obj", {}, mesh, error, &report))
+      << error;
+  EXPECT_EQ(report.warnings.rfind("m.obj:4: usemtl 'nothing'", 0), 0u);
+  EXPECT_NE(report.warnings.find("m.obj:" + std::to_string(3 + n) + ": usemtl 'nothing'"),
+            std::string::npos);
+}
+
+TEST(ObjLoaderBounds, AMaterialLibraryThatIsADeviceIsNotRead) {
+  // tinyobjloader read /dev/zero as one endless line; now it is a warning like a missing file.
+  const std::string path =
+      writeTemp("devzero.obj", "mtllib ../../../../../../../../../dev/zero\nv 0 0 0\nv 1 0 0\n"
+                               "v 0 1 0\nf 1 2 3\n");
+  PackedMesh mesh;
+  ObjLoadReport report;
+  std::string error;
+  ASSERT_TRUE(loadObjPacked(path, {}, mesh, error, &report)) << error;
+  EXPECT_EQ(mesh.triangleCount(), 1u);
+  EXPECT_NE(report.warnings.find("dev/zero: cannot read the material library (not found, or not "
+                                 "a regular file)"),
+            std::string::npos)
+      << report.warnings;
+}
+
 }  // namespace
 }  // namespace td

@@ -620,5 +620,71 @@ TEST(SceneFile, CityJsonLoadsTheGeneratedCity) {
   fs::remove_all(dir);
 }
 
+// The bounds on what a file can ask for (the fuzz target's findings stay fixed here).
+TEST(SceneFileBounds, NestingAMillionDeepIsAnErrorNotAStackOverflow) {
+  Scene scene;
+  const std::string arrays(1000000, '[');
+  EXPECT_EQ(load(arrays, scene).error,
+            "test.json:1:257: nesting deeper than 256 arrays and objects");
+  std::string objects;
+  for (int i = 0; i < 1000000; ++i) objects += "{\"a\":";
+  EXPECT_NE(load(objects, scene).error.find("nesting deeper than 256"), std::string::npos);
+  EXPECT_TRUE(scene.objects().empty());
+}
+
+TEST(SceneFileBounds, GeneratedMeshesAndTexturesOverTheFilesBudgetAreRefusedNamingTheObject) {
+  SceneFileLimits limits;
+  limits.generatedVertices = 1000;
+  limits.generatedTexels = 64 * 64 * 2;
+  const auto error = [&](const std::string& json) {
+    Scene scene;
+    SceneFileSettings settings;
+    std::string e;
+    EXPECT_FALSE(loadSceneText(json, "test.json", "", scene, settings, e, noCache(), limits));
+    EXPECT_TRUE(scene.objects().empty());  // refused before anything is built
+    return e;
+  };
+  // 31 x 17 grid points = 527 vertices each: the second sphere would make 1054.
+  const std::string sphere = R"({"mesh": {"primitive": "sphere", "segments": 30, "rings": 16}})";
+  EXPECT_EQ(error(R"({"objects": [)" + sphere + ", " + sphere + "]}"),
+            "test.json:1:87: objects[1].mesh: the file's generated vertices would reach 1054, "
+            "over the budget of 1000 (SceneFileLimits)");
+  const std::string checker = R"({"mesh": {"primitive": "cube"}, "material": {"type": "basic",
+      "texture": {"checker": {"size": 64}}}})";
+  EXPECT_NE(error(R"({"objects": [)" + checker + ", " + checker + ", " + checker + "]}")
+                .find("objects[2].material.texture.checker: the file's generated texels would "
+                      "reach 12288, over the budget of 8192"),
+            std::string::npos);
+  // Within the budget the same objects load.
+  Scene scene;
+  SceneFileSettings settings;
+  std::string e;
+  EXPECT_TRUE(loadSceneText(R"({"objects": [)" + sphere + ", " + checker + "]}", "test.json", "",
+                            scene, settings, e, noCache(), limits))
+      << e;
+}
+
+TEST(SceneFileBounds, ParentChainsDeeperThanTheLimitAreRefusedNamingTheObject) {
+  const auto chain = [](int n) {
+    std::string json = R"({"objects": [{"name": "o0"})";
+    for (int i = 1; i < n; ++i)
+      json += R"(, {"name": "o)" + std::to_string(i) + R"(", "parent": "o)" +
+              std::to_string(i - 1) + "\"}";
+    return json + "]}";
+  };
+  Scene scene;
+  // 1025 objects: the last has 1024 ancestors, the most SceneFileLimits allows by default.
+  const Loaded ok = load(chain(1025), scene);
+  EXPECT_TRUE(ok.ok) << ok.error;
+  Scene deeper;
+  const Loaded r = load(chain(1026), deeper);
+  EXPECT_FALSE(r.ok);
+  EXPECT_NE(r.error.find("objects[1025].parent (object 'o1025'): more than 1024 ancestors "
+                         "(SceneFileLimits::parentDepth)"),
+            std::string::npos)
+      << r.error;
+  EXPECT_TRUE(deeper.objects().empty());
+}
+
 }  // namespace
 }  // namespace td

@@ -1,0 +1,241 @@
+// Writes candidate seeds for every fuzz target into OUT/<target>/, made with the engine's own
+// code where the engine writes the format (PNG, .tdmesh, DDS) and stb_image_write (the
+// engine's image writer library) for BMP, TGA and JPG. ./teardrop fuzz --make-seeds runs it and
+// then minimises the candidates with libFuzzer's -merge into fuzz/corpus/ (see its README).
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <stb/stb_image_write.h>
+
+#include "assets/Dds.h"
+#include "assets/MeshCache.h"
+#include "assets/ObjLoader.h"
+#include "core/Image.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kModels = std::string(TEARDROP_TESTDATA_DIR) + "/obj/tinyobjloader-models";
+
+void writeBytes(const fs::path& path, const void* data, size_t size) {
+  std::ofstream(path, std::ios::binary)
+      .write(static_cast<const char*>(data), std::streamsize(size));
+}
+void writeText(const fs::path& path, const std::string& text) {
+  writeBytes(path, text.data(), text.size());
+}
+std::vector<uint8_t> readBytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// A small test card: every channel varies, so no encoder collapses it to a constant.
+std::vector<uint8_t> card(int w, int h, int comp) {
+  std::vector<uint8_t> px(size_t(w) * h * comp);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int c = 0; c < comp; ++c)
+        px[(size_t(y) * w + x) * comp + c] = uint8_t(x * 60 + y * 25 + c * 90);
+  return px;
+}
+
+void put32(std::vector<uint8_t>& b, size_t at, uint32_t v) {
+  for (int i = 0; i < 4; ++i) b[at + i] = uint8_t(v >> (8 * i));
+}
+void putBe32(std::vector<uint8_t>& b, size_t at, uint32_t v) {
+  for (int i = 0; i < 4; ++i) b[at + i] = uint8_t(v >> (24 - 8 * i));
+}
+
+bool objAndMtl(const fs::path& out) {
+  // The OBJ and MTL files of the tinyobjloader corpus (tests/data/obj, MIT, see its NOTICE).
+  fs::create_directories(out / "obj");
+  fs::create_directories(out / "mtl");
+  for (const auto& e : fs::directory_iterator(kModels)) {
+    const std::string ext = e.path().extension().string();
+    if (ext == ".obj") fs::copy_file(e.path(), out / "obj" / e.path().filename());
+    if (ext == ".mtl") fs::copy_file(e.path(), out / "mtl" / e.path().filename());
+  }
+  // The material the mtl target's triangle uses, with a texture of each kind and options.
+  writeText(out / "mtl" / "m0-textures.mtl",
+            "newmtl m0\nKa 0.1 0.1 0.1\nKd 0.8 0.7 0.6\nKs 0.5 0.5 0.5\nNs 32\nd 0.9\nillum 2\n"
+            "map_Kd -s 2 2 1 -o 0.5 0 0 diffuse.png\nmap_bump -bm 0.5 normal.png\n"
+            "map_d alpha.png\nnewmtl m1\nKd 1 0 0\nTr 0.2\n");
+  return true;
+}
+
+bool cache(const fs::path& out) {
+  fs::create_directories(out / "cache");
+  // Small models only (a few KiB each, under the target's max_len): the cube with and without
+  // tangents, and the Cornell box for several shapes and materials.
+  const std::pair<const char*, bool> models[] = {
+      {"cube", false}, {"cube", true}, {"cornell_box", false}};
+  for (const auto& [model, tangents] : models) {
+    for (const auto encoding : {td::VertexEncoding::Exact, td::VertexEncoding::Compact}) {
+      td::ObjLoadOptions options;
+      options.encoding = encoding;
+      options.tangentsForAll = tangents;
+      td::PackedMesh mesh;
+      td::ObjLoadReport report;
+      std::string error;
+      const std::string name = std::string(model) + (tangents ? "-tangents" : "") +
+                               (encoding == td::VertexEncoding::Compact ? "-compact" : "") +
+                               ".tdmesh";
+      if (!td::loadObjPacked(kModels + "/" + model + ".obj", options, mesh, error, &report) ||
+          !td::writeMeshCache((out / "cache" / name).string(), mesh, report, error)) {
+        std::fprintf(stderr, "fuzz_seeds: %s\n", error.c_str());
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+bool image(const fs::path& out) {
+  const fs::path dir = out / "image";
+  fs::create_directories(dir);
+  td::Image rgba;
+  rgba.width = rgba.height = 4;
+  rgba.pixels = card(4, 4, 4);
+  std::string error;
+  if (!td::writePng((dir / "rgba-4x4.png").string(), rgba, error)) {
+    std::fprintf(stderr, "fuzz_seeds: %s\n", error.c_str());
+    return false;
+  }
+  for (int comp = 1; comp <= 3; ++comp) {
+    const std::vector<uint8_t> px = card(3, 2, comp);
+    stbi_write_png((dir / ("comp" + std::to_string(comp) + "-3x2.png")).string().c_str(), 3, 2,
+                   comp, px.data(), 3 * comp);
+  }
+  const std::vector<uint8_t> rgb = card(4, 4, 3), rgba8 = card(8, 8, 4);
+  stbi_write_bmp((dir / "rgb-4x4.bmp").string().c_str(), 4, 4, 3, rgb.data());
+  stbi_write_bmp((dir / "rgba-4x4.bmp").string().c_str(), 4, 4, 4, rgba.pixels.data());
+  stbi_write_tga_with_rle = 0;
+  stbi_write_tga((dir / "raw-4x4.tga").string().c_str(), 4, 4, 4, rgba.pixels.data());
+  stbi_write_tga_with_rle = 1;
+  stbi_write_tga((dir / "rle-4x4.tga").string().c_str(), 4, 4, 3, rgb.data());
+  stbi_write_jpg((dir / "q50-8x8.jpg").string().c_str(), 8, 8, 4, rgba8.data(), 50);
+  // A dimension bomb: the 4x4 PNG's header claiming 100000 x 100000 (refused from the header).
+  std::vector<uint8_t> bomb = readBytes(dir / "rgba-4x4.png");
+  putBe32(bomb, 16, 100000);  // IHDR width, after the 8-byte signature and the chunk head
+  putBe32(bomb, 20, 100000);
+  writeBytes(dir / "bomb-100000x100000.png", bomb.data(), bomb.size());
+  return true;
+}
+
+bool dds(const fs::path& out) {
+  const fs::path dir = out / "dds";
+  fs::create_directories(dir);
+  const auto save = [&](const std::string& name, const std::vector<uint8_t>& bytes) {
+    writeBytes(dir / name, bytes.data(), bytes.size());
+  };
+  td::DdsImage rgba;
+  rgba.format = td::DdsFormat::RGBA8;
+  rgba.width = rgba.height = 4;
+  for (int s = 4; s >= 1; s /= 2) rgba.levels.push_back({s, s, card(s, s, 4)});
+  save("rgba8-4x4-mips.dds", td::encodeDds(rgba));
+  const std::pair<td::DdsFormat, const char*> bcs[] = {{td::DdsFormat::BC1, "bc1"},
+                                                       {td::DdsFormat::BC1A, "bc1a"},
+                                                       {td::DdsFormat::BC2, "bc2"},
+                                                       {td::DdsFormat::BC3, "bc3"}};
+  for (const auto& [format, name] : bcs) {
+    td::DdsImage bc;
+    bc.format = format;
+    bc.width = bc.height = 8;
+    const size_t block = format == td::DdsFormat::BC1 || format == td::DdsFormat::BC1A ? 8 : 16;
+    bc.levels.push_back({8, 8, card(int(block), 4, 1)});  // 2 x 2 blocks
+    for (int s = 4; s >= 1; s /= 2) bc.levels.push_back({s, s, card(int(block), 1, 1)});
+    save(std::string(name) + "-8x8-mips.dds", td::encodeDds(bc));
+  }
+  // 24-bit BGR with masks: the encoder writes 32-bit only, so its header is patched.
+  td::DdsImage one = rgba;
+  one.levels.resize(1);
+  one.levels[0].data.clear();
+  std::vector<uint8_t> bgr = td::encodeDds(one);
+  put32(bgr, 8, 0x1 | 0x2 | 0x4 | 0x8 | 0x1000);  // caps, height, width, pitch, pixel format
+  put32(bgr, 20, 4 * 3);
+  put32(bgr, 28, 0);
+  put32(bgr, 80, 0x40);  // DDPF_RGB, no alpha
+  put32(bgr, 88, 24);
+  put32(bgr, 92, 0x00ff0000);
+  put32(bgr, 96, 0x0000ff00);
+  put32(bgr, 100, 0x000000ff);
+  put32(bgr, 104, 0);
+  const std::vector<uint8_t> px = card(4, 4, 3);
+  bgr.insert(bgr.end(), px.begin(), px.end());
+  save("bgr24-4x4.dds", bgr);
+  // A header claiming 2^31 mip levels (refused: more than the full chain).
+  std::vector<uint8_t> mips = td::encodeDds(rgba);
+  put32(mips, 8, 0x1 | 0x2 | 0x4 | 0x1000 | 0x20000);
+  put32(mips, 28, 0x80000000u);
+  save("bomb-2e31-mips.dds", mips);
+  return true;
+}
+
+bool scene(const fs::path& out) {
+  const fs::path dir = out / "scene";
+  fs::create_directories(dir);
+  const fs::path scenes = fs::path(TEARDROP_TESTDATA_DIR) / ".." / ".." / "scenes";
+  fs::copy_file(scenes / "primitives.json", dir / "primitives.json");
+  // Each section the reader knows, small, so mutations reach every branch.
+  writeText(dir / "renderer.json",
+            R"({"version": 1, "background": "#102030", "renderer": {"path": "ssao", "vis": "ao",
+"gbuffer": "compact", "occlusion": "auto", "ssao": {"estimator": "horizon", "samples": 8,
+"slices": 2, "steps": 4, "radius": 0.5, "bias": 0.02, "intensity": 1}},
+"objects": [{"name": "cam", "camera": {"fov": 60, "near": 0.1, "far": 100,
+"renderer": {"path": "deferred", "vis": "normals"}}}]})");
+  writeText(dir / "materials.json",
+            R"({"objects": [
+{"name": "a", "mesh": {"primitive": "cube"},
+ "material": {"type": "matcap", "matcap": {"matcap": "clay"}}},
+{"name": "b", "parent": "a", "mesh": {"primitive": "plane"}, "material": {"type": "normal_mapped",
+ "normal_map": {"normal_studs": {"size": 16, "cells": 2}}, "normal_scale": 1,
+ "texture": {"file": "t.png", "color_space": "linear"}}},
+{"name": "c", "parent": "b",
+ "mesh": {"primitive": "torus", "major_segments": 6, "minor_segments": 3},
+ "material": {"type": "rim", "diffuse": {"linear": [1, 0.5, 0]}, "rim_color": [1, 1, 1, 0.5],
+ "rim_power": 2}},
+{"name": "d", "mesh": {"model": "m.obj", "compact": true}, "active": false},
+{"name": "e", "mesh": {"primitive": "cylinder", "segments": 5}, "material": {"type": "basic",
+ "texture": {"checker": {"size": 8, "cells": 2, "colors": ["#ff000080", [0, 1, 0, 1]]}}}}]})");
+  writeText(dir / "objects.json",
+            R"({"objects": [
+{"name": "l", "transform": {"quaternion": [0, 0, 0, 1], "scale": [1, 2, 3]},
+ "light": {"type": "point", "color": "#ffffff", "intensity": 2, "range": 5}},
+{"name": "s", "transform": {"look_at": [0, -1, 0], "up": [0, 0, 1], "scale": 2},
+ "light": {"type": "directional", "diffuse": [1, 1, 1], "specular": {"linear": 0.5}}},
+{"name": "t", "gui_text": {"text": "hi", "position": [8, 8], "size": 16, "color": [1, 1, 1, 1]},
+ "scripts": [{"type": "frame_time"},
+ {"type": "spin", "axis": [1, 0, 0], "degrees_per_second": 90}]},
+{"name": "w", "scripts": [{"type": "fps_controller", "max_speed": 4}]}]})");
+  // Parents that loop, and nesting past the reader's depth limit: both refused with a message.
+  writeText(dir / "cycle.json",
+            R"({"objects": [{"name": "a", "parent": "c"}, {"name": "b", "parent": "a"},
+{"name": "c", "parent": "b"}]})");
+  writeText(dir / "deep.json", std::string(300, '[') + std::string(300, ']'));
+  return true;
+}
+
+bool gltf(const fs::path& out) {
+  // The smallest valid glTF 2.0 asset, ready for when the loader exists.
+  fs::create_directories(out / "gltf");
+  writeText(out / "gltf" / "minimal.gltf", R"({"asset": {"version": "2.0"}})");
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: fuzz_seeds OUT_DIR (an empty or absent folder)\n");
+    return 2;
+  }
+  const fs::path out = argv[1];
+  fs::create_directories(out);
+  const bool ok = objAndMtl(out) && cache(out) && image(out) && dds(out) && scene(out) && gltf(out);
+  return ok ? 0 : 1;
+}
