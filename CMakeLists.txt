@@ -27,6 +27,18 @@ else()
   add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 endif()
 
+# AddressSanitizer + UBSan over the engine and its test suites (preset native-asan, run by
+# ./teardrop test in the GLES context). Any undefined behaviour aborts the test that reached it;
+# leaks are checked with the suppressions in tests/sanitizer/ (Mesa and EGL only, each with its
+# reason).
+option(TEARDROP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(TEARDROP_SANITIZE)
+  set(TEARDROP_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+      -fno-omit-frame-pointer)
+  add_compile_options(${TEARDROP_SANITIZE_FLAGS})
+  add_link_options(${TEARDROP_SANITIZE_FLAGS})
+endif()
+
 add_subdirectory(platform)
 add_subdirectory(engine)
 if(TEARDROP_WEB)

@@ -52,11 +52,31 @@ target_compile_definitions(teardrop_gl_tests PRIVATE
   TEARDROP_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes"
   TEARDROP_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   TEARDROP_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
-foreach(api gl gles)
+# The sanitizer build (TEARDROP_SANITIZE) runs the unit tests and the GLES context only: the
+# engine code under test is the same in every context, and the other runs double its time.
+if(TEARDROP_SANITIZE)
+  set(TEARDROP_TEST_APIS gles)
+else()
+  set(TEARDROP_TEST_APIS gl gles)
+endif()
+foreach(api ${TEARDROP_TEST_APIS})
   gtest_discover_tests(teardrop_gl_tests TEST_PREFIX "${api}."
                        PROPERTIES ENVIRONMENT "TEARDROP_API=${api}" LABELS "${api}"
                        DISCOVERY_TIMEOUT 60)
 endforeach()
+# SSAO against the ray-traced reference (Embree, bench/reference): built where Embree is
+# installed, which ./teardrop does (libembree-dev), so CI runs it.
+if(TARGET teardrop_ao_reference)
+  target_sources(teardrop_gl_tests PRIVATE gl/AoReferenceTest.cpp)
+  target_link_libraries(teardrop_gl_tests PRIVATE teardrop_ao_reference)
+else()
+  message(WARNING "Embree missing: the AO reference test is not built (apt-get install libembree-dev)")
+endif()
+
+if(TEARDROP_SANITIZE)
+  return()  # the rest are other contexts and whole programs, not more engine code
+endif()
+
 # The fallback paths, forced as on devices without the extensions. Two properties, not one
 # ENVIRONMENT list: gtest_discover_tests splits a list at its semicolons and drops all but the
 # first variable, which left these runs with every extension on.
@@ -90,15 +110,6 @@ foreach(api gl gles)
   add_test(NAME example.hello.${api} COMMAND teardrop-hello --headless --frames 3 --api ${api})
   set_tests_properties(example.hello.${api} PROPERTIES LABELS "example;${api}")
 endforeach()
-
-# SSAO against the ray-traced reference (Embree, bench/reference): built where Embree is
-# installed, which ./teardrop does (libembree-dev), so CI runs it.
-if(TARGET teardrop_ao_reference)
-  target_sources(teardrop_gl_tests PRIVATE gl/AoReferenceTest.cpp)
-  target_link_libraries(teardrop_gl_tests PRIVATE teardrop_ao_reference)
-else()
-  message(WARNING "Embree missing: the AO reference test is not built (apt-get install libembree-dev)")
-endif()
 
 # The native window on a virtual X display (xvfb-run; ./teardrop installs xvfb).
 find_program(XVFB_RUN xvfb-run)

@@ -1,6 +1,8 @@
 // Shared helpers for the browser tests: Debian's Chromium through playwright-core.
 import { execFileSync } from "node:child_process";
-import { readFileSync } from "node:fs";
+import { existsSync, readFileSync } from "node:fs";
+import { dirname, join } from "node:path";
+import { fileURLToPath } from "node:url";
 import { chromium } from "playwright-core";
 import { PNG } from "pngjs";
 
@@ -20,6 +22,15 @@ export async function launch() {
            "--disable-sync", "--no-first-run", "--disable-quic", "--use-angle=swiftshader",
            "--enable-unsafe-swiftshader"],
   });
+}
+
+// The golden the native GLES context is held to (tests/gl/GlTestSupport.cpp): its own
+// tests/goldens/NAME_gles.png where it has one, else the shared NAME.png. WebGL2 runs the same
+// GLSL ES source as GLES, so that is the picture to compare it with.
+const goldenDir = join(dirname(fileURLToPath(import.meta.url)), "..", "goldens");
+export function readGolden(name) {
+  const own = join(goldenDir, `${name}_gles.png`);
+  return readPng(existsSync(own) ? own : join(goldenDir, `${name}.png`));
 }
 
 export function readPng(path) {

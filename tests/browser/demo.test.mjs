@@ -8,7 +8,7 @@ import { existsSync, mkdirSync, readFileSync, writeFileSync } from "node:fs";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 import { startServer } from "../../tools/serve.mjs";
-import { compare, launch, readPng, writePng } from "./browser.mjs";
+import { compare, launch, readGolden, writePng } from "./browser.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = join(here, "..", "..");
@@ -55,7 +55,7 @@ function heldCapture(page) {
   });
 }
 
-// Tolerances against the native GLES goldens (llvmpipe), with reasons: channel 4/255 as for
+// Tolerances against the native GLES context's goldens (llvmpipe), with reasons: channel 4/255 as for
 // the other browser tests (the rasterisers round the sRGB encode and interpolants a step or
 // two apart); 1.5% of pixels because the city at 320x180 is mostly edges (block outlines,
 // atlas texels), where the two rasterisers' coverage rules pick different texels. A missing
@@ -77,7 +77,7 @@ for (const renderer of ["forward", "deferred", "ssao"]) {
       assert.ok(stats.triangles > 0 && stats.chunks_drawn > 0, JSON.stringify(stats));
       assert.ok(Array.isArray(stats.camera.position), "stats() reports the camera");
       const actual = await heldCapture(page);
-      const golden = readPng(join(root, "tests", "goldens", `city_${renderer}_gles.png`));
+      const golden = readGolden(`city_${renderer}`);
       const d = compare(actual, golden, kMaxChannel);
       mkdirSync(outDir, { recursive: true });
       writeFileSync(join(outDir, `city_${renderer}_webgl2.png`), writePng(null, actual));
@@ -179,9 +179,9 @@ test("two viewers on one page render independently, and one's destroy leaves the
       b.destroy();
       return { shotA, shotB, passesA, drawsB, framesB, framesLater };
     });
-    const golden = (n) => readPng(join(root, "tests", "goldens", n));
-    const dA = compare(result.shotA, golden("primitives_gles.png"), 4);
-    const dB = compare(result.shotB, golden("materials_gles.png"), 4);
+    const golden = (n) => readGolden(n);
+    const dA = compare(result.shotA, golden("primitives"), 4);
+    const dB = compare(result.shotB, golden("materials"), 4);
     assert.ok(dA.sameSize && dA.fraction <= 0.005, `viewer A: ${dA.fraction}`);
     assert.ok(dB.sameSize && dB.fraction <= 0.005, `viewer B: ${dB.fraction}`);
     assert.deepEqual(result.passesA, ["forward"]);

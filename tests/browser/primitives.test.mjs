@@ -1,12 +1,12 @@
 // The web build in headless Chromium: the page renders the primitives scene, and its real
-// canvas pixels match the native GLES golden (same GLSL ES source, another rasteriser).
+// canvas pixels match the native GLES context's golden (same GLSL ES source, another rasteriser).
 import { after, before, test } from "node:test";
 import assert from "node:assert/strict";
 import { mkdirSync, readFileSync, writeFileSync } from "node:fs";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 import { startServer } from "../../tools/serve.mjs";
-import { compare, decodePng, launch, readPng, writePng } from "./browser.mjs";
+import { compare, decodePng, launch, readGolden, writePng } from "./browser.mjs";
 
 const here = dirname(fileURLToPath(import.meta.url));
 const root = join(here, "..", "..");
@@ -40,7 +40,7 @@ function readCapture(page) {
   });
 }
 
-// Tolerances against the native GLES golden (llvmpipe), each with its reason (measured on
+// Tolerances against the native GLES context's golden (llvmpipe), each with its reason (measured on
 // Chromium 156 / SwiftShader vs Mesa 22.3 llvmpipe: 28% of pixels differ by 1-2, 0.075% by more
 // than 4, all on silhouettes):
 // - channel limit 4/255: the two rasterisers round the sRGB encode and interpolants
@@ -67,7 +67,7 @@ test("the page renders the primitives scene and its pixels match the GLES golden
 
     // Frame 3 as the engine read it back from the WebGL drawing buffer.
     const captured = await readCapture(page);
-    const golden = readPng(join(root, "tests", "goldens", "primitives_gles.png"));
+    const golden = readGolden("primitives");
     const vsGolden = compare(captured, golden, kMaxChannel);
     mkdirSync(outDir, { recursive: true });
     writeFileSync(join(outDir, "primitives_webgl2.png"), writePng(join(outDir, "x"), captured));
@@ -89,7 +89,7 @@ test("the page renders the primitives scene and its pixels match the GLES golden
 });
 
 // The shading set (uniform block, 64-light loop, matcap, rim, normal map, sRGB textures) in
-// WebGL2 against the native GLES golden, same tolerance as above.
+// WebGL2 against the native GLES context's golden, same tolerance as above.
 test("the materials scene matches the GLES golden in WebGL2", async () => {
   const { page, logs } = await openPage("?scene=materials&size=480x270&capture=1");
   try {
@@ -98,7 +98,7 @@ test("the materials scene matches the GLES golden in WebGL2", async () => {
     const captured = await readCapture(page);
     mkdirSync(outDir, { recursive: true });
     writeFileSync(join(outDir, "materials_webgl2.png"), writePng(join(outDir, "m"), captured));
-    const golden = readPng(join(root, "tests", "goldens", "materials_gles.png"));
+    const golden = readGolden("materials");
     const cmp = compare(captured, golden, kMaxChannel);
     assert.ok(cmp.sameSize, "capture size differs from the golden");
     assert.ok(cmp.fraction <= kMaxFraction,
@@ -110,7 +110,7 @@ test("the materials scene matches the GLES golden in WebGL2", async () => {
 });
 
 // Deferred + SSAO in WebGL2 (integer G-buffer, packHalf2x16, texelFetch, the TdSsao block)
-// against the native GLES goldens: lit and AO-only.
+// against the native GLES context's goldens: lit and AO-only.
 for (const vis of ["lit", "ao"]) {
   test(`deferred + SSAO (${vis}) matches the GLES golden in WebGL2`, async () => {
     const { page, logs } = await openPage(`?size=320x180&capture=3&renderer=ssao&vis=${vis}`);
@@ -122,7 +122,7 @@ for (const vis of ["lit", "ao"]) {
       const captured = await readCapture(page);
       mkdirSync(outDir, { recursive: true });
       writeFileSync(join(outDir, `ssao_${vis}_webgl2.png`), writePng(join(outDir, "s"), captured));
-      const golden = readPng(join(root, "tests", "goldens", `ssao_${vis}_gles.png`));
+      const golden = readGolden(`ssao_${vis}`);
       const cmp = compare(captured, golden, kMaxChannel);
       assert.ok(cmp.sameSize);
       // The AO view shows the raw estimate of 4 kernel points (the default), each worth half the
@@ -219,7 +219,7 @@ test("a model fetched by the page loads with progress events and matches the GLE
     assert.ok(load.triangles > 0);
     assert.equal(load.materials, 5);
     const actual = await readCapture(page);
-    const golden = readPng(join(root, "tests", "goldens", "cornell_box_gles.png"));
+    const golden = readGolden("cornell_box");
     const d = compare(actual, golden, kMaxChannel);
     if (d.fraction > kMaxFraction) {
       mkdirSync(outDir, { recursive: true });

@@ -11,7 +11,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
   --out "$out/cli_primitives_$api.png" --stats "$out/cli_primitives_$api.json" 2>"$out/log_$api.txt" \
   || fail "render exited non-zero: $(cat "$out/log_$api.txt")"
 # Same tolerance as the golden tests (tests/gl/GoldenTest.cpp states the reasons).
-"$bin" compare "$out/cli_primitives_$api.png" "$goldens/primitives_$api.png" \
+"$bin" compare "$out/cli_primitives_$api.png" "$goldens/primitives.png" \
   --max-channel 4 --max-fraction 0.003 || fail "the rendered PNG differs from its golden"
 
 node -e '

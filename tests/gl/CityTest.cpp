@@ -85,7 +85,7 @@ TEST_P(CityGolden, StreetViewMatchesItsGolden) {
   EXPECT_GT(c.stats.lastFrame.triangles, 0);
   EXPECT_GT(c.stats.lastFrame.chunksCulled, 0);  // from inside the town, much is behind
   // Golden tolerance as in GoldenTest.cpp (4/255; 0.5% here: the city is mostly edges).
-  EXPECT_TRUE(test::matchesGolden(c.image, "city_" + renderer + "_" + test::apiUnderTest(),
+  EXPECT_TRUE(test::matchesGolden(c.image, "city_" + renderer,
                                   ImageTolerance{4, 0.005}));
 }
 

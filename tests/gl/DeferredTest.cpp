@@ -39,7 +39,7 @@ TEST_P(DeferredVis, PrimitivesMatchTheirGolden) {
   ASSERT_EQ(c.exitCode, 0) << c.error;
   EXPECT_EQ(c.stats.lastFrame.passes, (std::vector<std::string>{"gbuffer", "lighting"}));
   EXPECT_TRUE(test::matchesGolden(c.image,
-                                  std::string("deferred_") + visModeName(GetParam()) + "_" + test::apiUnderTest(),
+                                  std::string("deferred_") + visModeName(GetParam()),
                                   kGoldenTolerance));
 }
 
@@ -155,7 +155,7 @@ TEST(Deferred, TheCurrentCameraMayChooseTheRenderer) {
   ASSERT_EQ(c.exitCode, 0) << c.error;
   EXPECT_EQ(c.stats.renderer, "deferred");
   EXPECT_EQ(c.stats.lastFrame.passes, (std::vector<std::string>{"gbuffer", "lighting"}));
-  EXPECT_TRUE(test::matchesGolden(c.image, "deferred_normals_" + test::apiUnderTest(), kGoldenTolerance));
+  EXPECT_TRUE(test::matchesGolden(c.image, "deferred_normals", kGoldenTolerance));
 }
 
 TEST(Deferred, ResizeReallocatesTheGBuffer) {

@@ -83,32 +83,57 @@ Capture renderHeadless(const std::function<void(Scene&)>& build, int width, int 
   return runHeadless(o, build);
 }
 
+// One golden serves every context: goldens/NAME.png, rendered through GL 4.2 core. A context
+// whose picture differs from it beyond the tolerance has its own, goldens/NAME_API.png, which
+// bless writes only then (and removes when the pictures agree again). So each context is
+// held to its tolerance against the shared picture, and GL and GLES cannot drift apart by
+// more than twice it without a test failing or a second golden showing up in review.
 ::testing::AssertionResult matchesGolden(const Image& actual, const std::string& name,
                                          const ImageTolerance& tolerance) {
   namespace fs = std::filesystem;
-  const std::string golden = std::string(TEARDROP_GOLDEN_DIR) + "/" + name + ".png";
+  const std::string api = apiUnderTest();
+  const std::string dir = TEARDROP_GOLDEN_DIR;
+  const std::string shared = dir + "/" + name + ".png";
+  const std::string own = dir + "/" + name + "_" + api + ".png";
   std::string error;
   if (const char* bless = std::getenv("TEARDROP_BLESS"); bless && std::string(bless) == "1") {
-    if (!writePng(golden, actual, error)) return ::testing::AssertionFailure() << error;
-    std::printf("blessed %s\n", golden.c_str());
+    std::error_code ignored;
+    if (api == "gl") {  // the reference context writes the shared golden
+      if (!writePng(shared, actual, error)) return ::testing::AssertionFailure() << error;
+      fs::remove(own, ignored);
+      std::printf("blessed %s\n", shared.c_str());
+      return ::testing::AssertionSuccess();
+    }
+    Image reference;
+    if (!loadImage(shared, reference, error))
+      return ::testing::AssertionFailure()
+             << error << " (bless renders the gl context first: ./teardrop bless)";
+    if (compareImages(actual, reference, tolerance).passes(tolerance)) {
+      fs::remove(own, ignored);
+      return ::testing::AssertionSuccess();
+    }
+    if (!writePng(own, actual, error)) return ::testing::AssertionFailure() << error;
+    std::printf("blessed %s (differs from %s beyond the tolerance)\n", own.c_str(), shared.c_str());
     return ::testing::AssertionSuccess();
   }
+  const std::string golden = fs::exists(own) ? own : shared;
   Image expected;
   if (!loadImage(golden, expected, error))
     return ::testing::AssertionFailure()
-           << error << " (bless it on purpose with tools/bless-goldens.sh)";
+           << error << " (bless it on purpose with ./teardrop bless)";
   const ImageComparison cmp = compareImages(actual, expected, tolerance);
   if (cmp.passes(tolerance)) return ::testing::AssertionSuccess();
   const fs::path outDir = TEARDROP_TEST_OUTPUT_DIR;
   fs::create_directories(outDir);
-  const std::string actualPath = (outDir / (name + ".actual.png")).string();
-  const std::string diffPath = (outDir / (name + ".diff.png")).string();
+  const std::string tag = name + "_" + api;
+  const std::string actualPath = (outDir / (tag + ".actual.png")).string();
+  const std::string diffPath = (outDir / (tag + ".diff.png")).string();
   writePng(actualPath, actual, error);
   writePng(diffPath, diffImage(actual, expected, tolerance), error);
   return ::testing::AssertionFailure()
-         << name << " differs from its golden: " << cmp.describe() << " (allowed "
-         << tolerance.maxDifferingFraction * 100 << "% over " << tolerance.maxChannelDifference
-         << "); actual " << actualPath << ", diff " << diffPath;
+         << name << " (" << api << ") differs from " << golden << ": " << cmp.describe()
+         << " (allowed " << tolerance.maxDifferingFraction * 100 << "% over "
+         << tolerance.maxChannelDifference << "); actual " << actualPath << ", diff " << diffPath;
 }
 
 }  // namespace td::test

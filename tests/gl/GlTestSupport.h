@@ -39,8 +39,9 @@ EngineOptions optionsUnderTest(int width, int height, int frames);
 Capture renderHeadless(const std::function<void(Scene&)>& build, int width, int height,
                        int frames = 1, platform::ContextOptions* options = nullptr);
 
-// Compares against goldens/NAME.png; with TEARDROP_BLESS=1 writes it instead. On mismatch the
-// actual image and a diff go to the test output folder, named in the failure message.
+// Compares against goldens/NAME_API.png where the context has its own, else the shared
+// goldens/NAME.png; with TEARDROP_BLESS=1 writes them instead (GlTestSupport.cpp has the rule).
+// On mismatch the actual image and a diff go to the test output folder, named in the failure.
 ::testing::AssertionResult matchesGolden(const Image& actual, const std::string& name,
                                          const ImageTolerance& tolerance);
 

@@ -27,7 +27,7 @@ TEST(Golden, PrimitivesScene) {
   ASSERT_EQ(c.exitCode, 0);
   EXPECT_EQ(c.stats.lastFrame.passes, std::vector<std::string>{"forward"});
   EXPECT_EQ(c.stats.lastFrame.drawCalls, 6);
-  EXPECT_TRUE(test::matchesGolden(c.image, "primitives_" + test::apiUnderTest(), kGoldenTolerance));
+  EXPECT_TRUE(test::matchesGolden(c.image, "primitives", kGoldenTolerance));
 }
 
 TEST(Golden, ObjModelFramedOnItsBounds) {
@@ -39,7 +39,7 @@ TEST(Golden, ObjModelFramedOnItsBounds) {
       200, 200);
   ASSERT_EQ(c.exitCode, 0);
   EXPECT_GT(c.stats.lastFrame.triangles, 0);
-  EXPECT_TRUE(test::matchesGolden(c.image, "cornell_box_" + test::apiUnderTest(),
+  EXPECT_TRUE(test::matchesGolden(c.image, "cornell_box",
                                   kGoldenTolerance));
 }
 

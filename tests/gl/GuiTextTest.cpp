@@ -36,7 +36,7 @@ TEST(GuiText, SizesAndColoursMatchTheGolden) {
   // No meshes: the frame is a clear, then the text.
   EXPECT_EQ(c.stats.lastFrame.passes, (std::vector<std::string>{"clear", "gui"}));
   EXPECT_EQ(c.stats.lastFrame.drawCalls, 1);  // one font, one draw
-  EXPECT_TRUE(test::matchesGolden(c.image, "guitext_" + test::apiUnderTest(), kTextTolerance));
+  EXPECT_TRUE(test::matchesGolden(c.image, "guitext", kTextTolerance));
 }
 
 TEST(GuiText, NoTextNoGuiPass) {

@@ -78,7 +78,7 @@ TEST_P(ShadingModel, MatchesItsGolden) {
       160, 120);
   ASSERT_EQ(cap.exitCode, 0) << cap.error;
   EXPECT_EQ(cap.stats.lastFrame.drawCalls, 1);
-  EXPECT_TRUE(test::matchesGolden(cap.image, std::string("model_") + c.name + "_" + test::apiUnderTest(),
+  EXPECT_TRUE(test::matchesGolden(cap.image, std::string("model_") + c.name,
                                   kGoldenTolerance));
 }
 
@@ -110,7 +110,7 @@ TEST(MaterialsScene, MatchesItsGolden) {
       480, 270);
   ASSERT_EQ(cap.exitCode, 0) << cap.error;
   EXPECT_EQ(cap.stats.lastFrame.drawCalls, 11);
-  EXPECT_TRUE(test::matchesGolden(cap.image, "materials_" + test::apiUnderTest(), kGoldenTolerance));
+  EXPECT_TRUE(test::matchesGolden(cap.image, "materials", kGoldenTolerance));
 }
 
 // ---- reflection: a material that does not fit its shader is an error naming both ----

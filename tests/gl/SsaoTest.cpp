@@ -37,7 +37,7 @@ TEST(Ssao, LitAndAoViewsMatchTheirGoldens) {
     ASSERT_EQ(c.exitCode, 0) << c.error;
     EXPECT_EQ(c.stats.lastFrame.passes, (std::vector<std::string>{"gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "lighting"}));
     EXPECT_EQ(c.stats.lastFrame.ssaoSamples, SsaoSettings{}.samples);
-    EXPECT_TRUE(test::matchesGolden(c.image, std::string("ssao_") + visModeName(vis) + "_" + test::apiUnderTest(),
+    EXPECT_TRUE(test::matchesGolden(c.image, std::string("ssao_") + visModeName(vis),
                                     kAoTolerance));
   }
 }
