@@ -15,28 +15,32 @@ option(TEARDROP_BUILD_TESTS "Build the GoogleTest suites (native only)" ON)
 
 include(cmake/StageDependencies.cmake)
 
-# The libFuzzer build (clang, sanitizers) holds only the fuzz targets.
-option(TEARDROP_FUZZ "Build only the libFuzzer targets in fuzz/ (needs clang)" OFF)
-if(TEARDROP_FUZZ)
-  add_subdirectory(fuzz)
-  return()
-endif()
-
 if(MSVC)
 else()
   add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 endif()
 
-# AddressSanitizer + UBSan over the engine and its test suites (preset native-asan, run by
-# ./teardrop test in the GLES context). Any undefined behaviour aborts the test that reached it;
-# leaks are checked with the suppressions in tests/sanitizer/ (Mesa and EGL only, each with its
-# reason).
+# AddressSanitizer + UBSan over the engine, its test suites and the fuzz targets: one sanitized
+# build (preset native-asan, clang) serves ./teardrop test (the unit tests and the GLES suite,
+# tests/sanitizer/README.md) and ./teardrop fuzz (docs/fuzzing.md). Any undefined behaviour
+# aborts the run that reached it; leaks are checked.
 option(TEARDROP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(TEARDROP_FUZZ "Also build the libFuzzer targets in fuzz/ (needs clang and TEARDROP_SANITIZE)" OFF)
 if(TEARDROP_SANITIZE)
   set(TEARDROP_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=undefined
       -fno-omit-frame-pointer)
   add_compile_options(${TEARDROP_SANITIZE_FLAGS})
   add_link_options(${TEARDROP_SANITIZE_FLAGS})
+endif()
+if(TEARDROP_FUZZ)
+  if(NOT TEARDROP_SANITIZE OR NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "the fuzz targets need clang and TEARDROP_SANITIZE (preset native-asan)")
+  endif()
+  # Coverage for libFuzzer in every object; test programs link it too and never read it. The
+  # ignore list leaves a few per-element loops uninstrumented (fuzz/instrumentation-ignore.txt).
+  set(TEARDROP_FUZZ_IGNORE ${CMAKE_SOURCE_DIR}/fuzz/instrumentation-ignore.txt)
+  add_compile_options(-fsanitize=fuzzer-no-link -fsanitize-ignorelist=${TEARDROP_FUZZ_IGNORE}
+                      -fsanitize-coverage-ignorelist=${TEARDROP_FUZZ_IGNORE})
 endif()
 
 add_subdirectory(platform)
@@ -49,5 +53,8 @@ else()
   if(TEARDROP_BUILD_TESTS)
     enable_testing()
     add_subdirectory(tests)
+  endif()
+  if(TEARDROP_FUZZ)
+    add_subdirectory(fuzz)
   endif()
 endif()

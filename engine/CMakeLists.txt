@@ -3,6 +3,7 @@
 add_library(teardrop_engine STATIC
   Engine.cpp
   core/AtomicFile.cpp
+  core/ErrorId.cpp
   core/Image.cpp
   core/ImageCompare.cpp
   core/Json.cpp
@@ -63,6 +64,7 @@ add_library(teardrop_engine STATIC
   render/TextRenderer.cpp
   render/Texture.cpp
   text/FontAtlas.cpp
+  text/FontValidation.cpp
   text/StbTruetypeImplementation.cpp
   scenes/BuiltinScenes.cpp
   scenes/SceneFile.cpp

@@ -1,7 +1,8 @@
 // Writes candidate seeds for every fuzz target into OUT/<target>/, made with the engine's own
-// code where the engine writes the format (PNG, .tdmesh, DDS) and stb_image_write (the
-// engine's image writer library) for BMP, TGA and JPG. ./teardrop fuzz --make-seeds runs it and
-// then minimises the candidates with libFuzzer's -merge into fuzz/corpus/ (see its README).
+// code where the engine writes the format (PNG, .tdmesh, DDS), stb_image_write (the
+// engine's image writer library) for BMP, TGA and JPG, and the unit tests' font writer
+// (tests/unit/TinyTrueType.h) for fonts. ./teardrop fuzz --make-seeds runs it and then minimises
+// the candidates with libFuzzer's -merge into fuzz/corpus/ (see its README).
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,7 @@
 
 #include <stb/stb_image_write.h>
 
+#include "TinyTrueType.h"  // tests/unit: the font seeds
 #include "assets/Dds.h"
 #include "assets/MeshCache.h"
 #include "assets/ObjLoader.h"
@@ -220,6 +222,33 @@ bool scene(const fs::path& out) {
   return true;
 }
 
+bool font(const fs::path& out) {
+  // The small TrueType font of the unit tests (written from scratch, no third-party bytes) in
+  // each cmap format stb_truetype reads, with each kind of kerning, as a .ttf and a .ttc, and
+  // with composites nested to the depth limit.
+  const fs::path dir = out / "font";
+  fs::create_directories(dir);
+  const std::pair<td::tinyfont::Kerning, const char*> kernings[] = {
+      {td::tinyfont::Kerning::None, "none"}, {td::tinyfont::Kerning::Kern, "kern"},
+      {td::tinyfont::Kerning::GposPairs, "gpos-pairs"},
+      {td::tinyfont::Kerning::GposClasses, "gpos-classes"}};
+  for (const int format : {0, 4, 6, 12, 13})
+    for (const auto& [kerning, name] : kernings)
+      for (const bool collection : {false, true}) {
+        td::tinyfont::Options o;
+        o.cmapFormat = format, o.kerning = kerning, o.collection = collection;
+        o.longLoca = format == 12;
+        const std::vector<uint8_t> f = td::tinyfont::font(o);
+        writeBytes(dir / ("cmap" + std::to_string(format) + "-" + name + (collection ? ".ttc" : ".ttf")),
+                   f.data(), f.size());
+      }
+  td::tinyfont::Options deep;
+  deep.compositeChain = 14;
+  const std::vector<uint8_t> f = td::tinyfont::font(deep);
+  writeBytes(dir / "composites-16-deep.ttf", f.data(), f.size());
+  return true;
+}
+
 bool gltf(const fs::path& out) {
   // The smallest valid glTF 2.0 asset, ready for when the loader exists.
   fs::create_directories(out / "gltf");
@@ -236,6 +265,7 @@ int main(int argc, char** argv) {
   }
   const fs::path out = argv[1];
   fs::create_directories(out);
-  const bool ok = objAndMtl(out) && cache(out) && image(out) && dds(out) && scene(out) && gltf(out);
+  const bool ok = objAndMtl(out) && cache(out) && image(out) && dds(out) && scene(out) &&
+                  font(out) && gltf(out);
   return ok ? 0 : 1;
 }

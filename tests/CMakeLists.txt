@@ -6,11 +6,13 @@ add_executable(teardrop_unit_tests
   unit/CameraTest.cpp
   unit/CityGeneratorTest.cpp
   unit/FontAtlasTest.cpp
+  unit/FontValidationTest.cpp
   unit/FPSControllerTest.cpp
   unit/FuzzRegressionTest.cpp
   unit/InputTest.cpp
   unit/JsonReaderTest.cpp
   unit/DdsTest.cpp
+  unit/ErrorIdTest.cpp
   unit/GBufferEncodingTest.cpp
   unit/ImageTest.cpp
   unit/MaterialTest.cpp
@@ -56,6 +58,16 @@ target_compile_definitions(teardrop_gl_tests PRIVATE
 # engine code under test is the same in every context, and the other runs double its time.
 if(TEARDROP_SANITIZE)
   set(TEARDROP_TEST_APIS gles)
+  # Mesa's driver stays loaded in the sanitizer build: gl/KeepDriverLoaded.cpp says why.
+  find_path(TEARDROP_DRI_DIR swrast_dri.so
+            PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/dri /usr/lib64/dri /usr/lib/dri)
+  if(TEARDROP_DRI_DIR)
+    target_sources(teardrop_gl_tests PRIVATE gl/KeepDriverLoaded.cpp)
+    target_compile_definitions(teardrop_gl_tests PRIVATE TEARDROP_DRI_DIR="${TEARDROP_DRI_DIR}")
+    target_link_libraries(teardrop_gl_tests PRIVATE ${CMAKE_DL_LIBS})
+  else()
+    message(WARNING "swrast_dri.so not found: LeakSanitizer will report Mesa's driver allocations")
+  endif()
 else()
   set(TEARDROP_TEST_APIS gl gles)
 endif()

@@ -1,6 +1,7 @@
 // A static file server for the web build, bound to 127.0.0.1 only.
 //   node tools/serve.mjs ROOT [PORT]     (PORT 0 picks a free one)
-// Also imported by the browser tests (startServer).
+// Also imported by the browser tests (startServer; their `routes` answer some paths
+// themselves: { "/path": (req, res) => ... }, e.g. a generated model or a server that stalls).
 import { createServer } from "node:http";
 import { readFile, stat } from "node:fs/promises";
 import { extname, join, normalize, resolve } from "node:path";
@@ -12,11 +13,12 @@ const types = {
   ".obj": "text/plain", ".mtl": "text/plain", ".css": "text/css",
 };
 
-export function startServer(root, port = 0) {
+export function startServer(root, port = 0, routes = {}) {
   const base = resolve(root);
   const server = createServer(async (req, res) => {
     try {
       const path = decodeURIComponent(new URL(req.url, "http://127.0.0.1").pathname);
+      if (Object.hasOwn(routes, path)) return routes[path](req, res);
       let file = normalize(join(base, path));
       if (!file.startsWith(base)) throw Object.assign(new Error("outside root"), { code: 403 });
       if ((await stat(file)).isDirectory()) file = join(file, "index.html");

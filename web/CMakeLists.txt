@@ -7,7 +7,16 @@ set_target_properties(teardrop_web PROPERTIES OUTPUT_NAME teardrop-core SUFFIX "
                       RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/site)
 target_link_options(teardrop_web PRIVATE
   -sALLOW_MEMORY_GROWTH=1
+  # teardrop.js knows these two (kInitialMemory, kMaxMemory): with IMPORTED_MEMORY it makes
+  # the memory itself when a page gives a viewer a smaller maximum (the maxMemory option).
+  -sINITIAL_MEMORY=16MB
   -sMAXIMUM_MEMORY=4GB
+  -sIMPORTED_MEMORY=1
+  # Memory that cannot grow aborts with Emscripten's "Cannot enlarge memory arrays ... (OOM)"
+  # (teardrop.js names the file and starts a fresh instance). Without it operator new's
+  # std::bad_alloc escapes as a bare number (exception catching is off), skipping every
+  # destructor on the way, and the page saw only that number.
+  -sABORTING_MALLOC=1
   -sMODULARIZE=1
   -sEXPORT_ES6=1
   -sEXPORT_NAME=createTeardropCore

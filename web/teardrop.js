@@ -16,40 +16,73 @@
 import createTeardropCore from "./teardrop-core.js";
 
 const RENDERERS = ["forward", "deferred", "ssao"];
+// The core's memory: INITIAL_MEMORY and MAXIMUM_MEMORY in web/CMakeLists.txt.
+const kInitialMemory = 16 * 1048576;
+const kMaxMemory = 4 * 1073741824;
+// The default of the viewer's stallTimeout (milliseconds without a byte from the server).
+const kDefaultStallTimeout = 30000;
 
 // Fetches `url` with progress: returns the bytes, calling onProgress(done, total) per chunk.
-async function fetchBytes(url, onProgress) {
-  let response;
+// A download that receives nothing for `stallMs` milliseconds (waiting for the response or
+// between two chunks) is aborted with an error. An idle timeout rather than an overall
+// deadline: the full city is 199 MB, which a slow link may take minutes to bring while it
+// keeps arriving, but a server that has stopped sending will send nothing more.
+async function fetchBytes(url, onProgress, stallMs) {
+  const controller = new AbortController();
+  let timer = 0, stalled = false, done = 0, total = 0;
+  const rearm = () => {
+    clearTimeout(timer);
+    if (stallMs > 0) timer = setTimeout(() => { stalled = true; controller.abort(); }, stallMs);
+  };
+  const stallError = () => new Error(
+      `${url}: download stalled: nothing received for ${stallMs / 1000} s ` +
+      `(${done} of ${total || "unknown"} bytes arrived) [net.stall]`);
+  rearm();
   try {
-    response = await fetch(url);
-  } catch (e) {
-    throw new Error(`${url}: download failed (${e.message})`);
-  }
-  if (!response.ok) throw new Error(`${url}: HTTP ${response.status} ${response.statusText}`);
-  const total = Number(response.headers.get("Content-Length")) || 0;
-  if (!response.body) {
-    const bytes = new Uint8Array(await response.arrayBuffer());
-    onProgress(bytes.length, bytes.length);
+    let response;
+    try {
+      response = await fetch(url, { signal: controller.signal });
+    } catch (e) {
+      throw stalled ? stallError() : new Error(`${url}: download failed (${e.message}) [net.fetch]`);
+    }
+    if (!response.ok) throw new Error(`${url}: HTTP ${response.status} ${response.statusText} [net.fetch]`);
+    total = Number(response.headers.get("Content-Length")) || 0;
+    if (!response.body) {
+      const bytes = new Uint8Array(await response.arrayBuffer());
+      onProgress(bytes.length, bytes.length);
+      return bytes;
+    }
+    const reader = response.body.getReader();
+    const parts = [];
+    for (;;) {
+      const { value, done: end } = await reader.read();
+      rearm();
+      if (end) break;
+      parts.push(value);
+      done += value.length;
+      onProgress(done, Math.max(total, done));
+    }
+    if (total && done < total) throw new Error(`${url}: truncated download (${done} of ${total} bytes) [net.fetch]`);
+    const bytes = new Uint8Array(done);
+    let at = 0;
+    for (const p of parts) {
+      bytes.set(p, at);
+      at += p.length;
+    }
     return bytes;
+  } catch (e) {
+    throw stalled ? stallError() : e;
+  } finally {
+    clearTimeout(timer);
   }
-  const reader = response.body.getReader();
-  const parts = [];
-  let done = 0;
-  for (;;) {
-    const { value, done: end } = await reader.read();
-    if (end) break;
-    parts.push(value);
-    done += value.length;
-    onProgress(done, Math.max(total, done));
-  }
-  if (total && done < total) throw new Error(`${url}: truncated download (${done} of ${total} bytes)`);
-  const bytes = new Uint8Array(done);
-  let at = 0;
-  for (const p of parts) {
-    bytes.set(p, at);
-    at += p.length;
-  }
-  return bytes;
+}
+
+// The stable id an error message carries, as "[file.not-found]" (docs/errors.md; the engine's
+// messages carry them, and so do the viewer's own: net.fetch, net.stall, memory.out), or "" if
+// it carries none. Pages branch on this, never on the words.
+export function errorCodeOf(message) {
+  const ids = String(message).match(/\[([a-z]+\.[a-z0-9-]+)\]/g);
+  return ids ? ids[ids.length - 1].slice(1, -1) : "";
 }
 
 function baseOf(url) {
@@ -62,21 +95,25 @@ function nameOf(url) {
 
 export class Viewer extends EventTarget {
   // Use create(): the engine starts asynchronously.
-  constructor(canvas, core) {
+  constructor(canvas, core, options = {}) {
     super();
     this.canvas = canvas;
-    this._core = core;
+    this._options = { ...options };  // what a restart after an abort starts again with
     this._destroyed = false;
+    this._restarting = false;
     this._loadSerial = 0;
     this.lastLoad = null;  // the load report of the last model
-    core.teardropOnProgress = (stage, unit, done, total) =>
-      this._emit("progress", { stage, unit, done, total });
+    // Milliseconds a download may receive nothing before it fails (fetchBytes).
+    this.stallTimeout = options.stallTimeout ?? kDefaultStallTimeout;
+    this._attach(core);
     this._onLost = (e) => {
       e.preventDefault();  // without this the browser never restores the context
+      if (this._restarting) return;  // _restart() drops the aborted instance's GPU objects
       this._core._teardrop_context_lost();
       this._emit("contextlost", {});
     };
     this._onRestored = () => {
+      if (this._restarting) return;
       // A restored context has no extensions enabled (float colour targets, timer queries):
       // enable them again the way the runtime did at creation, before the engine rebuilds.
       const GL = this._core.GL;
@@ -101,7 +138,49 @@ export class Viewer extends EventTarget {
     document.addEventListener("pointerlockchange", this._onLock);
   }
 
+  _attach(core) {
+    this._core = core;
+    core.teardropOnProgress = (stage, unit, done, total) =>
+      this._emit("progress", { stage, unit, done, total });
+  }
+  // The Emscripten abort message once the instance has aborted, else "".
+  get _aborted() {
+    return this._core?.teardropStatus?.abort ?? "";
+  }
+
+  // After a WebAssembly abort (memory ran out mid-load: the core is linked with
+  // ABORTING_MALLOC, so a malloc that cannot grow the memory aborts) the instance is dead: its main loop has stopped and its heap is
+  // whatever it was mid-parse, so nothing in it may run again. The viewer keeps its canvas,
+  // listeners and settings and starts a fresh instance on the same canvas. The canvas's
+  // WebGL context is shared by both, so it is lost and restored first: that frees the dead
+  // instance's buffers and textures, which nothing would delete otherwise.
+  async _restart() {
+    const canvas = this.canvas;
+    this._restarting = true;
+    try {
+      const gl = canvas.getContext("webgl2");
+      const ext = gl?.getExtension("WEBGL_lose_context");
+      if (ext && !gl.isContextLost()) {
+        const lost = new Promise((r) => canvas.addEventListener("webglcontextlost", r, { once: true }));
+        ext.loseContext();
+        await lost;
+        // The browser allows a restore only once the lost event's dispatch has finished
+        // (it reads defaultPrevented then); a promise resumes before that.
+        await new Promise((r) => setTimeout(r, 0));
+        const restored = new Promise((r) => canvas.addEventListener("webglcontextrestored", r, { once: true }));
+        ext.restoreContext();
+        await restored;
+      }
+      detachCore(this._core);
+      this._attach(await startCore(canvas, this._options));
+      this._setInput(document.activeElement === canvas || document.pointerLockElement === canvas);
+    } finally {
+      this._restarting = false;
+    }
+  }
+
   _emit(type, detail) {
+    if (type === "error") detail = { ...detail, code: errorCodeOf(detail.message) };
     this.dispatchEvent(new CustomEvent(type, { detail }));
   }
   _setInput(on) {
@@ -126,7 +205,11 @@ export class Viewer extends EventTarget {
 
   // The engine's error, if it stopped or a call failed ("" when none).
   get error() {
-    return this._destroyed ? "" : this._string(this._core._teardrop_error());
+    return this._destroyed ? "" : this._aborted || this._string(this._core._teardrop_error());
+  }
+  // Bytes of WebAssembly memory this viewer's engine holds (it grows, never shrinks).
+  get memoryBytes() {
+    return this._destroyed ? 0 : this._core.HEAPU8.length;
   }
   // Frames drawn so far.
   get frames() {
@@ -141,7 +224,7 @@ export class Viewer extends EventTarget {
       const core = this._core;
       await this._fetchFiles(url, files, folder);
       const bytes = await fetchBytes(url, (done, total) =>
-        this._emit("progress", { stage: "download", unit: "bytes", done, total }));
+        this._emit("progress", { stage: "download", unit: "bytes", done, total }), this.stallTimeout);
       this._check();
       // The model goes straight into the engine's memory: one copy, read in place.
       const ptr = core._malloc(bytes.length || 1);
@@ -158,7 +241,7 @@ export class Viewer extends EventTarget {
   async loadScene(url, { files = [] } = {}) {
     return this._loading(url, async (folder) => {
       await this._fetchFiles(url, files, folder);
-      const text = new TextDecoder().decode(await fetchBytes(url, () => {}));
+      const text = new TextDecoder().decode(await fetchBytes(url, () => {}, this.stallTimeout));
       this._check();
       return this._withString(text, (t) => this._withString(nameOf(url), (n) =>
         this._withString(folder, (b) => this._core._teardrop_load_scene(t, n, b))));
@@ -179,7 +262,16 @@ export class Viewer extends EventTarget {
       this._emit("load", report);
       return report;
     } catch (e) {
-      const message = this._describeFailure(url, e);
+      let message = this._describeFailure(url, e);
+      if (this._aborted && !this._destroyed) {
+        try {
+          await this._restart();
+          message += "; the viewer restarted its engine (the scene is empty)";
+        } catch (again) {
+          this._destroyed = true;  // nothing left to call into
+          message += `; restarting the engine failed too (${again.message})`;
+        }
+      }
       this._emit("error", { message });
       throw new Error(message);
     }
@@ -189,7 +281,7 @@ export class Viewer extends EventTarget {
   async _fetchFiles(url, files, folder) {
     for (const f of files) {
       const bytes = await fetchBytes(baseOf(url) + f, (done, total) =>
-        this._emit("progress", { stage: "download " + f, unit: "bytes", done, total }));
+        this._emit("progress", { stage: "download " + f, unit: "bytes", done, total }), this.stallTimeout);
       this._check();
       const path = folder + f;
       this._core.FS.mkdirTree(path.slice(0, path.lastIndexOf("/")));
@@ -200,10 +292,15 @@ export class Viewer extends EventTarget {
   // A WebAssembly abort while loading is almost always memory running out (the module cannot
   // grow past what the browser grants): say so, naming the file, instead of "Aborted()".
   _describeFailure(url, e) {
-    const message = e instanceof Error ? e.message : String(e);
+    const mib = (n) => `${Math.round(n / 1048576)} MiB`;
+    // Emscripten's words ("OOM" when memory could not grow) and how far the memory had grown.
+    const message = this._aborted
+        ? `Aborted(${this._core.teardropStatus.what}): its memory had grown to ` +
+          `${mib(this._core.HEAPU8.length)} of at most ${mib(this._options.maxMemory ?? kMaxMemory)}`
+        : e instanceof Error ? e.message : String(e);
     if (/Aborted|RuntimeError|out of memory|Cannot enlarge memory/i.test(message))
       return `${url}: the engine stopped while loading it, most likely out of memory ` +
-             `(${message}); try a smaller scale or the compact encoding`;
+             `(${message}); try a smaller scale or the compact encoding [memory.out]`;
     return message;
   }
 
@@ -211,16 +308,19 @@ export class Viewer extends EventTarget {
     this._check();
     if (!RENDERERS.includes(name)) throw new Error(`unknown renderer '${name}' (${RENDERERS.join(", ")})`);
     this._withString(name, (p) => this._core._teardrop_set_renderer(p));
+    this._options.renderer = name;
     if (vis) this.setVis(vis);
   }
   setVis(name) {
     this._check();
     if (!this._withString(name, (p) => this._core._teardrop_set_vis(p)))
       throw new Error(`unknown visualisation '${name}'`);
+    this._options.vis = name;
   }
   setSsao({ samples = 4, radius = 0.5 } = {}) {  // the engine's defaults (SsaoSettings)
     this._check();
     this._core._teardrop_set_ssao(samples, radius);
+    Object.assign(this._options, { aoSamples: samples, aoRadius: radius });
   }
   // Light `index` (scene order): colour as [r, g, b] in 0..1 (sRGB) and intensity.
   setLight(index, { color, intensity } = {}) {
@@ -315,6 +415,7 @@ export class Viewer extends EventTarget {
     document.removeEventListener("pointerlockchange", this._onLock);
     const gl = this._core.GL?.currentContext?.GLctx ?? canvas.getContext("webgl2");
     gl?.getExtension("WEBGL_lose_context")?.loseContext();
+    detachCore(this._core);
     this._core = null;
     this._emit("destroyed", {});
   }
@@ -326,7 +427,10 @@ export class Viewer extends EventTarget {
 // 8-bit output encode, docs/srgb.md), occlusion (auto|on|off: skip chunks hidden behind
 // nearer ones, docs/occlusion.md), scene (a built-in
 // scene name), overlay (frame-time text), capture (test mode: fixed 1/60 s steps; frame N
-// is held), dt (fixed seconds per frame), wasmUrl (where teardrop-core.wasm lives, default beside this module).
+// is held), dt (fixed seconds per frame), wasmUrl (where teardrop-core.wasm lives, default beside this module),
+// stallTimeout (milliseconds a download may receive nothing before load() fails; default
+// 30000, 0 waits forever), maxMemory (bytes the engine's WebAssembly memory may grow to;
+// default and most 4 GiB, least 16 MiB).
 export async function create(canvas, options = {}) {
   if (!(canvas instanceof HTMLCanvasElement)) throw new Error("create(canvas): not a <canvas>");
   const probe = document.createElement("canvas").getContext("webgl2");
@@ -334,7 +438,21 @@ export async function create(canvas, options = {}) {
   probe.getExtension("WEBGL_lose_context")?.loseContext();
   const width = options.width ?? (canvas.width || 960);
   const height = options.height ?? (canvas.height || 540);
-  const args = ["--size", `${width}x${height}`, "--scene", options.scene ?? "empty"];
+  const resolved = { ...options, width, height };
+  const core = await startCore(canvas, resolved);
+  const viewer = new Viewer(canvas, core, resolved);
+  const error = viewer.error;
+  if (error) {
+    viewer.destroy();
+    throw new Error(error);
+  }
+  return viewer;
+}
+
+// One engine instance (the module factory) on `canvas` with create()'s options. An abort
+// (Emscripten's, e.g. memory that cannot grow) is kept in core.teardropStatus.abort.
+async function startCore(canvas, options) {
+  const args = ["--size", `${options.width}x${options.height}`, "--scene", options.scene ?? "empty"];
   const flags = { renderer: "--renderer", vis: "--vis", gbuffer: "--gbuffer", srgb: "--srgb",
                   occlusion: "--occlusion",
                   aoSamples: "--ao-samples", aoRadius: "--ao-radius", aoIntensity: "--ao-intensity",
@@ -344,23 +462,104 @@ export async function create(canvas, options = {}) {
   for (const [key, flag] of Object.entries(flags))
     if (options[key] !== undefined) args.push(flag, String(options[key]));
   args.push("--overlay", options.overlay ? "1" : "0");
-  let abortMessage = "";
-  const core = await createTeardropCore({
+  const status = { abort: "", what: "" };
+  const init = {
     canvas,
     arguments: args,
     print: (t) => console.log(t),
     printErr: (t) => console.warn(t),
-    onAbort: (what) => { abortMessage = "The engine stopped: " + what; },
+    onAbort: (what) => {
+      status.what = String(what);
+      status.abort = "The engine stopped: " + what;
+    },
     locateFile: (path, prefix) =>
       path.endsWith(".wasm") && options.wasmUrl ? options.wasmUrl : prefix + path,
-  });
-  const viewer = new Viewer(canvas, core);
-  const error = abortMessage || viewer.error;
-  if (error) {
-    viewer.destroy();
-    throw new Error(error);
+  };
+  // The memory is made here (the core is linked with IMPORTED_MEMORY) so that a page can
+  // give each viewer less than the build's maximum.
+  if (options.maxMemory !== undefined) {
+    const pages = (bytes) => Math.ceil(bytes / 65536);
+    if (!(options.maxMemory >= kInitialMemory && options.maxMemory <= kMaxMemory))
+      throw new Error(`maxMemory ${options.maxMemory}: expected ${kInitialMemory} to ${kMaxMemory} bytes`);
+    init.wasmMemory = new WebAssembly.Memory({ initial: pages(kInitialMemory), maximum: pages(options.maxMemory) });
   }
-  return viewer;
+  // Emscripten's Browser.init(), which main() runs when GLFW makes its window, adds
+  // pointerlockchange listeners to `document` that nothing ever removes, and each holds the
+  // whole instance: every destroyed viewer's engine and memory stayed alive (found by
+  // bench/web/soak.mjs, docs/browser-soak.md). So what main() attaches to the page is
+  // recorded (preRun to postRun is one synchronous stretch: no other code runs in between)
+  // and detached when the instance goes (detachCore).
+  const stop = recordListeners([document, window, canvas], status.listeners = []);
+  init.preRun = [() => stop.start()];
+  init.postRun = [() => stop()];
+  try {
+    const core = await createTeardropCore(init);
+    core.teardropStatus = status;
+    reuseGlNames(core.GL);
+    return core;
+  } finally {
+    stop();
+  }
+}
+
+// Emscripten names GL objects from one counter for every kind (buffers, textures, programs,
+// queries, ...), never reuses a name, and pads each kind's table with nulls up to that
+// counter. A context restore remakes every GPU object (2770 for the full city), so each
+// restore grew seven tables by 2770 entries: about 140 KiB of JS heap a restore, without
+// bound (docs/browser-soak.md). GL lets a deleted name be reused (native drivers do), so each
+// table hands out its own free slots. Deletes only null a slot, unannounced, so free slots are
+// found by a scan, run once the table has handed out half its length since the last one (a
+// scan's cost is spread over those names).
+function reuseGlNames(GL) {
+  if (!GL?.getNewId) return;
+  const newId = (table) => {
+    if (table.length === 0) table.push(null);  // 0 is "no object"
+    const free = (table.teardropFree ??= []);
+    table.teardropSinceScan = (table.teardropSinceScan ?? 0) + 1;
+    if (!free.length && table.teardropSinceScan >= table.length / 2) {
+      table.teardropSinceScan = 0;
+      for (let i = table.length - 1; i > 0; --i) if (table[i] == null) free.push(i);
+    }
+    while (free.length) {
+      const id = free.pop();
+      if (id < table.length && table[id] == null) return id;
+    }
+    return table.length;  // the caller stores the object there at once
+  };
+  // glGetProgramiv refuses a program name at or past GL.counter ("not generated by GL").
+  GL.getNewId = (table) => {
+    const id = newId(table);
+    GL.counter = Math.max(GL.counter, id + 1);
+    return id;
+  };
+}
+
+// Records into `list` the listeners added to `targets` between start() and the returned
+// function's call, by wrapping their addEventListener for that time.
+function recordListeners(targets, list) {
+  let undo = [];
+  const stop = () => {
+    for (const u of undo) u();
+    undo = [];
+  };
+  stop.start = () => {
+    undo = targets.map((target) => {
+      const own = Object.hasOwn(target, "addEventListener"), add = target.addEventListener;
+      target.addEventListener = function (type, listener, options) {
+        list.push([target, type, listener, options]);
+        return add.call(target, type, listener, options);
+      };
+      return () => (own ? (target.addEventListener = add) : delete target.addEventListener);
+    });
+  };
+  return stop;
+}
+
+// Detaches what a core's main() attached to the page (recorded by startCore): for an engine
+// that quit normally GLFW has removed most of it already, for an aborted one nothing has.
+function detachCore(core) {
+  for (const [target, type, listener, options] of core.teardropStatus?.listeners ?? [])
+    target.removeEventListener(type, listener, options);
 }
 
 // <teardrop-view src="model.tdmesh" files="a.png,b.mtl" renderer="ssao" width="640"
@@ -397,7 +596,7 @@ export class TeardropView extends HTMLElement {
       const src = this.getAttribute("src");
       if (src) await viewer.load(src, { files: (this.getAttribute("files") ?? "").split(",").filter(Boolean) });
     }).catch((e) => {
-      this.dispatchEvent(new CustomEvent("error", { detail: { message: e.message }, bubbles: true }));
+      this.dispatchEvent(new CustomEvent("error", { detail: { message: e.message, code: errorCodeOf(e.message) }, bubbles: true }));
       const p = document.createElement("p");
       p.textContent = e.message;
       p.style.color = "#c33";

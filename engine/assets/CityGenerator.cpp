@@ -3,6 +3,7 @@
 // hashed seed, so the files are byte-identical on every machine and compiler. This file checks
 // the options and runs the stages in order; each stage lives under assets/city/.
 #include "CityGenerator.h"
+#include "core/ErrorId.h"
 
 #include <algorithm>
 #include <cmath>
@@ -37,22 +38,23 @@ bool generateCity(const CityOptions& options, const std::string& outDir, CitySta
   if (!(options.scale > 0.0 && options.scale <= kMaxCityScale)) {  // NaN fails too
     char text[64];
     std::snprintf(text, sizeof text, "%g", options.scale);
-    error = std::string("city scale must be a number in (0, 16], not ") + text;
+    error = withErrorId(ErrorId::OptionInvalid,
+                        std::string("city scale must be a number in (0, 16], not ") + text);
     return false;
   }
   if (outDir.empty()) {
-    error = "no output directory for the city";
+    error = withErrorId(ErrorId::OptionInvalid, "no output directory for the city");
     return false;
   }
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(outDir, ec);
   if (ec) {
-    error = "cannot create directory '" + outDir + "': " + ec.message();
+    error = withErrorId(ErrorId::FileWrite, "cannot create directory '" + outDir + "': " + ec.message());
     return false;
   }
   if (!fs::is_directory(outDir, ec)) {
-    error = "cannot write the city into '" + outDir + "': not a directory";
+    error = withErrorId(ErrorId::FileWrite, "cannot write the city into '" + outDir + "': not a directory");
     return false;
   }
 

@@ -1,4 +1,6 @@
 #include "Dds.h"
+#include "core/ErrorId.h"
+#include "core/MappedFile.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -147,8 +149,8 @@ bool makeChannel(uint32_t mask, uint32_t bitCount, const char* name, Channel& ou
 
 bool uncompressedLayout(const PixelFormat& pf, SourceLayout& out, std::string& cause) {
   if (pf.bitCount != 32 && pf.bitCount != 24) {
-    cause = "unsupported bit count " + std::to_string(pf.bitCount) +
-            " for uncompressed RGB (supported: 24, 32)";
+    cause = withErrorId(ErrorId::DdsUnsupported, "unsupported bit count " + std::to_string(pf.bitCount) +
+            " for uncompressed RGB (supported: 24, 32)");
     return false;
   }
   const uint32_t alphaMask = (pf.flags & DDPF_ALPHAPIXELS) ? pf.masks[3] : 0;
@@ -181,10 +183,10 @@ bool compressedLayout(const PixelFormat& pf, SourceLayout& out, std::string& cau
     case kDXT3: out.format = DdsFormat::BC2; return true;
     case kDXT5: out.format = DdsFormat::BC3; return true;
     case kDX10:
-      cause = "the DX10 extended header (FourCC 'DX10') is not supported";
+      cause = withErrorId(ErrorId::DdsUnsupported, "the DX10 extended header (FourCC 'DX10') is not supported");
       return false;
     default:
-      cause = "unknown FourCC " + fourCCText(pf.fourCC) + " (supported: DXT1, DXT3, DXT5)";
+      cause = withErrorId(ErrorId::DdsUnsupported, "unknown FourCC " + fourCCText(pf.fourCC) + " (supported: DXT1, DXT3, DXT5)");
       return false;
   }
 }
@@ -193,8 +195,8 @@ bool sourceLayout(const PixelFormat& pf, SourceLayout& out, std::string& cause) 
   // DDPF_FOURCC wins when both are set: the FourCC is what says how to read the blocks.
   if (pf.flags & DDPF_FOURCC) return compressedLayout(pf, out, cause);
   if (pf.flags & DDPF_RGB) return uncompressedLayout(pf, out, cause);
-  cause = "unsupported pixel format flags " + hex32(pf.flags) +
-          " (neither DDPF_FOURCC nor DDPF_RGB: luminance, alpha-only and YUV are not supported)";
+  cause = withErrorId(ErrorId::DdsUnsupported, "unsupported pixel format flags " + hex32(pf.flags) +
+          " (neither DDPF_FOURCC nor DDPF_RGB: luminance, alpha-only and YUV are not supported)");
   return false;
 }
 
@@ -213,11 +215,11 @@ bool checkHeader(const Header& h, std::string& cause) {
     return false;
   }
   if (h.caps2 & DDSCAPS2_CUBEMAP) {
-    cause = "cube maps are not supported (DDSCAPS2_CUBEMAP is set)";
+    cause = withErrorId(ErrorId::DdsUnsupported, "cube maps are not supported (DDSCAPS2_CUBEMAP is set)");
     return false;
   }
   if (h.caps2 & DDSCAPS2_VOLUME) {
-    cause = "volume textures are not supported (DDSCAPS2_VOLUME is set)";
+    cause = withErrorId(ErrorId::DdsUnsupported, "volume textures are not supported (DDSCAPS2_VOLUME is set)");
     return false;
   }
   return true;
@@ -353,32 +355,19 @@ bool parseDds(const uint8_t* bytes, size_t size, const std::string& name, DdsIma
   } else if (parseOrExplain(bytes, size, out, cause)) {
     return true;
   }
-  error = name + ": " + cause;
+  // Causes of formats the engine does not read carry DdsUnsupported already; the rest are
+  // not DDS files, or ones whose header contradicts itself or the file's size.
+  error = withErrorId(ErrorId::DdsInvalid, name + ": " + cause);
   return false;
 }
 
 bool loadDds(const std::string& path, DdsImage& out, std::string& error) {
-  // C stdio rather than ifstream: libstdc++'s filebuf throws on a read error (a directory
-  // opens fine on Linux and fails only on read, with EISDIR) instead of reporting it.
-  std::FILE* file = std::fopen(path.c_str(), "rb");
-  if (file == nullptr) {
-    error = path + ": cannot open: " + std::strerror(errno);
-    return false;
-  }
-  std::vector<uint8_t> bytes;
-  uint8_t chunk[65536];
-  size_t got = 0;
-  while ((got = std::fread(chunk, 1, sizeof chunk, file)) > 0) {
-    bytes.insert(bytes.end(), chunk, chunk + got);
-  }
-  const bool failed = std::ferror(file) != 0;
-  const int readErrno = errno;
-  std::fclose(file);
-  if (failed) {
-    error = path + ": cannot read: " + std::strerror(readErrno ? readErrno : EIO);
-    return false;
-  }
-  return parseDds(bytes.data(), bytes.size(), path, out, error);
+  // Mapped, so a path naming a device or a pipe (a DDS symlinked to /dev/zero) is refused
+  // at once instead of being read until memory runs out; every size the header claims is
+  // then checked against the file's real size before anything is allocated.
+  const std::shared_ptr<const MappedFile> file = MappedFile::open(path, error);
+  if (!file) return false;
+  return parseDds(file->data(), file->size(), path, out, error);
 }
 
 std::vector<uint8_t> encodeDds(const DdsImage& image) {

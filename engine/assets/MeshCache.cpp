@@ -1,4 +1,5 @@
 #include "MeshCache.h"
+#include "core/ErrorId.h"
 
 #include <algorithm>
 #include <cmath>
@@ -252,7 +253,7 @@ bool writeMeshCache(const std::string& path, const PackedMesh& mesh, const ObjLo
 bool parseMeshCache(const uint8_t* data, size_t size, const std::string& name, PackedMesh& out,
                     std::string& error, ObjLoadReport* report, const MeshCacheReadOptions& options) {
   auto bad = [&](const std::string& why) {
-    error = name + ": " + why;
+    error = withErrorId(ErrorId::CacheInvalid, name + ": " + why);
     return false;
   };
   if (size < sizeof(Header)) return bad("not a Teardrop mesh cache (shorter than its header)");

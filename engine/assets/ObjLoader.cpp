@@ -1,4 +1,5 @@
 #include "ObjLoader.h"
+#include "core/ErrorId.h"
 
 #include <sys/stat.h>
 #include <tiny_obj_loader.h>
@@ -171,7 +172,8 @@ struct ObjParse {
   }
   void fail(const std::string& message) {
     if (!error.empty()) return;
-    error = path + ":" + std::to_string(lineOf(lastLineStart())) + ": " + message;
+    error = withErrorId(ErrorId::ObjInvalid,
+                        path + ":" + std::to_string(lineOf(lastLineStart())) + ": " + message);
     buf->stop();
   }
 
@@ -498,7 +500,7 @@ bool loadObjBytes(const char* data, size_t size, const std::string& path,
   p.begin = data;
   p.size = size;
   if (std::memchr(p.begin, '\0', std::min<size_t>(p.size, 4096))) {
-    error = path + ": not a text OBJ file (it has NUL bytes)";
+    error = withErrorId(ErrorId::ObjInvalid, path + ": not a text OBJ file (it has NUL bytes)");
     return false;
   }
   ProgressThrottle progress(options.progress);
@@ -564,9 +566,10 @@ bool loadObjBytes(const char* data, size_t size, const std::string& path,
   p.report.parseMs = msSince(parseStart);
   if (mapping) mapping->releaseBefore(size);  // the text is parsed: its pages can go
   if (const char* line = buf.overlongLine()) {
-    error = path + ":" + std::to_string(p.lineOf(line)) + ": a line longer than " +
-            std::to_string(options.maxLineBytes) +
-            " bytes (ObjLoadOptions::maxLineBytes): not an OBJ file, or a corrupt one";
+    error = withErrorId(ErrorId::ObjLineTooLong,
+                        path + ":" + std::to_string(p.lineOf(line)) + ": a line longer than " +
+                            std::to_string(options.maxLineBytes) +
+                            " bytes (ObjLoadOptions::maxLineBytes): not an OBJ file, or a corrupt one");
     return false;
   }
   if (!p.error.empty()) {
@@ -585,8 +588,9 @@ bool loadObjBytes(const char* data, size_t size, const std::string& path,
   size_t triangles = 0;
   for (const ShapeBuild& s : p.shapes) triangles += s.indices.size() / 3;
   if (triangles == 0) {
-    error = path + ": no triangles (the file has " + std::to_string(rep.positions) +
-            " vertices, " + std::to_string(rep.faces) + " faces and none usable)";
+    error = withErrorId(ErrorId::ObjInvalid, path + ": no triangles (the file has " +
+                                                 std::to_string(rep.positions) + " vertices, " +
+                                                 std::to_string(rep.faces) + " faces and none usable)");
     return false;
   }
 

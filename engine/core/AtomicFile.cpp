@@ -1,4 +1,5 @@
 #include "AtomicFile.h"
+#include "ErrorId.h"
 
 #include <unistd.h>
 
@@ -31,7 +32,7 @@ void AtomicFileWriter::write(const void* data, size_t size) {
 
 bool AtomicFileWriter::commit(std::string& error) {
   if (!file_) {
-    error = "cannot write '" + path_ + "': " + std::strerror(errno_ ? errno_ : EIO);
+    error = withErrorId(ErrorId::FileWrite, "cannot write '" + path_ + "': " + std::strerror(errno_ ? errno_ : EIO));
     return false;
   }
   bool good = !failed_ && std::fflush(file_) == 0;
@@ -41,12 +42,13 @@ bool AtomicFileWriter::commit(std::string& error) {
   file_ = nullptr;
   if (!good || !closed) {
     std::remove(temp_.c_str());
-    error = "cannot write '" + path_ + "': " + std::strerror(errno_ ? errno_ : EIO) +
-            " (the previous file, if any, is unchanged)";
+    error = withErrorId(ErrorId::FileWrite, "cannot write '" + path_ + "': " +
+                                                std::strerror(errno_ ? errno_ : EIO) +
+                                                " (the previous file, if any, is unchanged)");
     return false;
   }
   if (std::rename(temp_.c_str(), path_.c_str()) != 0) {
-    error = "cannot replace '" + path_ + "': " + std::strerror(errno);
+    error = withErrorId(ErrorId::FileWrite, "cannot replace '" + path_ + "': " + std::strerror(errno));
     std::remove(temp_.c_str());
     return false;
   }

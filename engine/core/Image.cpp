@@ -8,6 +8,7 @@
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 
+#include "ErrorId.h"
 #include "MappedFile.h"
 
 namespace td {
@@ -56,12 +57,12 @@ bool pngChunksFit(const uint8_t* bytes, size_t size, std::string& cause) {
 
 bool decodeImage(const uint8_t* bytes, size_t size, const std::string& name, Image& out,
                  std::string& error, const ImageLimits& limits) {
-  const auto fail = [&](const std::string& cause) {
-    error = "cannot decode image '" + name + "': " + cause;
+  const auto fail = [&](const std::string& cause, ErrorId id = ErrorId::ImageDecode) {
+    error = withErrorId(id, "cannot decode image '" + name + "': " + cause);
     return false;
   };
   // stb_image takes an int length; a file over 2 GiB is no texture we load.
-  if (size > size_t(INT32_MAX)) return fail("the file is over 2 GiB");
+  if (size > size_t(INT32_MAX)) return fail("the file is over 2 GiB", ErrorId::ImageTooLarge);
   const int length = int(size);
   const auto sizeCause = [&](int64_t w, int64_t h) -> std::string {
     const std::string pixels = std::to_string(w) + "x" + std::to_string(h) + " pixels";
@@ -76,10 +77,11 @@ bool decodeImage(const uint8_t* bytes, size_t size, const std::string& name, Ima
   };
   int64_t pngW = 0, pngH = 0;
   if (pngSize(bytes, size, pngW, pngH) && !sizeCause(pngW, pngH).empty())
-    return fail(sizeCause(pngW, pngH));
+    return fail(sizeCause(pngW, pngH), ErrorId::ImageTooLarge);
   int w = 0, h = 0, n = 0;
   if (!stbi_info_from_memory(bytes, length, &w, &h, &n)) return fail(stbi_failure_reason());
-  if (const std::string cause = sizeCause(w, h); !cause.empty()) return fail(cause);
+  if (const std::string cause = sizeCause(w, h); !cause.empty())
+    return fail(cause, w <= 0 || h <= 0 ? ErrorId::ImageDecode : ErrorId::ImageTooLarge);
   std::string cause;
   if (!pngChunksFit(bytes, size, cause)) return fail(cause);
   stbi_uc* data = stbi_load_from_memory(bytes, length, &w, &h, &n, 4);
@@ -99,7 +101,7 @@ bool loadImage(const std::string& path, Image& out, std::string& error,
   const std::shared_ptr<const MappedFile> file = MappedFile::open(path, cause);
   if (!file) {
     if (cause.rfind(path + ": ", 0) == 0) cause.erase(0, path.size() + 2);
-    error = "cannot open image '" + path + "': " + cause;
+    error = "cannot open image '" + path + "': " + cause;  // the cause ends with its id
     return false;
   }
   return decodeImage(file->data(), file->size(), path, out, error, limits);
@@ -110,11 +112,12 @@ static bool writeWithTemporary(const std::string& path, std::string& error,
   const std::string tmp = path + ".tmp-teardrop";
   if (!writeTo(tmp)) {
     std::remove(tmp.c_str());
-    error = "cannot write '" + path + "': " + (errno ? std::strerror(errno) : "write failed");
+    error = withErrorId(ErrorId::FileWrite,
+                        "cannot write '" + path + "': " + (errno ? std::strerror(errno) : "write failed"));
     return false;
   }
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    error = "cannot replace '" + path + "': " + std::strerror(errno);
+    error = withErrorId(ErrorId::FileWrite, "cannot replace '" + path + "': " + std::strerror(errno));
     std::remove(tmp.c_str());
     return false;
   }
@@ -123,8 +126,9 @@ static bool writeWithTemporary(const std::string& path, std::string& error,
 
 bool writePng(const std::string& path, const Image& image, std::string& error) {
   if (image.width <= 0 || image.height <= 0) {
-    error = "cannot write '" + path + "': a PNG needs at least 1x1 pixels, the image is " +
-            std::to_string(image.width) + "x" + std::to_string(image.height);
+    error = withErrorId(ErrorId::FileWrite,
+                        "cannot write '" + path + "': a PNG needs at least 1x1 pixels, the image is " +
+                            std::to_string(image.width) + "x" + std::to_string(image.height));
     return false;
   }
   errno = 0;

@@ -1,4 +1,6 @@
 #include "JsonReader.h"
+#include "ErrorId.h"
+#include "MappedFile.h"
 
 #include <algorithm>
 #include <cerrno>
@@ -164,8 +166,8 @@ class JsonParser {
   }
 
   bool failAt(int line, int column, const std::string& message) {
-    *error_ = std::string(name_) + ":" + std::to_string(line) + ":" + std::to_string(column) +
-              ": " + message;
+    *error_ = withErrorId(ErrorId::JsonSyntax, std::string(name_) + ":" + std::to_string(line) +
+                                                   ":" + std::to_string(column) + ": " + message);
     return false;
   }
   bool fail(const std::string& message) { return failAt(line_, column_, message); }
@@ -499,22 +501,15 @@ bool parseJson(std::string_view text, JsonValue& out, std::string& error,
 
 bool readJsonFile(const std::string& path, JsonValue& out, std::string& error,
                   const JsonParseOptions& options) {
-  FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) {
-    error = path + ": cannot open: " + std::strerror(errno);
+  const std::shared_ptr<const MappedFile> file = MappedFile::open(path, error);
+  if (!file) return false;
+  if (file->size() > options.maxFileBytes) {
+    error = withErrorId(ErrorId::FileRead,
+                        path + ": " + std::to_string(file->size()) + " bytes is over the limit of " +
+                            std::to_string(options.maxFileBytes) + " for a JSON file");
     return false;
   }
-  std::string text;
-  char buf[1 << 16];
-  size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) text.append(buf, n);
-  const bool readFailed = std::ferror(f);
-  const int readErrno = errno;
-  std::fclose(f);
-  if (readFailed) {
-    error = path + ": cannot read: " + std::strerror(readErrno);
-    return false;
-  }
+  const std::string_view text(reinterpret_cast<const char*>(file->data()), file->size());
   return parseJson(text, out, error, path, options);
 }
 

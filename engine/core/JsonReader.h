@@ -67,6 +67,9 @@ struct JsonParseOptions {
   // Arrays and objects nested deeper than this are an error: the parser recurses, and a file
   // of 100000 '[' must fail with a message, not overflow the stack.
   int maxDepth = 256;
+  // readJsonFile refuses longer files before reading them: a scene or view file is a few
+  // kilobytes to a few megabytes, and the parsed tree costs several times the text.
+  size_t maxFileBytes = size_t(64) << 20;
 };
 
 // Parses exactly one JSON value (surrounding whitespace and a leading UTF-8 byte-order mark
@@ -76,7 +79,8 @@ struct JsonParseOptions {
 bool parseJson(std::string_view text, JsonValue& out, std::string& error,
                std::string_view nameForErrors = "<json>", const JsonParseOptions& options = {});
 
-// Reads and parses a file; the path names it in errors.
+// Reads and parses a file; the path names it in errors. Devices and pipes (/dev/zero) and
+// files over `options.maxFileBytes` are refused without reading them.
 bool readJsonFile(const std::string& path, JsonValue& out, std::string& error,
                   const JsonParseOptions& options = {});
 

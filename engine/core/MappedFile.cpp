@@ -1,4 +1,5 @@
 #include "MappedFile.h"
+#include "ErrorId.h"
 
 #include <fcntl.h>
 #include <sys/mman.h>
@@ -16,19 +17,19 @@ std::shared_ptr<const MappedFile> MappedFile::open(const std::string& path, std:
                                                    bool prefault) {
   const int fd = ::open(path.c_str(), O_RDONLY);
   if (fd < 0) {
-    error = path + ": cannot open: " + std::strerror(errno);
+    error = withErrorId(ErrorId::FileNotFound, path + ": cannot open: " + std::strerror(errno));
     return nullptr;
   }
   struct stat st{};
   if (fstat(fd, &st) != 0) {
-    error = path + ": cannot read: " + std::strerror(errno);
+    error = withErrorId(ErrorId::FileRead, path + ": cannot read: " + std::strerror(errno));
     ::close(fd);
     return nullptr;
   }
   // A device or pipe (/dev/zero) has no size to map and might never end: refused too.
   if (!S_ISREG(st.st_mode)) {
-    error = path + ": cannot read: " +
-            (S_ISDIR(st.st_mode) ? "it is a directory" : "not a regular file (a device or a pipe)");
+    error = withErrorId(ErrorId::FileNotRegular, path + ": cannot read: " +
+            (S_ISDIR(st.st_mode) ? "it is a directory" : "not a regular file (a device or a pipe)"));
     ::close(fd);
     return nullptr;
   }
@@ -57,7 +58,7 @@ std::shared_ptr<const MappedFile> MappedFile::open(const std::string& path, std:
   // No mmap (some virtual file systems): one read into one allocation.
   uint8_t* buffer = static_cast<uint8_t*>(std::malloc(f->size_));
   if (!buffer) {
-    error = path + ": not enough memory to read " + std::to_string(f->size_) + " bytes";
+    error = withErrorId(ErrorId::OutOfMemory, path + ": not enough memory to read " + std::to_string(f->size_) + " bytes");
     ::close(fd);
     return nullptr;
   }
@@ -65,8 +66,8 @@ std::shared_ptr<const MappedFile> MappedFile::open(const std::string& path, std:
   while (done < f->size_) {
     const ssize_t n = ::read(fd, buffer + done, f->size_ - done);
     if (n <= 0) {
-      error = path + ": read failed after " + std::to_string(done) + " bytes: " +
-              (n == 0 ? "the file shrank while reading" : std::strerror(errno));
+      error = withErrorId(ErrorId::FileRead, path + ": read failed after " + std::to_string(done) + " bytes: " +
+              (n == 0 ? "the file shrank while reading" : std::strerror(errno)));
       std::free(buffer);
       ::close(fd);
       return nullptr;

@@ -1,4 +1,5 @@
 #include "Material.h"
+#include "core/ErrorId.h"
 
 #include <algorithm>
 #include <cctype>
@@ -72,22 +73,23 @@ bool Material::validate(const Shader& program, std::string& error) const {
     // Inactive (declared, optimised away) uniforms are checked against their declaration.
     const std::string type = u ? uniformTypeName(u->type) : program.declaredType(name);
     if (type.empty()) {
-      error = who + ": the shader has no uniform '" + name + "'";
+      error = withErrorId(ErrorId::MaterialMismatch, who + ": the shader has no uniform '" + name + "'");
       return false;
     }
     if (type != materialValueTypeName(value)) {
-      error = who + ": uniform '" + name + "' is " + type + ", the material gives " +
-              materialValueTypeName(value);
+      error = withErrorId(ErrorId::MaterialMismatch, who + ": uniform '" + name + "' is " + type +
+                                                         ", the material gives " +
+                                                         materialValueTypeName(value));
       return false;
     }
     if (typeOf(value) == UniformType::Sampler2D && !std::get<std::shared_ptr<Texture>>(value)) {
-      error = who + ": texture '" + name + "' is null";
+      error = withErrorId(ErrorId::MaterialMismatch, who + ": texture '" + name + "' is null");
       return false;
     }
   }
   for (const UniformInfo& u : program.uniforms()) {
     if (isEngineUniform(u.name) || params_.count(u.name)) continue;
-    error = who + ": uniform '" + u.name + "' (" + uniformTypeName(u.type) + ") is not set";
+    error = withErrorId(ErrorId::MaterialMismatch, who + ": uniform '" + u.name + "' (" + uniformTypeName(u.type) + ") is not set");
     return false;
   }
   return true;

@@ -1,4 +1,5 @@
 #include "SceneRenderer.h"
+#include "core/ErrorId.h"
 
 #include <algorithm>
 #include <cmath>
@@ -322,8 +323,11 @@ bool SceneRenderer::checkGlErrors(std::string& error) {
   if (glError != GL_NO_ERROR) {
     char hex[16];
     std::snprintf(hex, sizeof hex, "0x%X", unsigned(glError));
-    error = std::string("frame: GL error ") + hex +
-            (caps_.frameErrorChecks.available ? "" : " (raised during this frame or one of the previous ones)");
+    error = withErrorId(ErrorId::GlError,
+                        std::string("frame: GL error ") + hex +
+                            (caps_.frameErrorChecks.available
+                                 ? ""
+                                 : " (raised during this frame or one of the previous ones)"));
     return false;
   }
   return true;

@@ -1,4 +1,5 @@
 #include "Shader.h"
+#include "core/ErrorId.h"
 
 #include <cerrno>
 #include <cstring>
@@ -20,7 +21,7 @@ namespace {
 bool readFile(const std::string& path, std::string& out, std::string& error) {
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    error = "cannot open shader '" + path + "': " + std::strerror(errno);
+    error = withErrorId(ErrorId::FileNotFound, "cannot open shader '" + path + "': " + std::strerror(errno));
     return false;
   }
   std::ostringstream ss;
@@ -46,7 +47,7 @@ bool expandIncludes(const std::string& dir, const std::string& fileName, const s
                     std::string& out, std::vector<std::string>& files, std::string& error,
                     int depth) {
   if (depth > 8) {
-    error = fileName + ": #include nested too deeply (a cycle?)";
+    error = withErrorId(ErrorId::ShaderCompile, fileName + ": #include nested too deeply (a cycle?)");
     return false;
   }
   const int fileIndex = static_cast<int>(files.size());
@@ -185,8 +186,9 @@ std::unique_ptr<Shader> Shader::fromSources(platform::Api api, const std::string
     GLint ok = GL_FALSE;
     glGetShaderiv(stages[i], GL_COMPILE_STATUS, &ok);
     if (!ok) {
-      error = formatShaderError(label, platform::stageName(stage), infoLog(stages[i], false), full,
-                                files);
+      error = withErrorId(ErrorId::ShaderCompile,
+                          formatShaderError(label, platform::stageName(stage),
+                                            infoLog(stages[i], false), full, files));
       cleanup();
       return nullptr;
     }
@@ -206,7 +208,8 @@ std::unique_ptr<Shader> Shader::fromSources(platform::Api api, const std::string
   GLint linked = GL_FALSE;
   glGetProgramiv(shader->program_, GL_LINK_STATUS, &linked);
   if (!linked) {
-    error = "shader '" + label + "': link failed\n" + infoLog(shader->program_, true);
+    error = withErrorId(ErrorId::ShaderCompile,
+                        "shader '" + label + "': link failed\n" + infoLog(shader->program_, true));
     return nullptr;
   }
   shader->reflect();

@@ -1,4 +1,5 @@
 #include "Texture.h"
+#include "core/ErrorId.h"
 
 #include <algorithm>
 #include <cstring>
@@ -130,9 +131,10 @@ bool Texture::uploadDds(const platform::Capabilities& caps, std::string& error) 
   bool srgb = space_ == ColorSpace::Srgb;
   if (flipped.compressed()) {
     if (!caps.textureS3tc.available) {
-      error = name_ + ": " + ddsFormatName(dds_.format) +
-              " needs S3TC compressed textures, which this context lacks (" +
-              caps.textureS3tc.reason + ")";
+      error = withErrorId(ErrorId::DdsNeedsExtension,
+                          name_ + ": " + ddsFormatName(dds_.format) +
+                              " needs S3TC compressed textures, which this context lacks (" +
+                              caps.textureS3tc.reason + ")");
       return false;
     }
     if (srgb && !caps.textureS3tcSrgb.available) {
@@ -156,8 +158,8 @@ bool Texture::uploadDds(const platform::Capabilities& caps, std::string& error) 
   }
   setFiltering(int(flipped.levels.size()));
   if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
-    error = name_ + ": uploading " + ddsFormatName(dds_.format) + " failed (GL error " +
-            std::to_string(e) + ")";
+    error = withErrorId(ErrorId::GlError, name_ + ": uploading " + ddsFormatName(dds_.format) +
+                                              " failed (GL error " + std::to_string(e) + ")");
     return false;
   }
   return true;
@@ -168,7 +170,7 @@ bool Texture::upload(const platform::Capabilities& caps, const std::shared_ptr<G
   if (id_ && !memory_.expired()) return true;
   release();  // a name left by a renderer that is gone
   if (width() <= 0 || height() <= 0) {
-    error = name_ + ": empty image";
+    error = withErrorId(ErrorId::ImageDecode, name_ + ": empty image");
     return false;
   }
   glGenTextures(1, &id_);

@@ -1,4 +1,5 @@
 #include "SceneFile.h"
+#include "core/ErrorId.h"
 
 #include <algorithm>
 #include <cctype>
@@ -190,8 +191,10 @@ class SceneReader {
     if (!object_.empty()) s += " (object '" + object_ + "')";
     return s;
   }
-  bool fail(const JsonValue& at, const std::string& path, const std::string& message) {
-    error_ = where(at, path) + ": " + message;
+  // A message that already ends with an id (a model's loader error) keeps it: it names the cause.
+  bool fail(const JsonValue& at, const std::string& path, const std::string& message,
+            ErrorId id = ErrorId::SceneInvalid) {
+    error_ = withErrorId(id, where(at, path) + ": " + message);
     return false;
   }
   void warn(const JsonValue& at, const std::string& path, const std::string& message) {
@@ -230,7 +233,8 @@ class SceneReader {
     return fail(at, path,
                 "the file's generated " + std::string(what) + " would reach " +
                     std::to_string(used + amount) + ", over the budget of " +
-                    std::to_string(budget) + " (SceneFileLimits)");
+                    std::to_string(budget) + " (SceneFileLimits)",
+                ErrorId::SceneOverBudget);
   }
   bool texels(const JsonValue& at, const std::string& path, int size) {
     return charge(at, path, "texels", int64_t(size) * size, limits_.generatedTexels, texelsUsed_);
@@ -994,13 +998,14 @@ bool SceneReader::resolveParents() {
     auto it = byName.find(spec.parentName);
     if (it == byName.end())
       return fail(*spec.parentAt, path,
-                  "no object in this file is named '" + spec.parentName + "'");
+                  "no object in this file is named '" + spec.parentName + "'", ErrorId::SceneParent);
     if (it->second.size() > 1)
       return fail(*spec.parentAt, path,
                   std::to_string(it->second.size()) + " objects are named '" + spec.parentName +
-                      "': a parent's name must be unique");
+                      "': a parent's name must be unique",
+                  ErrorId::SceneParent);
     if (it->second[0] == int(i))
-      return fail(*spec.parentAt, path, "an object cannot parent itself");
+      return fail(*spec.parentAt, path, "an object cannot parent itself", ErrorId::SceneParent);
     spec.parent = it->second[0];
   }
   // One parent each, so following parents either ends or loops; 1 = on the current walk.
@@ -1020,7 +1025,7 @@ bool SceneReader::resolveParents() {
       cycle += " -> " + specs_[size_t(j)].name;
       object_ = specs_[size_t(j)].name;
       return fail(*specs_[size_t(j)].parentAt, child(specs_[size_t(j)].path, "parent"),
-                  "the parents form a cycle: " + cycle);
+                  "the parents form a cycle: " + cycle, ErrorId::SceneParent);
     }
     for (int k : walk) state[size_t(k)] = 2;
   }
@@ -1038,7 +1043,8 @@ bool SceneReader::resolveParents() {
         object_ = deep.name;
         return fail(*deep.parentAt, child(deep.path, "parent"),
                     "more than " + std::to_string(limits_.parentDepth) +
-                        " ancestors (SceneFileLimits::parentDepth)");
+                        " ancestors (SceneFileLimits::parentDepth)",
+                    ErrorId::SceneParent);
       }
     }
   }
@@ -1102,7 +1108,7 @@ bool SceneReader::build(Scene& scene) {
     for (const ScriptSpec& s : specs_[i].scripts) {
       std::string error;
       if (!s.factory(*made[i], *s.params, error)) {
-        error_ = s.where + ": " + error;
+        error_ = withErrorId(ErrorId::SceneInvalid, s.where + ": " + error);
         return false;
       }
     }

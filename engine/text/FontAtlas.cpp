@@ -1,14 +1,14 @@
 #include "FontAtlas.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <fstream>
-#include <iterator>
 #include <unordered_set>
 
 #include <stb/stb_truetype.h>
+
+#include "FontValidation.h"
+#include "core/ErrorId.h"
+#include "core/MappedFile.h"
 
 namespace td {
 namespace {
@@ -72,37 +72,6 @@ std::vector<uint32_t> decodeUtf8(const std::string& text) {
   return out;
 }
 
-uint32_t readU32(const uint8_t* p) {
-  return (uint32_t{p[0]} << 24) | (uint32_t{p[1]} << 16) | (uint32_t{p[2]} << 8) | p[3];
-}
-uint32_t readU16(const uint8_t* p) { return (uint32_t{p[0]} << 8) | p[1]; }
-
-// stb_truetype trusts the file: it reads table offsets without bounds checks. This catches what
-// is not a font at all (wrong tag, truncated file, tables pointing past the end) before
-// stbtt_InitFont dereferences anything. It is not a full sanitiser: load only fonts you trust.
-std::string checkFontBytes(const std::vector<uint8_t>& ttf) {
-  if (ttf.size() < 12)
-    return "not a font file (" + std::to_string(ttf.size()) + " bytes, too short for a header)";
-  if (std::memcmp(ttf.data(), "ttcf", 4) == 0 && ttf.size() < 16)
-    return "not a font file (truncated font collection header)";
-  const int start = stbtt_GetFontOffsetForIndex(ttf.data(), 0);
-  if (start < 0) return "not a TrueType/OpenType font (unknown file tag)";
-  const uint64_t size = ttf.size(), offset = static_cast<uint32_t>(start);
-  if (offset + 12 > size) return "not a font file (table directory past the end of the file)";
-  const uint32_t tables = readU16(ttf.data() + offset + 4);
-  if (tables == 0) return "not a font file (no tables)";
-  if (offset + 12 + 16ull * tables > size)
-    return "not a font file (table directory past the end of the file)";
-  for (uint32_t t = 0; t < tables; ++t) {
-    const uint8_t* record = ttf.data() + offset + 12 + 16 * t;
-    const uint64_t tableOffset = readU32(record + 8), tableLength = readU32(record + 12);
-    if (tableOffset + tableLength > size)
-      return "truncated font file (table '" + std::string(reinterpret_cast<const char*>(record), 4) +
-             "' ends past the end of the file)";
-  }
-  return {};
-}
-
 }  // namespace
 
 FontAtlas::FontAtlas(std::vector<uint8_t> ttf, std::string name, int atlasSize)
@@ -118,19 +87,19 @@ FontAtlas::~FontAtlas() = default;
 
 std::unique_ptr<FontAtlas> FontAtlas::load(const std::string& path, std::string& error,
                                            int atlasSize) {
-  errno = 0;
-  std::ifstream file(path, std::ios::binary);
-  if (!file) {
-    error = path + ": cannot open (" + (errno ? std::strerror(errno) : "unknown error") + ")";
+  // MappedFile refuses what is not a regular file (/dev/zero would never end), and the size
+  // is checked before a byte is copied.
+  const std::shared_ptr<const MappedFile> file = MappedFile::open(path, error, false);
+  if (!file) return nullptr;
+  if (file->size() > kMaxFontFileBytes) {
+    error = withErrorId(ErrorId::FontInvalid,
+                        path + ": font file of " + std::to_string(file->size()) +
+                            " bytes is over the limit of " + std::to_string(kMaxFontFileBytes) +
+                            " bytes (kMaxFontFileBytes)");
     return nullptr;
   }
-  std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(file)),
-                             std::istreambuf_iterator<char>());
-  if (file.bad()) {
-    error = path + ": read failed";
-    return nullptr;
-  }
-  return fromMemory(std::move(bytes), path, error, atlasSize);
+  return fromMemory(std::vector<uint8_t>(file->data(), file->data() + file->size()), path, error,
+                    atlasSize);
 }
 
 std::unique_ptr<FontAtlas> FontAtlas::fromMemory(std::vector<uint8_t> ttf,
@@ -141,25 +110,29 @@ std::unique_ptr<FontAtlas> FontAtlas::fromMemory(std::vector<uint8_t> ttf,
             std::to_string(kMinAtlasSize) + ".." + std::to_string(kMaxAtlasSize);
     return nullptr;
   }
-  if (std::string cause = checkFontBytes(ttf); !cause.empty()) {
-    error = name + ": " + cause;
+  // stb_truetype reads the font without bounds checks: every range it will read is checked
+  // first (FontValidation.h), so nothing it does later reads outside the bytes.
+  if (std::string cause = validateFont(ttf.data(), ttf.size()); !cause.empty()) {
+    error = withErrorId(ErrorId::FontInvalid, name + ": " + cause);
     return nullptr;
   }
   std::unique_ptr<FontAtlas> atlas(new FontAtlas(std::move(ttf), name, atlasSize));
   const int start = stbtt_GetFontOffsetForIndex(atlas->ttf_.data(), 0);
   if (!stbtt_InitFont(atlas->font_.get(), atlas->ttf_.data(), start)) {
-    error = name + ": not a usable font (a required table such as cmap, head, hhea, hmtx, "
-                   "loca/glyf or CFF is missing)";
+    error = withErrorId(ErrorId::FontInvalid,
+                        name + ": not a usable font (a required table such as cmap, head, hhea, "
+                               "hmtx or loca/glyf is missing)");
     return nullptr;
   }
   if (atlas->font_->numGlyphs <= 0) {
-    error = name + ": not a usable font (no glyphs)";
+    error = withErrorId(ErrorId::FontInvalid, name + ": not a usable font (no glyphs)");
     return nullptr;
   }
   stbtt_GetFontVMetrics(atlas->font_.get(), &atlas->ascent_, &atlas->descent_, &atlas->lineGap_);
   if (atlas->ascent_ - atlas->descent_ <= 0) {
-    error = name + ": not a usable font (ascent " + std::to_string(atlas->ascent_) +
-            " is not above descent " + std::to_string(atlas->descent_) + ")";
+    error = withErrorId(ErrorId::FontInvalid,
+                        name + ": not a usable font (ascent " + std::to_string(atlas->ascent_) +
+                            " is not above descent " + std::to_string(atlas->descent_) + ")");
     return nullptr;
   }
   return atlas;
@@ -187,9 +160,33 @@ FontAtlas::Glyph& FontAtlas::glyph(int glyphIndex, int pixelSize, float scale) {
       stbtt_GetGlyphBitmapBox(font_.get(), glyphIndex, scale, scale, &x0, &y0, &x1, &y1);
       g.offsetX = x0, g.offsetY = y0;
       g.width = std::max(0, x1 - x0), g.height = std::max(0, y1 - y0);
+      g.outlineFarOutsideBox = !outlineNearBox(glyphIndex, scale, x0, y0, x1, y1);
     }
   }
   return g;
+}
+
+// stb_truetype sizes the bitmap from the glyph's box in 'glyf' but flattens the outline as it
+// is, each curve into up to 65536 segments, as many as its size in pixels needs. A malformed
+// font with a box of a pixel and control points 32000 units away at a large scale would ask
+// for gigabytes of segments. An outline within the atlas's size of its box bounds that work by
+// the atlas, as for any glyph that fits; real fonts stray a few units (DejaVu: 32 at most).
+bool FontAtlas::outlineNearBox(int glyphIndex, float scale, int x0, int y0, int x1, int y1) const {
+  stbtt_vertex* vertices = nullptr;
+  const int count = stbtt_GetGlyphShape(font_.get(), glyphIndex, &vertices);
+  const float slack = static_cast<float>(atlasSize_);
+  bool near = true;
+  auto check = [&](float x, float y) {  // font units to the bitmap's pixels (y down)
+    const float px = x * scale, py = -y * scale;
+    near = near && px >= x0 - slack && px <= x1 + slack && py >= y0 - slack && py <= y1 + slack;
+  };
+  for (int i = 0; i < count && near; ++i) {
+    check(vertices[i].x, vertices[i].y);
+    if (vertices[i].type == STBTT_vcurve || vertices[i].type == STBTT_vcubic)
+      check(vertices[i].cx, vertices[i].cy);
+  }
+  stbtt_FreeShape(font_.get(), vertices);
+  return near;
 }
 
 int FontAtlas::kerning(int previousGlyph, int glyphIndex) {
@@ -281,7 +278,7 @@ TextLayout FontAtlas::layout(const std::string& utf8, float size, float x, float
   std::stable_sort(needed.begin(), needed.end(),
                    [](const Glyph* a, const Glyph* b) { return a->height > b->height; });
   auto fitsEmptyAtlas = [&](const Glyph& g) {
-    return g.width + 2 * kPadding <= atlasSize_ && g.height + 2 * kPadding <= atlasSize_;
+    return !g.outlineFarOutsideBox && g.width + 2 * kPadding <= atlasSize_ && g.height + 2 * kPadding <= atlasSize_;
   };
   const uint64_t versionBefore = version_;
   bool added = false;

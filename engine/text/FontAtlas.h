@@ -24,12 +24,13 @@ struct TextLayout {
   // lines times the line height. Empty text is 0 x 0.
   float width = 0, height = 0;
   // Glyphs that had ink but did not fit in the atlas, even after it was cleared for this call
-  // (or that are larger than the whole atlas). Their pen advance is kept, their quad is not.
+  // (or that are larger than the whole atlas, or whose outline reaches more than the atlas's
+  // size outside the box the font gives for it). Their pen advance is kept, their quad is not.
   int droppedGlyphs = 0;
 };
 
-// A TrueType/OpenType font (through stb_truetype) with a single-channel glyph atlas that is
-// filled on demand by layout(). CPU only: the GPU copy of pixels() is the caller's, refreshed
+// A TrueType font (through stb_truetype; CFF outlines are refused, FontValidation.h says why)
+// with a single-channel glyph atlas that is filled on demand by layout(). CPU only: the GPU copy of pixels() is the caller's, refreshed
 // when version() changes. Not thread-safe: layout() writes the atlas.
 //
 // Glyphs are keyed by (glyph index, pixel size rounded to the nearest integer px, at least 1):
@@ -37,7 +38,8 @@ struct TextLayout {
 // glyph index (not codepoint) lets every codepoint the font lacks share its one missing glyph.
 class FontAtlas {
  public:
-  // Loads a font file; null with `error` = "PATH: cause" (missing file, not a font, bad size).
+  // Loads a font file; null with `error` = "PATH: cause" (missing file, not a regular file,
+  // over kMaxFontFileBytes, not a font, a font validateFont refuses, bad atlas size).
   static std::unique_ptr<FontAtlas> load(const std::string& path, std::string& error,
                                          int atlasSize = 1024);
   // The same from bytes in memory; `name` stands for the path in errors and in name().
@@ -78,12 +80,14 @@ class FontAtlas {
     int width = 0, height = 0;     // 0 x 0 for glyphs without ink
     float advance = 0;             // pen advance in pixels, before kerning
     int atlasX = -1, atlasY = -1;  // -1 while not in the atlas
+    bool outlineFarOutsideBox = false;  // never rasterised: see outlineNearBox
     bool inAtlas() const { return atlasX >= 0; }
   };
 
   FontAtlas(std::vector<uint8_t> ttf, std::string name, int atlasSize);
   Glyph& glyph(int glyphIndex, int pixelSize, float scale);
   bool pack(Glyph& g);
+  bool outlineNearBox(int glyphIndex, float scale, int x0, int y0, int x1, int y1) const;
   void clearAtlas();
   int kerning(int previousGlyph, int glyphIndex);
 

@@ -386,26 +386,4 @@ test("<teardrop-view> loads its src, draws, and removing it destroys the viewer"
   }
 });
 
-test("an engine that runs out of memory while loading reports it, naming the file", { timeout: 60000 }, async () => {
-  // The out-of-memory abort is simulated: a real one needs a model larger than the page may
-  // allocate. What is checked is the page-facing message and event.
-  const { page } = await openPage("viewer.html?scene=empty&size=32x32");
-  try {
-    await page.waitForFunction(() => window.teardropError || window.viewer, null, { timeout: 60000 });
-    const message = await page.evaluate(async (scale) => {
-      const v = window.viewer;
-      let event = "";
-      v.addEventListener("error", (e) => { event = e.detail.message; });
-      v._core._teardrop_load_buffer = () => { throw new Error("RuntimeError: Aborted(OOM)"); };
-      try {
-        await v.load(`city/${scale}/city.tdmesh`);
-        return "loaded";
-      } catch (e) {
-        return e.message === event ? e.message : "event and rejection differ";
-      }
-    }, kScale);
-    assert.match(message, /city\.tdmesh: the engine stopped while loading it, most likely out of memory/);
-  } finally {
-    await page.close();
-  }
-});
+// A real out-of-memory abort while loading, and a stalled download: faults.test.mjs.

@@ -3,6 +3,7 @@
 // still caught where the renderer does not check after every frame.
 #include <gtest/gtest.h>
 
+#include "core/ErrorId.h"
 #include "GlTestSupport.h"
 #include "assets/Primitives.h"
 #include "platform/gl.h"
@@ -172,7 +173,8 @@ int framesUntilError(platform::ErrorChecks policy, int frames) {
         completed = frame + 1;
       });
   EXPECT_EQ(c.exitCode, 1);
-  EXPECT_NE(c.error.find("GL error 0x500"), std::string::npos) << c.error;
+  EXPECT_EQ(errorIdOf(c.error), ErrorId::GlError) << c.error;
+  EXPECT_NE(c.error.find("0x500"), std::string::npos) << c.error;  // GL_INVALID_ENUM
   return completed - 2;  // frames after the injection, the failing one included
 }
 

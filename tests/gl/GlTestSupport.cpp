@@ -48,7 +48,7 @@ class CaptureApp final : public Engine {
     EXPECT_TRUE(context()->readOutput(out_.image.pixels));
     if (context()->hasFloatOutput()) EXPECT_TRUE(context()->readOutputFloat(out_.floatPixels));
     out_.stats = stats();
-    out_.capabilitiesJson = context()->capabilities().toJson();
+    out_.capabilities = context()->capabilities();
   }
 
  private:

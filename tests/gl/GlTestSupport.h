@@ -23,7 +23,7 @@ struct Capture {
   Image image;
   std::vector<float> floatPixels;  // RGBA, when the output is a float target
   RunStats stats;
-  std::string capabilitiesJson;
+  platform::Capabilities capabilities;  // what the context reported, typed (toJson() for messages)
   std::string error;                      // Engine::lastError()
   std::vector<std::string> shaderErrors;  // hot-reload reports
 };

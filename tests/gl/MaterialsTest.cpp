@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/ErrorId.h"
 #include "GlTestSupport.h"
 #include "assets/Dds.h"
 #include "assets/Primitives.h"
@@ -129,9 +130,9 @@ TEST(MaterialReflection, UnknownUniformIsAnErrorWithItsName) {
   m->set("shinyness", 12.0f);  // a typo of "shininess"
   const test::Capture c = renderWith(m);
   EXPECT_EQ(c.exitCode, 1);
-  EXPECT_NE(c.error.find("material 'phong' (shader 'phong'): the shader has no uniform 'shinyness'"),
-            std::string::npos)
-      << c.error;
+  EXPECT_EQ(errorIdOf(c.error), ErrorId::MaterialMismatch) << c.error;
+  EXPECT_NE(c.error.find("material 'phong' (shader 'phong')"), std::string::npos) << c.error;
+  EXPECT_NE(c.error.find("'shinyness'"), std::string::npos) << c.error;
 }
 
 TEST(MaterialReflection, WrongTypeIsAnErrorWithBothTypes) {
@@ -139,8 +140,10 @@ TEST(MaterialReflection, WrongTypeIsAnErrorWithBothTypes) {
   m->set("diffuse", 0.5f);
   const test::Capture c = renderWith(m);
   EXPECT_EQ(c.exitCode, 1);
-  EXPECT_NE(c.error.find("uniform 'diffuse' is vec3, the material gives float"), std::string::npos)
-      << c.error;
+  EXPECT_EQ(errorIdOf(c.error), ErrorId::MaterialMismatch) << c.error;
+  EXPECT_NE(c.error.find("'diffuse'"), std::string::npos) << c.error;
+  EXPECT_NE(c.error.find("vec3"), std::string::npos) << c.error;   // what the shader declares
+  EXPECT_NE(c.error.find("float"), std::string::npos) << c.error;  // what the material gives
 }
 
 TEST(MaterialReflection, UnsetUniformIsAnError) {
@@ -148,13 +151,14 @@ TEST(MaterialReflection, UnsetUniformIsAnError) {
   m->set("diffuse", glm::vec3(1));
   const test::Capture c = renderWith(m);
   EXPECT_EQ(c.exitCode, 1);
+  EXPECT_EQ(errorIdOf(c.error), ErrorId::MaterialMismatch) << c.error;
   EXPECT_NE(c.error.find("material 'half-done'"), std::string::npos) << c.error;
-  EXPECT_NE(c.error.find("is not set"), std::string::npos) << c.error;
 }
 
 TEST(MaterialReflection, MissingShaderFileNamesIt) {
   const test::Capture c = renderWith(std::make_shared<Material>("no-such-shader"));
   EXPECT_EQ(c.exitCode, 1);
+  EXPECT_EQ(errorIdOf(c.error), ErrorId::FileNotFound) << c.error;
   EXPECT_NE(c.error.find("no-such-shader.vert"), std::string::npos) << c.error;
 }
 
@@ -490,7 +494,8 @@ TEST(DdsTextures, Bc1WithoutS3tcIsAClearError) {
   const test::Capture c = renderQuad(tex, &ctx);
   EXPECT_EQ(c.exitCode, 1);
   EXPECT_NE(c.error.find(path), std::string::npos) << c.error;
-  EXPECT_NE(c.error.find("BC1 (DXT1) needs S3TC"), std::string::npos) << c.error;
+  EXPECT_EQ(errorIdOf(c.error), ErrorId::DdsNeedsExtension) << c.error;
+  EXPECT_NE(c.error.find("BC1"), std::string::npos) << c.error;
   EXPECT_NE(c.error.find("EXT_texture_compression_s3tc"), std::string::npos) << c.error;
 }
 

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/ErrorId.h"
 #include "GlTestSupport.h"
 #include "assets/Primitives.h"
 #include "render/Renderer.h"
@@ -24,27 +25,21 @@ void primitives(Scene& s) {
 TEST(Context, ReportsTheRequestedApiAndHonoursDisabledExtensions) {
   const test::Capture c = test::renderHeadless([](Scene&) {}, 4, 4);
   ASSERT_EQ(c.exitCode, 0);
-  EXPECT_NE(c.capabilitiesJson.find("\"api\":\"" + test::apiUnderTest() + "\""), std::string::npos);
+  const platform::Capabilities& caps = c.capabilities;
+  EXPECT_EQ(platform::apiName(caps.api), test::apiUnderTest());
   const platform::ContextOptions o = test::contextUnderTest(4, 4);
   for (const std::string& ext : o.disabledExtensions) {
     const std::string name = platform::canonicalExtensionName(ext);
-    // Listed as disabled (anywhere in that array), absent from the extension list.
-    const size_t list = c.capabilitiesJson.find("\"disabled_extensions\":[");
-    ASSERT_NE(list, std::string::npos);
-    const std::string disabled =
-        c.capabilitiesJson.substr(list, c.capabilitiesJson.find(']', list) - list);
-    EXPECT_NE(disabled.find("\"" + name + "\""), std::string::npos) << disabled;
-    const size_t all = c.capabilitiesJson.find("\"extensions\":[");
-    ASSERT_NE(all, std::string::npos);
-    const std::string present = c.capabilitiesJson.substr(all, c.capabilitiesJson.find(']', all) - all);
-    EXPECT_EQ(present.find("\"" + name + "\""), std::string::npos) << name;
+    // Listed as disabled, absent from the extension set.
+    EXPECT_NE(std::find(caps.disabledExtensions.begin(), caps.disabledExtensions.end(), name),
+              caps.disabledExtensions.end())
+        << name << " in " << caps.toJson();
+    EXPECT_EQ(caps.extensions.count(name), 0u) << name;
   }
   if (std::find(o.disabledExtensions.begin(), o.disabledExtensions.end(),
                 "EXT_color_buffer_float") != o.disabledExtensions.end()) {
-    EXPECT_NE(c.capabilitiesJson.find("\"color_buffer_float\":{\"available\":false"),
-              std::string::npos)
-        << c.capabilitiesJson;
-    EXPECT_EQ(c.capabilitiesJson.find("\"gbuffer_position\":\"RGBA32F\""), std::string::npos);
+    EXPECT_FALSE(caps.colorBufferFloat.available) << caps.toJson();
+    EXPECT_NE(caps.formats.gbufferPosition, "RGBA32F");
   }
 }
 
@@ -238,7 +233,8 @@ TEST(Shaders, TypoReportsStageProgramAndLine) {
   o.context = test::contextUnderTest(4, 4);
   BrokenShaderApp app(o);
   EXPECT_EQ(app.run(), 0);
-  EXPECT_NE(app.error.find("shader 'typo': fragment stage failed"), std::string::npos) << app.error;
+  EXPECT_EQ(errorIdOf(app.error), ErrorId::ShaderCompile) << app.error;
+  EXPECT_NE(app.error.find("shader 'typo': fragment stage"), std::string::npos) << app.error;
   EXPECT_NE(app.error.find("undefinedThing"), std::string::npos) << app.error;
   EXPECT_NE(app.error.find(">   3 |   o_color = vec4(1.0) * undefinedThing;"), std::string::npos)
       << app.error;

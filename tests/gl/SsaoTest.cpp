@@ -234,7 +234,7 @@ TEST(Ssao, EveryPassIsTimed) {
   const auto& times = c.stats.lastFrame.passTimes;
   ASSERT_EQ(times.size(), 5u);
   const std::vector<std::string> expected = {"gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "lighting"};
-  const bool gpu = c.capabilitiesJson.find("\"gpu_timer_query\":{\"available\":true") != std::string::npos;
+  const bool gpu = c.capabilities.gpuTimerQuery.available;
   for (size_t i = 0; i < times.size(); ++i) {
     EXPECT_EQ(times[i].pass, expected[i]);
     EXPECT_GT(times[i].ms, 0.0);

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/ErrorId.h"
 #include "assets/Dds.h"
 
 namespace td {
@@ -112,12 +113,14 @@ DdsImage roundTrip(const DdsImage& image) {
   return parsed;
 }
 
-// A rejection must name the file first and then say why.
-void expectRejected(const std::vector<uint8_t>& file, const std::string& cause) {
+// A rejection must name the file first, carry its id and say why (quoting the values).
+void expectRejected(const std::vector<uint8_t>& file, const std::string& cause,
+                    ErrorId id = ErrorId::DdsInvalid) {
   DdsImage image;
   std::string error;
   EXPECT_FALSE(parseDds(file.data(), file.size(), "bad.dds", image, error));
   EXPECT_EQ(error.rfind("bad.dds: ", 0), 0u) << error;
+  EXPECT_EQ(errorIdName(errorIdOf(error)), errorIdName(id)) << error;
   EXPECT_NE(error.find(cause), std::string::npos) << "expected '" << cause << "' in: " << error;
 }
 
@@ -299,38 +302,38 @@ TEST(Dds, AHeaderClaiming2To31MipsIsRefusedBeforeReadingAnyLevel) {
 TEST(Dds, RejectsDx10Header) {
   RawHeader h = dxt1(4, 4);
   h.fourCC = fourCC("DX10");
-  expectRejected(rawDds(h, pattern(64, 0)), "DX10");
-  expectRejected(rawDds(h, pattern(64, 0)), "not supported");
+  expectRejected(rawDds(h, pattern(64, 0)), "DX10", ErrorId::DdsUnsupported);
+  expectRejected(rawDds(h, pattern(64, 0)), "not supported", ErrorId::DdsUnsupported);
 }
 
 TEST(Dds, RejectsCubeMapsAndVolumes) {
   RawHeader cube = dxt1(4, 4);
   cube.caps2 = DDSCAPS2_CUBEMAP | 0xfc00;  // all six faces
-  expectRejected(rawDds(cube, pattern(48, 0)), "cube maps are not supported");
+  expectRejected(rawDds(cube, pattern(48, 0)), "cube maps are not supported", ErrorId::DdsUnsupported);
   RawHeader volume = dxt1(4, 4);
   volume.caps2 = DDSCAPS2_VOLUME;
-  expectRejected(rawDds(volume, pattern(48, 0)), "volume textures are not supported");
+  expectRejected(rawDds(volume, pattern(48, 0)), "volume textures are not supported", ErrorId::DdsUnsupported);
 }
 
 TEST(Dds, RejectsUnknownFourCCByName) {
   RawHeader h = dxt1(4, 4);
   h.fourCC = fourCC("ATI2");
-  expectRejected(rawDds(h, pattern(16, 0)), "unknown FourCC 'ATI2'");
+  expectRejected(rawDds(h, pattern(16, 0)), "unknown FourCC 'ATI2'", ErrorId::DdsUnsupported);
   h.fourCC = 113;  // D3DFMT_A16B16G16R16F stored as a number
-  expectRejected(rawDds(h, pattern(16, 0)), "unknown FourCC 'q\\x00\\x00\\x00'");
+  expectRejected(rawDds(h, pattern(16, 0)), "unknown FourCC 'q\\x00\\x00\\x00'", ErrorId::DdsUnsupported);
 }
 
 TEST(Dds, RejectsUnsupportedBitCounts) {
   RawHeader h = rgb(16, 0xf800, 0x07e0, 0x001f);  // R5G6B5
-  expectRejected(rawDds(h, pattern(32, 0)), "unsupported bit count 16");
+  expectRejected(rawDds(h, pattern(32, 0)), "unsupported bit count 16", ErrorId::DdsUnsupported);
   h.bitCount = 0;
-  expectRejected(rawDds(h, pattern(32, 0)), "unsupported bit count 0");
+  expectRejected(rawDds(h, pattern(32, 0)), "unsupported bit count 0", ErrorId::DdsUnsupported);
 }
 
 TEST(Dds, RejectsPixelFormatsThatAreNeitherFourCCNorRgb) {
   RawHeader h = rgb(8, 0xff, 0, 0);
   h.pfFlags = 0x20000;  // DDPF_LUMINANCE
-  expectRejected(rawDds(h, pattern(16, 0)), "unsupported pixel format flags 0x00020000");
+  expectRejected(rawDds(h, pattern(16, 0)), "unsupported pixel format flags 0x00020000", ErrorId::DdsUnsupported);
 }
 
 TEST(Dds, RejectsUnusableMasks) {

@@ -15,6 +15,7 @@
 #include "assets/ObjLoader.h"
 #include "core/Image.h"
 #include "scenes/SceneFile.h"
+#include "text/FontAtlas.h"
 
 namespace td {
 namespace {
@@ -103,6 +104,16 @@ TEST(FuzzRegressions, EverySceneInputEndsCleanly) {
     const bool ok = loadSceneText(std::string(b.begin(), b.end()), "found.json",
                                   "/nonexistent-fuzz-scene", scene, settings, error, load);
     expectClean(ok, error, "found.json", p);
+  }
+}
+
+TEST(FuzzRegressions, EveryFontInputEndsCleanly) {
+  ASSERT_FALSE(regressions("font").empty()) << "no regression inputs in " << kCorpus;
+  for (const fs::path& p : regressions("font")) {
+    std::string error;
+    auto atlas = FontAtlas::fromMemory(bytesOf(p), "found.ttf", error, 128);
+    expectClean(atlas != nullptr, error, "found.ttf", p);
+    if (atlas) atlas->layout("The quick brown fox AV To", 13);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <stb/stb_image_write.h>
 
+#include "ErrorAssertions.h"
 #include "core/Image.h"
 
 namespace td {
@@ -111,23 +112,28 @@ TEST(Image, DecodesAPngFromMemory) {
 // The bounds: headers are checked before stb_image allocates anything (ImageLimits).
 TEST(Image, HeadersClaimingMoreThanTheSideLimitAreRefusedBeforeDecoding) {
   const std::string cause = "100000x100000 pixels is over the limit of 16384 per side";
-  EXPECT_EQ(decodeError(pngClaiming(100000, 100000)), "cannot decode image 'bomb.img': " + cause);
-  EXPECT_EQ(decodeError(pngClaiming(16385, 1)),
-            "cannot decode image 'bomb.img': 16385x1 pixels is over the limit of 16384 per side");
-  EXPECT_NE(decodeError(tgaClaiming(65535, 65535)).find("65535x65535 pixels is over the limit"),
+  EXPECT_EQ(test::withoutId(decodeError(pngClaiming(100000, 100000)), ErrorId::ImageTooLarge),
+            "cannot decode image 'bomb.img': " + cause);
+  EXPECT_EQ(errorIdOf(decodeError(pngClaiming(16385, 1))), ErrorId::ImageTooLarge);
+  EXPECT_NE(decodeError(pngClaiming(16385, 1)).find("16385x1"), std::string::npos);
+  for (const auto& header : {tgaClaiming(65535, 65535), bmpClaiming(100000, 100000),
+                             jpegClaiming(60000, 60000)})
+    EXPECT_EQ(errorIdOf(decodeError(header)), ErrorId::ImageTooLarge) << decodeError(header);
+  EXPECT_NE(decodeError(tgaClaiming(65535, 65535)).find("65535x65535"),
             std::string::npos);
-  EXPECT_NE(decodeError(bmpClaiming(100000, 100000)).find("100000x100000 pixels is over the limit"),
+  EXPECT_NE(decodeError(bmpClaiming(100000, 100000)).find("100000x100000"),
             std::string::npos);
-  EXPECT_NE(decodeError(jpegClaiming(60000, 60000)).find("60000x60000 pixels is over the limit"),
+  EXPECT_NE(decodeError(jpegClaiming(60000, 60000)).find("60000x60000"),
             std::string::npos);
 }
 
 TEST(Image, HeadersWithinTheSidesButOverThePixelBudgetAreRefused) {
   // 16384 x 16384 is 256 M pixels (1 GiB of RGBA8), four times the 64 M budget.
-  EXPECT_EQ(decodeError(pngClaiming(16384, 16384)),
-            "cannot decode image 'bomb.img': 16384x16384 pixels is over the budget of 67108864 "
-            "pixels");
-  EXPECT_NE(decodeError(tgaClaiming(16384, 8193)).find("over the budget"), std::string::npos);
+  const std::string error = decodeError(pngClaiming(16384, 16384));
+  EXPECT_EQ(errorIdOf(error), ErrorId::ImageTooLarge) << error;
+  EXPECT_NE(error.find("16384x16384"), std::string::npos) << error;
+  EXPECT_NE(error.find("67108864"), std::string::npos) << error;
+  EXPECT_EQ(errorIdOf(decodeError(tgaClaiming(16384, 8193))), ErrorId::ImageTooLarge);
 }
 
 TEST(Image, TheLimitsAreTheCallersToChoose) {
@@ -167,9 +173,10 @@ TEST(Image, APngChunkLongerThanTheFileIsRefusedBeforeAllocating) {
   // The first chunk after IHDR (8 + 25 bytes in) is the IDAT: its length now claims 2 GiB.
   ASSERT_EQ(std::string(png.begin() + 37, png.begin() + 41), "IDAT");
   putBe32(png, 33, 0x7fffffff);
-  EXPECT_EQ(decodeError(png),
-            "cannot decode image 'bomb.img': a PNG chunk at byte 33 claims 2147483647 bytes, "
-            "more than the " + std::to_string(png.size() - 41) + " left in the file");
+  const std::string error = decodeError(png);
+  EXPECT_EQ(errorIdOf(error), ErrorId::ImageDecode) << error;
+  EXPECT_EQ(error.rfind("cannot decode image 'bomb.img': ", 0), 0u) << error;
+  EXPECT_NE(error.find("2147483647"), std::string::npos) << error;  // the claim it refused
 }
 
 // Found by fuzz/image_fuzzer: an empty IDAT chunk first made stb_image memcpy 0 bytes to a
@@ -196,9 +203,9 @@ TEST(Image, FormatsTheEngineDoesNotReadAreRefused) {
                                           std::string("GIF89a\1\0\1\0\0\0\0", 13),
                                           "#?RADIANCE\n"};
   for (const std::string& other : others) {
-    EXPECT_EQ(decodeError(std::vector<uint8_t>(other.begin(), other.end())),
-              "cannot decode image 'bomb.img': Image not of any known type, or corrupt")
-        << other;
+    const std::string error = decodeError(std::vector<uint8_t>(other.begin(), other.end()));
+    EXPECT_EQ(errorIdOf(error), ErrorId::ImageDecode) << other << ": " << error;
+    EXPECT_EQ(error.rfind("cannot decode image 'bomb.img': ", 0), 0u) << error;
   }
 }
 
@@ -217,11 +224,12 @@ TEST(Image, LoadErrorsNameThePath) {
   EXPECT_FALSE(loadImage("/nonexistent/teardrop/x.png", image, error));
   EXPECT_EQ(error.rfind("cannot open image '/nonexistent/teardrop/x.png': ", 0), 0u) << error;
   EXPECT_FALSE(loadImage("/", image, error));
-  EXPECT_EQ(error, "cannot open image '/': cannot read: it is a directory");
+  EXPECT_EQ(errorIdOf(error), ErrorId::FileNotRegular) << error;
+  EXPECT_NE(error.find("directory"), std::string::npos) << error;
   // A scene can name any path as a texture: a device that never ends is refused, not read.
   EXPECT_FALSE(loadImage("/dev/zero", image, error));
-  EXPECT_EQ(error,
-            "cannot open image '/dev/zero': cannot read: not a regular file (a device or a pipe)");
+  EXPECT_EQ(errorIdOf(error), ErrorId::FileNotRegular) << error;
+  EXPECT_EQ(error.rfind("cannot open image '/dev/zero': ", 0), 0u) << error;
 }
 
 }  // namespace

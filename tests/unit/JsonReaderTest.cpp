@@ -6,6 +6,7 @@
 #include <fstream>
 #include <string>
 
+#include "ErrorAssertions.h"
 #include "core/Json.h"
 #include "core/JsonReader.h"
 
@@ -24,7 +25,7 @@ std::string parseError(std::string_view text, const JsonParseOptions& options = 
   JsonValue v;
   std::string error;
   EXPECT_FALSE(parseJson(text, v, error, "t.json", options)) << "parsed: " << text;
-  return error;
+  return test::withoutId(error, ErrorId::JsonSyntax);
 }
 
 TEST(JsonReader, ParsesEveryTypeWithTypedAccessors) {
@@ -252,7 +253,7 @@ TEST(JsonReader, ReadsFilesAndNamesThemInErrors) {
   ASSERT_TRUE(readJsonFile(good, v, error)) << error;
   EXPECT_EQ(v.get("a")[1].asInt(), 2);
   EXPECT_FALSE(readJsonFile(bad, v, error));
-  EXPECT_EQ(error, bad + ":2:9: expected ',' or ']', found '2'");
+  EXPECT_EQ(test::withoutId(error, ErrorId::JsonSyntax), bad + ":2:9: expected ',' or ']', found '2'");
   EXPECT_FALSE(readJsonFile((dir / "missing.json").string(), v, error));
   EXPECT_NE(error.find("missing.json: cannot open"), std::string::npos) << error;
   EXPECT_FALSE(readJsonFile(dir.string(), v, error));  // a folder

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/ErrorId.h"
 #include "assets/MeshCache.h"
 #include "assets/ModelLoader.h"
 #include "assets/ObjLoader.h"
@@ -204,6 +205,7 @@ class BrokenCache : public ::testing::Test {
     std::string error;
     EXPECT_FALSE(readMeshCache(path, mesh, error));
     EXPECT_EQ(error.rfind(path + ": ", 0), 0u) << error;
+    EXPECT_EQ(errorIdOf(error), ErrorId::CacheInvalid) << error;
     EXPECT_NE(error.find(why), std::string::npos) << error;
   }
   fs::path dir_;

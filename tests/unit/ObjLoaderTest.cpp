@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/ErrorId.h"
+#include "ErrorAssertions.h"
 #include "assets/ObjLoader.h"
 
 namespace td {
@@ -46,7 +48,7 @@ TEST(ObjLoader, MissingFileNamesTheFile) {
   std::string error;
   EXPECT_FALSE(loadObj("/nonexistent/dir/missing.obj", mesh, error));
   EXPECT_NE(error.find("/nonexistent/dir/missing.obj"), std::string::npos) << error;
-  EXPECT_NE(error.find("cannot open"), std::string::npos) << error;
+  EXPECT_EQ(errorIdOf(error), ErrorId::FileNotFound) << error;
 }
 
 TEST(ObjLoader, ZeroFaceIndexIsAnErrorWithFileAndLine) {
@@ -56,6 +58,7 @@ TEST(ObjLoader, ZeroFaceIndexIsAnErrorWithFileAndLine) {
   EXPECT_FALSE(loadObj(path, mesh, error));
   EXPECT_EQ(error.rfind(path + ":", 0), 0u) << error;
   EXPECT_NE(error.find(":16:"), std::string::npos) << error;  // the first `f 0/0/0 ...` line
+  EXPECT_EQ(errorIdOf(error), ErrorId::ObjInvalid) << error;
 }
 
 TEST(ObjLoader, IndexOutOfRangeNamesTheLine) {
@@ -81,7 +84,7 @@ TEST(ObjLoader, NoFacesIsAnError) {
   MeshData mesh;
   std::string error;
   EXPECT_FALSE(loadObj(path, mesh, error));
-  EXPECT_NE(error.find("no triangles"), std::string::npos) << error;
+  EXPECT_EQ(errorIdOf(error), ErrorId::ObjInvalid) << error;
 }
 
 TEST(ObjLoader, DegenerateFacesAreDroppedAndCounted) {
@@ -361,8 +364,8 @@ TEST(ObjLoaderBounds, ALineWithoutABreakPastTheLimitIsRefusedNamingTheLine) {
   PackedMesh mesh;
   std::string error;
   EXPECT_FALSE(loadObjFromMemory(text.data(), text.size(), "long.obj", {}, mesh, error));
-  EXPECT_EQ(error, "long.obj:3: a line longer than 1048576 bytes (ObjLoadOptions::maxLineBytes): "
-                   "not an OBJ file, or a corrupt one");
+  EXPECT_EQ(errorIdOf(error), ErrorId::ObjLineTooLong) << error;
+  EXPECT_EQ(error.rfind("long.obj:3: ", 0), 0u) << error;  // the file and the line that is too long
 }
 
 TEST(ObjLoaderBounds, LinesUpToTheLimitLoadWhateverTheirLineBreak) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/JsonReader.h"
 #include "platform/Capabilities.h"
 #include "platform/ContextOptions.h"
 
@@ -152,10 +153,17 @@ TEST(Capabilities, JsonNamesFormatsAndFeatures) {
   c.extensions = {"EXT_color_buffer_float"};
   deriveFeatures(c);
   const std::string j = c.toJson();
-  EXPECT_NE(j.find("\"api\":\"gles\""), std::string::npos) << j;
-  EXPECT_NE(j.find("\"gbuffer_position\":\"RGBA32F\""), std::string::npos) << j;
-  EXPECT_NE(j.find("llvmpipe \\\"quoted\\\""), std::string::npos) << j;
-  EXPECT_NE(j.find("\"EXT_color_buffer_float\""), std::string::npos) << j;
+  // Read back as JSON, so the test checks fields and values, not substrings of the text.
+  JsonValue v;
+  std::string error;
+  ASSERT_TRUE(parseJson(j, v, error)) << error << "\n" << j;
+  EXPECT_EQ(v.get("api").asString(), "gles") << j;
+  EXPECT_EQ(v.get("formats").get("gbuffer_position").asString(), "RGBA32F") << j;
+  EXPECT_EQ(v.get("renderer").asString(), "llvmpipe \"quoted\"") << j;  // escaped and back
+  bool listed = false;
+  for (const JsonValue& e : v.get("extensions").items()) listed |= e.asString() == "EXT_color_buffer_float";
+  EXPECT_TRUE(listed) << j;
+  EXPECT_TRUE(v.get("features").get("color_buffer_float").get("available").asBool()) << j;
 }
 
 }  // namespace

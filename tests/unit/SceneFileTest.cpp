@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include "ErrorAssertions.h"
 #include "scene/FPSController.h"
 #include "scene/Input.h"
 #include <unistd.h>
@@ -282,7 +283,8 @@ TEST(SceneFile, ParseErrorsNameTheFileLineAndColumn) {
   const Loaded r =
       load("{\n  \"objects\": [\n    {\"name\": \"a\"}\n    {\"name\": \"b\"}\n  ]\n}", scene);
   EXPECT_FALSE(r.ok);
-  EXPECT_EQ(r.error, "test.json:4:5: expected ',' or ']', found '{'");
+  EXPECT_EQ(errorIdOf(r.error), ErrorId::JsonSyntax) << r.error;
+  EXPECT_EQ(r.error.rfind("test.json:4:5: ", 0), 0u) << r.error;
   EXPECT_TRUE(scene.objects().empty());
 }
 
@@ -624,11 +626,12 @@ TEST(SceneFile, CityJsonLoadsTheGeneratedCity) {
 TEST(SceneFileBounds, NestingAMillionDeepIsAnErrorNotAStackOverflow) {
   Scene scene;
   const std::string arrays(1000000, '[');
-  EXPECT_EQ(load(arrays, scene).error,
-            "test.json:1:257: nesting deeper than 256 arrays and objects");
+  const std::string error = load(arrays, scene).error;
+  EXPECT_EQ(errorIdOf(error), ErrorId::JsonSyntax) << error;
+  EXPECT_EQ(error.rfind("test.json:1:257: ", 0), 0u) << error;  // where the 257th level opens
   std::string objects;
   for (int i = 0; i < 1000000; ++i) objects += "{\"a\":";
-  EXPECT_NE(load(objects, scene).error.find("nesting deeper than 256"), std::string::npos);
+  EXPECT_EQ(errorIdOf(load(objects, scene).error), ErrorId::JsonSyntax);
   EXPECT_TRUE(scene.objects().empty());
 }
 
@@ -646,15 +649,16 @@ TEST(SceneFileBounds, GeneratedMeshesAndTexturesOverTheFilesBudgetAreRefusedNami
   };
   // 31 x 17 grid points = 527 vertices each: the second sphere would make 1054.
   const std::string sphere = R"({"mesh": {"primitive": "sphere", "segments": 30, "rings": 16}})";
-  EXPECT_EQ(error(R"({"objects": [)" + sphere + ", " + sphere + "]}"),
-            "test.json:1:87: objects[1].mesh: the file's generated vertices would reach 1054, "
-            "over the budget of 1000 (SceneFileLimits)");
+  const std::string spheres = error(R"({"objects": [)" + sphere + ", " + sphere + "]}");
+  EXPECT_EQ(errorIdOf(spheres), ErrorId::SceneOverBudget) << spheres;
+  EXPECT_EQ(spheres.rfind("test.json:1:87: objects[1].mesh: ", 0), 0u) << spheres;
+  EXPECT_NE(spheres.find("1054"), std::string::npos) << spheres;
   const std::string checker = R"({"mesh": {"primitive": "cube"}, "material": {"type": "basic",
       "texture": {"checker": {"size": 64}}}})";
-  EXPECT_NE(error(R"({"objects": [)" + checker + ", " + checker + ", " + checker + "]}")
-                .find("objects[2].material.texture.checker: the file's generated texels would "
-                      "reach 12288, over the budget of 8192"),
-            std::string::npos);
+  const std::string checkers = error(R"({"objects": [)" + checker + ", " + checker + ", " + checker + "]}");
+  EXPECT_EQ(errorIdOf(checkers), ErrorId::SceneOverBudget) << checkers;
+  EXPECT_NE(checkers.find("objects[2].material.texture.checker: "), std::string::npos) << checkers;
+  EXPECT_NE(checkers.find("12288"), std::string::npos) << checkers;
   // Within the budget the same objects load.
   Scene scene;
   SceneFileSettings settings;
@@ -679,10 +683,8 @@ TEST(SceneFileBounds, ParentChainsDeeperThanTheLimitAreRefusedNamingTheObject) {
   Scene deeper;
   const Loaded r = load(chain(1026), deeper);
   EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.error.find("objects[1025].parent (object 'o1025'): more than 1024 ancestors "
-                         "(SceneFileLimits::parentDepth)"),
-            std::string::npos)
-      << r.error;
+  EXPECT_EQ(errorIdOf(r.error), ErrorId::SceneParent) << r.error;
+  EXPECT_NE(r.error.find("objects[1025].parent (object 'o1025'): "), std::string::npos) << r.error;
   EXPECT_TRUE(deeper.objects().empty());
 }
 
