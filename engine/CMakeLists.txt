@@ -6,13 +6,16 @@ add_library(teardrop_engine STATIC
   core/ErrorId.cpp
   core/Image.cpp
   core/ImageCompare.cpp
+  core/InputLimits.cpp
   core/Json.cpp
   core/JsonReader.cpp
   core/LargeAllocator.cpp
   core/Checksum.cpp
   core/Log.cpp
   core/MappedFile.cpp
+  core/PathConfinement.cpp
   core/Progress.cpp
+  core/QuotedText.cpp
   core/StbImplementation.cpp
   scene/Camera.cpp
   scene/FrameTimeOverlay.cpp
@@ -67,6 +70,8 @@ add_library(teardrop_engine STATIC
   text/FontValidation.cpp
   text/StbTruetypeImplementation.cpp
   scenes/BuiltinScenes.cpp
+  scenes/ModelTextures.cpp
+  scenes/HardCaseScenes.cpp
   scenes/SceneFile.cpp
 )
 target_include_directories(teardrop_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -60,6 +60,7 @@ void Engine::recreateGpuResources() {
 }
 
 int Engine::run() {
+  if (options_.inputLimits) setInputLimits(*options_.inputLimits);
   std::string error;
   context_ = platform::createContext(options_.context, error);
   if (!context_) {

@@ -1,7 +1,10 @@
 #pragma once
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+
+#include "core/InputLimits.h"
 
 #include "platform/Context.h"
 #include "render/SceneRenderer.h"
@@ -39,6 +42,10 @@ struct EngineOptions {
   bool hotReloadShaders = true;
   double shaderPollSeconds = 0.25;
   std::string shaderDirectory;   // empty = the platform's (source tree natively, embedded on web)
+  // The bounds input files are checked against (docs/limits.md). Set: run() installs them for
+  // the process before setup(), so the loads a setup() makes use them (--input-limit N=V).
+  // Unset: the process's current limits stand (core/InputLimits.h).
+  std::optional<InputLimits> inputLimits;
 };
 
 // The application: subclass it, build the scene in setup(), animate in update(), release in

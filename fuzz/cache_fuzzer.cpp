@@ -1,13 +1,25 @@
 // Fuzzes the .tdmesh reader's structure checks. The checksum is skipped (a fuzzer would
 // almost never get past it), so every section, count and offset check is exercised on its
-// own; what it accepts must be safe to upload: every index names a vertex.
+// own; what it accepts must be safe to upload: every index names a vertex. The cache's string
+// and record limits are smaller than the engine's (docs/limits.md), so inputs within -max_len
+// reach those refusals too (the seeds regression-untrusted-*).
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 
 #include "assets/MeshCache.h"
+#include "core/InputLimits.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  static const bool limited = [] {
+    td::InputLimits l = td::inputLimits();
+    l.cacheStringBytes = 1024;
+    l.cacheStringTotalBytes = 8192;
+    l.cacheRecords = 1024;
+    td::setInputLimits(l);
+    return true;
+  }();
+  (void)limited;
   td::PackedMesh mesh;
   td::ObjLoadReport report;
   std::string error;

@@ -12,6 +12,7 @@
 
 #include <stb/stb_image_write.h>
 
+#include "CraftedCache.h"  // tests/unit: caches with many records naming one string
 #include "TinyTrueType.h"  // tests/unit: the font seeds
 #include "assets/Dds.h"
 #include "assets/MeshCache.h"
@@ -249,6 +250,69 @@ bool font(const fs::path& out) {
   return true;
 }
 
+// The cases of the untrusted-files battery (tests/unit/UntrustedInputTest.cpp), small enough
+// for each target's -max_len: the targets run with smaller limits than the engine's, so these
+// reach the same refusals. Committed as regression-untrusted-* (fuzz/corpus/README.md).
+bool untrusted(const fs::path& out) {
+  const auto save = [&](const char* target, const std::string& name, const std::string& bytes) {
+    fs::create_directories(out / target);
+    writeText(out / target / ("untrusted-" + name), bytes);
+  };
+  const auto text = [](const std::vector<uint8_t>& b) { return std::string(b.begin(), b.end()); };
+  // Records naming one string: over cache.string-bytes, over the total, and materials too.
+  save("cache", "records-naming-one-long-string", text(td::test::craftCache({12, 0, 2500})));
+  save("cache", "records-over-the-strings-total", text(td::test::craftCache({12, 0, 900})));
+  save("cache", "materials-naming-one-long-string", text(td::test::craftCache({1, 4, 2000})));
+  // Headers claiming 16000 x 16000 (TGA, BMP), 4000 x 4000 from 18 bytes (image.expansion), and
+  // a PNG IHDR of 16384 x 16384 (the zlib bomb's header).
+  std::vector<uint8_t> tga(18, 0);
+  tga[2] = 2, tga[16] = 32;
+  const auto tgaSize = [&](int w, int h) {
+    tga[12] = uint8_t(w), tga[13] = uint8_t(w >> 8), tga[14] = uint8_t(h), tga[15] = uint8_t(h >> 8);
+    return text(tga);
+  };
+  save("image", "tga-header-16000x16000", tgaSize(16000, 16000));
+  save("image", "tga-header-4000x4000-in-18-bytes", tgaSize(4000, 4000));
+  std::vector<uint8_t> bmp(54, 0);
+  bmp[0] = 'B', bmp[1] = 'M', bmp[2] = 54, bmp[10] = 54, bmp[14] = 40, bmp[26] = 1, bmp[28] = 24;
+  put32(bmp, 18, 16000);
+  put32(bmp, 22, 16000);
+  save("image", "bmp-header-16000x16000", text(bmp));
+  std::vector<uint8_t> png = readBytes(out / "image" / "rgba-4x4.png");
+  putBe32(png, 16, 16384);
+  putBe32(png, 20, 16384);
+  save("image", "png-header-16384x16384", text(png));
+  // Scene files: text past the target's text.chars, a long unknown key, a rate past a float,
+  // a model outside the folder (and the file's own allowance), a chain past the depth.
+  save("scene", "long-gui-text",
+       R"({"objects": [{"name": "t", "gui_text": {"text": ")" + std::string(3000, 'w') + R"("}}]})");
+  save("scene", "long-unknown-key",
+       R"({"objects": [{"name": "o", ")" + std::string(3000, 'k') + R"(": 1}]})");
+  save("scene", "rate-past-a-float",
+       R"({"objects": [{"name": "s", "scripts": [{"type": "spin", "degrees_per_second": 1e308}]}]})");
+  save("scene", "model-outside-its-folder",
+       R"({"objects": [{"name": "m", "mesh": {"model": "../secret/m.obj"}},
+{"name": "n", "gui_text": {"font": "/etc/passwd"}}]})");
+  save("scene", "outside-paths-allowed",
+       R"({"allow_outside_paths": true, "objects": [{"name": "m", "mesh": {"model": "/etc/passwd"}}]})");
+  std::string chain = R"({"objects": [{"name": "o0"})";
+  for (int i = 1; i < 40; ++i)
+    chain += R"(, {"name": "o)" + std::to_string(i) + R"(", "parent": "o)" + std::to_string(i - 1) + "\"}";
+  save("scene", "parent-chain-past-the-depth", chain + "]}");
+  // OBJ: a face of words, libraries outside the folder and named again and again; the part
+  // after the NUL is the MTL every `mtllib` reads, with maps outside the folder.
+  save("obj", "face-of-words", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf a b c\n");
+  std::string libraries;
+  for (int i = 0; i < 60; ++i) libraries += i % 3 ? "mtllib ./m.mtl\n" : "mtllib ../secret/outside.mtl\n";
+  save("obj", "material-libraries-outside-and-repeated",
+       libraries + "mtllib /etc/passwd\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl m0\nf 1 2 3\n" +
+           std::string(1, '\0') + "newmtl m0\nmap_Kd ../../secret/key.png\nmap_bump /etc/passwd\n");
+  save("mtl", "maps-outside-the-folder",
+       "newmtl m0\nKd 1 1 1\nmap_Kd ../../../secret/key.png\nmap_bump /etc/passwd\n"
+       "newmtl m1\nmap_Kd ./inside/../../outside.png\n");
+  return true;
+}
+
 bool gltf(const fs::path& out) {
   // The smallest valid glTF 2.0 asset, ready for when the loader exists.
   fs::create_directories(out / "gltf");
@@ -266,6 +330,6 @@ int main(int argc, char** argv) {
   const fs::path out = argv[1];
   fs::create_directories(out);
   const bool ok = objAndMtl(out) && cache(out) && image(out) && dds(out) && scene(out) &&
-                  font(out) && gltf(out);
+                  font(out) && gltf(out) && untrusted(out);
   return ok ? 0 : 1;
 }

@@ -8,10 +8,19 @@
 #include <string>
 #include <string_view>
 
+#include "core/InputLimits.h"
 #include "scene/Transform.h"
 #include "scenes/SceneFile.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  // gui_text's limit within -max_len (text.chars, docs/limits.md).
+  static const bool limited = [] {
+    td::InputLimits l = td::inputLimits();
+    l.textChars = 256;
+    td::setInputLimits(l);
+    return true;
+  }();
+  (void)limited;
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   td::ModelLoadOptions load;
   load.cache = td::CachePolicy::Off;

@@ -55,6 +55,12 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
       o.model = value;
     } else if (flag == "--compact") {
       o.load.obj.encoding = VertexEncoding::Compact;
+    } else if (flag == "--allow-outside-paths") {
+      o.load.obj.allowOutsidePaths = true;  // a model's MTL and textures may leave its folder
+    } else if (flag == "--input-limit") {
+      if (!next()) return false;
+      if (!o.engine.inputLimits) o.engine.inputLimits = inputLimits();
+      if (!parseInputLimit(value, *o.engine.inputLimits, error)) return false;
     } else if (flag == "--cache") {
       if (!next()) return false;
       if (value == "off") o.load.cache = CachePolicy::Off;
@@ -110,6 +116,13 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
         error = "--ao-estimator " + value + ": expected hemisphere or horizon";
         return false;
       }
+    } else if (flag == "--ao-resolution") {
+      if (!next()) return false;
+      if (value != "full" && value != "half") {
+        error = "--ao-resolution " + value + ": expected full or half";
+        return false;
+      }
+      o.engine.ssao.halfResolution = value == "half";
     } else if (flag == "--ao-slices" || flag == "--ao-steps") {
       if (!next()) return false;
       const bool slices = flag == "--ao-slices";

@@ -120,9 +120,11 @@ int usage(FILE* to) {
       "  gen-city --scale S --out DIR [--seed N] [--quiet]: write the generated city (OBJ+MTL+PNG)\n"
       "options: --scene NAME|FILE.obj|FILE.json  --model FILE.obj|FILE.tdmesh  --camera ex,ey,ez,tx,ty,tz\n"
       "         --compact (quantised vertices)  --cache off|read|write (the .tdmesh beside an OBJ)\n"
+      "         --allow-outside-paths (a model's files may lie outside its folder)\n"
+      "         --input-limit NAME=VALUE (raise a bound on input files: docs/limits.md)\n"
       "         --api gl|gles  --disable-extensions A,B  --renderer forward|deferred|ssao\n"
       "         --vis lit|normals|positions|albedo|material|ao  --ao-samples N  --ao-radius R  --ao-intensity I\n"
-      "         --ao-estimator hemisphere|horizon  --ao-slices N  --ao-steps N (horizon)\n"
+      "         --ao-estimator hemisphere|horizon  --ao-slices N  --ao-steps N (horizon)  --ao-resolution full|half\n"
       "         --gbuffer thesis|compact  --srgb fast|exact (8-bit output encode)\n"
       "         --occlusion auto|on|off (skip chunks hidden behind nearer ones)\n"
       "         --size WxH  --frames N  --out FILE.png  --stats FILE.json  --overlay\n",

@@ -9,6 +9,7 @@
 #include "gbuffer.glsl"
 #include "frame.glsl"
 #include "gbuffer_read.glsl"
+#include "ao_resolution.glsl"
 
 // The same block as ssao.frag (one buffer serves both): only the parameters are read here.
 layout(std140) uniform TdSsao {
@@ -60,7 +61,8 @@ float td_horizonCos(ivec2 p, vec2 dir, float screenRadius, float jitter, vec3 P,
 }
 
 void main() {
-  ivec2 p = ivec2(gl_FragCoord.xy);
+  // The G-buffer pixel this AO texel stands for (itself, or its 2x2 block's at half size).
+  ivec2 p = td_aoPixel(ivec2(gl_FragCoord.xy));
   TdGSample g = td_readGBuffer(p);
   if (g.model == TD_MODEL_BACKGROUND) {
     o_color = vec4(1.0);

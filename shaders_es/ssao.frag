@@ -7,6 +7,7 @@
 #include "gbuffer.glsl"
 #include "frame.glsl"
 #include "gbuffer_read.glsl"
+#include "ao_resolution.glsl"
 
 layout(std140) uniform TdSsao {
   vec4 td_ssaoSamples[256];  // xyz in tangent space (z along the normal), |xyz| <= 1
@@ -35,7 +36,8 @@ float td_sampleOcclusion(vec3 k, vec3 P, vec3 N, vec3 T, vec3 B, float radius, f
 }
 
 void main() {
-  ivec2 p = ivec2(gl_FragCoord.xy);
+  // The G-buffer pixel this AO texel stands for (itself, or its 2x2 block's at half size).
+  ivec2 p = td_aoPixel(ivec2(gl_FragCoord.xy));
   TdGSample g = td_readGBuffer(p);
   if (g.model == TD_MODEL_BACKGROUND) {
     o_color = vec4(1.0);

@@ -8,12 +8,13 @@
 #include "gbuffer.glsl"
 #include "frame.glsl"
 #include "gbuffer_read.glsl"
+#include "ao_resolution.glsl"
 
 uniform sampler2D td_aoRaw;  // the raw AO (first pass) or the first pass's result
 
 void main() {
-  ivec2 p = ivec2(gl_FragCoord.xy);
-  TdGSample c = td_readGBuffer(p);
+  ivec2 p = ivec2(gl_FragCoord.xy);  // an AO texel; its surface is the G-buffer's td_aoPixel(p)
+  TdGSample c = td_readGBuffer(td_aoPixel(p));
   if (c.model == TD_MODEL_BACKGROUND) {
     o_color = vec4(1.0);
     return;
@@ -28,7 +29,7 @@ void main() {
   float sum = 0.0, weight = 0.0;
   for (int i = -2; i <= 2; ++i) {
     ivec2 q = clamp(p + axis * i, ivec2(0), size - 1);
-    vec4 s = td_readPosition(q);
+    vec4 s = td_readPosition(td_aoPixel(q));
     // A select, not branches (see td_safeNormalize in common.glsl).
     float w = float(all(bvec2(s.w >= 0.0, abs(dot(s.xyz - c.position.xyz, c.normal)) < 0.02 * depth + 0.01)));
     sum += w * texelFetch(td_aoRaw, q, 0).r;

@@ -15,6 +15,7 @@ add_executable(teardrop_unit_tests
   unit/ErrorIdTest.cpp
   unit/GBufferEncodingTest.cpp
   unit/ImageTest.cpp
+  unit/InputLimitsTest.cpp
   unit/MaterialTest.cpp
   unit/MeshCacheTest.cpp
   unit/ObjCorpusTest.cpp
@@ -26,6 +27,7 @@ add_executable(teardrop_unit_tests
   unit/ShaderSourceTest.cpp
   unit/SupportTest.cpp
   unit/TransformTest.cpp
+  unit/UntrustedInputTest.cpp
 )
 target_link_libraries(teardrop_unit_tests PRIVATE teardrop_engine GTest::gtest_main)
 target_compile_definitions(teardrop_unit_tests PRIVATE
@@ -43,6 +45,7 @@ add_executable(teardrop_gl_tests
   gl/GuiTextTest.cpp
   gl/CityTest.cpp
   gl/MaterialsTest.cpp
+  gl/OversizedTextureTest.cpp
   gl/PackedMeshTest.cpp
   gl/RenderHardCasesTest.cpp
   gl/SsaoTest.cpp

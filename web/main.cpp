@@ -10,6 +10,8 @@
 //   --renderer forward|deferred|ssao, --vis lit|normals|positions|albedo|material|ao,
 //   --gbuffer thesis|compact, --ao-samples N, --ao-radius R, --srgb fast|exact   as for
 //   `teardrop render`
+//   --ao-blur 1|0, --ao-target r8|r16f   the AO blur and the AO targets' format (C++
+//                   SsaoSettings::blur, halfFloatTarget), for the report's browser measurements
 // Everything else is a call from JavaScript between frames (the exports below).
 #include <emscripten.h>
 
@@ -314,12 +316,25 @@ int main(int argc, char** argv) {
     } else if (flag == "--ao-estimator") {
       if (!td::parseAoEstimator(value, o.ssao.estimator))
         state.error = "unknown AO estimator '" + value + "' (hemisphere or horizon)";
+    } else if (flag == "--ao-resolution") {
+      if (value != "full" && value != "half")
+        state.error = "unknown AO resolution '" + value + "' (full or half)";
+      o.ssao.halfResolution = value == "half";
     } else if (flag == "--ao-slices") {
       o.ssao.slices = std::clamp(std::atoi(value.c_str()), 1, td::kMaxAoSlices);
     } else if (flag == "--ao-steps") {
       o.ssao.steps = std::clamp(std::atoi(value.c_str()), 1, td::kMaxAoSteps);
     } else if (flag == "--ao-radius") {
       o.ssao.radius = std::max(float(std::atof(value.c_str())), 1e-3f);
+    } else if (flag == "--ao-blur") {
+      if (value != "0" && value != "1" && value != "false" && value != "true")
+        state.error = "--ao-blur '" + value + "': expected 1 or 0";
+      o.ssao.blur = value == "1" || value == "true";
+    } else if (flag == "--ao-target") {
+      // The AO targets' format: r8 (the default) or r16f (below an 8-bit step, where half
+      // floats render: what the report measures AO on).
+      if (value != "r8" && value != "r16f") state.error = "--ao-target '" + value + "': expected r8 or r16f";
+      o.ssao.halfFloatTarget = value == "r16f";
     } else {
       td::log::warning() << "ignoring unknown option " << flag;
     }

@@ -277,8 +277,17 @@ export class Viewer extends EventTarget {
     }
   }
 
-  // Fetches `files` (paths relative to `url`'s folder) into `folder`, with progress.
+  // Fetches `files` (paths relative to `url`'s folder) into `folder`, with progress. A file
+  // must stay in that folder, on the model's origin (docs/limits.md, "Confinement"): an
+  // absolute URL, a path from the root or a ".." step is refused before anything is fetched.
   async _fetchFiles(url, files, folder) {
+    for (const f of files) {
+      const outside = typeof f !== "string" || f === "" || /^[a-z][a-z0-9+.-]*:|^[\\/]/i.test(f) ||
+                      f.split(/[\\/]/).includes("..");
+      if (outside)
+        throw new Error(`${url}: file ${JSON.stringify(String(f)).slice(0, 202)} is outside the model's folder ` +
+                        "(files are paths inside it, on its origin) [path.outside]");
+    }
     for (const f of files) {
       const bytes = await fetchBytes(baseOf(url) + f, (done, total) =>
         this._emit("progress", { stage: "download " + f, unit: "bytes", done, total }), this.stallTimeout);
@@ -423,7 +432,10 @@ export class Viewer extends EventTarget {
 
 // Starts an engine on `canvas`. Options: width, height (pixels; default the canvas's size),
 // renderer (forward|deferred|ssao), vis, gbuffer, aoSamples, aoRadius, aoIntensity,
-// aoEstimator (hemisphere|horizon), aoSlices, aoSteps (horizon), srgb (fast|exact: the
+// aoEstimator (hemisphere|horizon), aoSlices, aoSteps (horizon), aoResolution (full|half:
+// AO computed at half width and height, then upsampled), aoBlur (true|false: the depth-aware
+// blur, default true), aoTarget (r8|r16f: the AO targets' format, default r8; r16f resolves AO
+// below an 8-bit step where half floats render), srgb (fast|exact: the
 // 8-bit output encode, docs/srgb.md), occlusion (auto|on|off: skip chunks hidden behind
 // nearer ones, docs/occlusion.md), scene (a built-in
 // scene name), overlay (frame-time text), capture (test mode: fixed 1/60 s steps; frame N
@@ -457,6 +469,7 @@ async function startCore(canvas, options) {
                   occlusion: "--occlusion",
                   aoSamples: "--ao-samples", aoRadius: "--ao-radius", aoIntensity: "--ao-intensity",
                   aoEstimator: "--ao-estimator", aoSlices: "--ao-slices", aoSteps: "--ao-steps",
+                  aoResolution: "--ao-resolution", aoBlur: "--ao-blur", aoTarget: "--ao-target",
                   capture: "--capture",
                   dt: "--dt" };
   for (const [key, flag] of Object.entries(flags))

@@ -1,6 +1,7 @@
-// ao: screen-space ambient occlusion's knobs (samples, radius, bias, intensity, blur, the AO
-// target's precision) against ambient occlusion ray-traced with Embree (bench/reference), on
-// the city at scale 0.1: a short walk down the street and one view from above the roofs.
+// ao: screen-space ambient occlusion's knobs (estimator, samples or slices and steps, radius,
+// bias, intensity, blur, full or half resolution, the AO target's precision) against ambient
+// occlusion ray-traced with Embree (bench/reference), on the city at scale 0.1: a short walk
+// down the street, the view from above the roofs and the far view; and on the tests' hard cases.
 // AO is read as floats (the lighting pass's AO view into a float output; the AO targets R16F)
 // so errors below an 8-bit step resolve; the default settings are also measured with the R8
 // targets the engine ships, and the page says how much that quantisation adds.
@@ -10,7 +11,9 @@
 //   temporal: along the walk, |mean frame-to-frame change of AO - the reference's change|
 //             (flicker and swimming of the noise);
 //   noise: mean |AO - AO with the most samples measured| (what more samples remove).
-// Cost: the GPU time of the AO passes (ssao + the two blur passes), timer queries.
+//   crease, grazing: the hard cases (see renderHardCase).
+// Cost: the GPU time of the AO passes (ssao, the two blur passes, the upsample at half
+// resolution), timer queries.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -20,6 +23,7 @@
 #include "ReportWorkloads.h"
 #include "scene/Camera.h"
 #include "scenes/BuiltinScenes.h"
+#include "scenes/HardCaseScenes.h"
 
 #ifdef TEARDROP_HAVE_AO_REFERENCE
 #include "reference/AoReference.h"
@@ -48,6 +52,7 @@ std::string labelOf(const Setting& s) {
   if (s.ao.bias != d.bias) std::snprintf(buf, sizeof buf, " bias %g", double(s.ao.bias)), label += buf;
   if (s.ao.intensity != d.intensity) std::snprintf(buf, sizeof buf, " intensity %g", double(s.ao.intensity)), label += buf;
   if (!s.ao.blur) label += " no blur";
+  if (s.ao.halfResolution) label += " half";
   if (!s.ao.halfFloatTarget) label += " R8";
   return label;
 }
@@ -102,11 +107,51 @@ bool renderFrames(const RunSettings& run, const Walk& walk, const SsaoSettings& 
     out.viewProjection.push_back(camera->projectionMatrix() * camera->viewMatrix());
     double ms = 0;
     for (const PassTime& t : e.stats().lastFrame.passTimes)
-      if (t.pass == "ssao" || t.pass == "ssao-blur-x" || t.pass == "ssao-blur-y") ms += t.ms;
+      if (t.pass == "ssao" || t.pass == "ssao-blur-x" || t.pass == "ssao-blur-y" || t.pass == "ssao-upsample")
+        ms += t.ms;
     out.passMs.push_back(ms);
   };
   RenderResult result;
   return renderJob(run, job, frames, result, error);
+}
+
+// The tests' hard cases (scenes/HardCaseScenes), for every setting, at 160x90: the floor and
+// wall's crease seen from above and to the side (as AoReferenceTest sees it), against its own
+// reference; and an open floor seen 85 degrees off its normal, which must stay exactly open.
+constexpr int kHardWidth = 160, kHardHeight = 90;
+enum class HardCase { Crease, GrazingFloor };
+
+void placeHardCase(Scene& s, HardCase c) {
+  if (c == HardCase::Crease) return placeCamera(s, {-2.5f, 3.0f, 2.5f}, {0.0f, 0.0f, 0.0f});
+  const float a = glm::radians(85.0f);
+  placeCamera(s, glm::vec3(0.0f, std::cos(a), std::sin(a)) * 6.0f, {0.0f, 0.0f, 0.0f});
+}
+
+// The AO values (row 0 = top) of one hard case, and the camera it was seen from.
+bool renderHardCase(const RunSettings& run, HardCase c, const SsaoSettings& ao, std::vector<float>& values,
+                    glm::mat4& viewProjection, std::string& error) {
+  RenderJob job;
+  job.options.renderPath = RenderPath::DeferredSsao;
+  job.options.visMode = VisMode::Ao;
+  job.options.ssao = ao;
+  job.options.context.floatOutput = true;
+  job.width = kHardWidth, job.height = kHardHeight;
+  job.build = [&](Engine& e, std::string&) {
+    addFloorAndWall(e.scene(), c == HardCase::Crease);
+    e.scene().createObject("camera").addComponent<Camera>();
+    placeHardCase(e.scene(), c);
+    return true;
+  };
+  job.afterFrame = [&](Engine& e, int) {
+    std::vector<float> rgba;
+    e.context()->readOutputFloat(rgba);
+    values.resize(rgba.size() / 4);
+    for (size_t k = 0; k < values.size(); ++k) values[k] = rgba[4 * k];
+    Camera* camera = e.scene().currentCamera();
+    viewProjection = camera->projectionMatrix() * camera->viewMatrix();
+  };
+  RenderResult result;
+  return renderJob(run, job, 1, result, error);
 }
 
 double paramOf(const Point& p, const std::string& name) {
@@ -137,8 +182,9 @@ bool measureAo(const RunSettings& run, Section& s, std::string& error) {
                std::to_string(run.height) + ": " + std::to_string(walk.streetFrames) +
                " frames walking down the street (city.view.json, " + std::to_string(kWalkStep) +
                " units a frame), the view from above the roofs and the far view of the whole town; reference: Embree, 256 cosine-weighted "
-               "rays a pixel within the same radius (0.5)";
-  s.cost = "GPU time of the AO passes (ssao + blur x + blur y; timer queries), median over frames and runs, ms";
+               "rays a pixel within the same radius (0.5); and the tests' hard cases, the floor and wall's crease and an "
+               "open floor at 85 degrees (160x90)";
+  s.cost = "GPU time of the AO passes (ssao + blur x + blur y, + upsample at half resolution; timer queries), median over frames and runs, ms";
   s.metric = "mean";
   s.metricText = "mean |AO - ray-traced AO| over surface pixels";
   // Within 10 % of the best mean error, among settings that flicker by at most half an 8-bit
@@ -178,7 +224,32 @@ bool measureAo(const RunSettings& run, Section& s, std::string& error) {
     a.estimator = AoEstimator::Horizon;
     a.blur = false;
   });
+  // Half resolution (a quarter of the AO pixels, then the upsample), for both estimators.
+  const std::vector<int> halfCounts = run.quick ? std::vector<int>{4} : std::vector<int>{4, 8, 16, 32};
+  for (int n : halfCounts)
+    variant([n](SsaoSettings& a) {
+      a.samples = n;
+      a.halfResolution = true;
+    });
+  const std::vector<std::pair<int, int>> halfHorizons =
+      run.quick ? std::vector<std::pair<int, int>>{{2, 4}} : std::vector<std::pair<int, int>>{{2, 4}, {4, 4}, {4, 8}};
+  for (const auto& [slices, steps] : halfHorizons)
+    variant([slices = slices, steps = steps](SsaoSettings& a) {
+      a.estimator = AoEstimator::Horizon;
+      a.slices = slices;
+      a.steps = steps;
+      a.halfResolution = true;
+    });
   if (!run.quick) {
+    // The horizon estimator under-occludes the city's recesses (its fitted strength is above
+    // 1): its intensity, swept as the hemisphere's is.
+    for (float intensity : {2.5f, 3.0f})
+      variant([intensity](SsaoSettings& a) {
+        a.estimator = AoEstimator::Horizon;
+        a.slices = 4;
+        a.steps = 4;
+        a.intensity = intensity;
+      });
     variant([](SsaoSettings& a) { a.radius = 0.35f; });
     variant([](SsaoSettings& a) { a.radius = 0.7f; });
     variant([](SsaoSettings& a) { a.intensity = 1.5f; });
@@ -193,16 +264,15 @@ bool measureAo(const RunSettings& run, Section& s, std::string& error) {
   defaults.ao.halfFloatTarget = true;
   s.defaultLabel = labelOf(defaults);
 
-  // Interleaved runs, the order rotated each round.
   std::vector<std::vector<Frames>> measured(settings.size());
   const int runs = std::max(1, run.quick ? run.runs : std::min(run.runs, 3));
-  for (int r = 0; r < runs; ++r)
-    for (size_t i = 0; i < settings.size(); ++i) {
-      const size_t c = (i + size_t(r)) % settings.size();
-      Frames f;
-      if (!renderFrames(run, walk, settings[c].ao, f, error)) return false;
-      measured[c].push_back(std::move(f));
-    }
+  if (!interleave(runs, settings.size(), [&](size_t c, int) {
+        Frames f;
+        if (!renderFrames(run, walk, settings[c].ao, f, error)) return false;
+        measured[c].push_back(std::move(f));
+        return true;
+      }))
+    return false;
 
   // The reference for every frame's camera (the same cameras in every run).
   Scene scene;
@@ -230,11 +300,35 @@ bool measureAo(const RunSettings& run, Section& s, std::string& error) {
     bool found = false;
     for (size_t i = 0; i < settings.size(); ++i) {
       const SsaoSettings& a = settings[i].ao;
-      if (a.estimator != e || !a.halfFloatTarget || !a.blur) continue;
+      if (a.estimator != e || !a.halfFloatTarget || !a.blur || a.halfResolution) continue;
       if (!found || reads(a) > reads(settings[best].ao)) best = i, found = true;
     }
     return best;
   };
+
+  // The hard cases: each setting once, the crease's reference traced from its camera.
+  std::vector<double> creaseError(settings.size()), grazingError(settings.size());
+  AoReferenceImage creaseReference;
+  for (size_t i = 0; i < settings.size(); ++i) {
+    std::vector<float> crease, grazing;
+    glm::mat4 creaseCamera, grazingCamera;
+    if (!renderHardCase(run, HardCase::Crease, settings[i].ao, crease, creaseCamera, error) ||
+        !renderHardCase(run, HardCase::GrazingFloor, settings[i].ao, grazing, grazingCamera, error))
+      return false;
+    if (i == 0) {
+      Scene hard;
+      addFloorAndWall(hard);
+      AoReferenceOptions o;
+      o.width = kHardWidth, o.height = kHardHeight;
+      o.viewProjection = creaseCamera;
+      o.radius = SsaoSettings{}.radius;
+      if (!traceAmbientOcclusion(soupFromScene(hard), o, creaseReference, error)) return false;
+    }
+    creaseError[i] = compareAoValues(creaseReference, crease).meanAbs;
+    float darkest = 1.0f;
+    for (float v : grazing) darkest = std::min(darkest, v);
+    grazingError[i] = 1.0 - double(darkest);
+  }
 
   Point shippedPoint;
   for (size_t i = 0; i < settings.size(); ++i) {
@@ -263,11 +357,13 @@ bool measureAo(const RunSettings& run, Section& s, std::string& error) {
     if (horizon) p.params = {{"slices", st.ao.slices}, {"steps", st.ao.steps}};
     else p.params = {{"samples", st.ao.samples}, {"bias", st.ao.bias}};
     p.params.insert(p.params.end(), {{"radius", st.ao.radius}, {"intensity", st.ao.intensity},
-                                     {"blur", st.ao.blur ? 1.0 : 0.0}, {"depth_reads", reads(st.ao)}});
+                                     {"blur", st.ao.blur ? 1.0 : 0.0}, {"depth_reads", reads(st.ao)},
+                                     {"resolution", st.ao.halfResolution ? 0.5 : 1.0}});
     p.textParams = {{"estimator", aoEstimatorName(st.ao.estimator)},
                     {"target", st.ao.halfFloatTarget ? "R16F" : "R8"}};
     p.error = {{"mean", mean}, {"p95", p95}, {"fitted", fitted}, {"ssim", ssim},
-               {"temporal", temporal}, {"noise", noise}, {"fit_strength", fitB}};
+               {"temporal", temporal}, {"noise", noise}, {"fit_strength", fitB},
+               {"crease", creaseError[i]}, {"grazing", grazingError[i]}};
     p.ms = median(ms);
     if (st.shipped) shippedPoint = p;
     else s.points.push_back(p);
@@ -289,7 +385,7 @@ bool measureAo(const RunSettings& run, Section& s, std::string& error) {
   }
   curve.series = {meanSeries, fittedSeries, noiseSeries};
   s.curves.push_back(curve);
-  char note[512];
+  char note[1024];
   for (const Point& p : s.points) {
     if (p.label != s.defaultLabel) continue;
     std::snprintf(note, sizeof note,
@@ -299,37 +395,64 @@ bool measureAo(const RunSettings& run, Section& s, std::string& error) {
                   shippedPoint.ms, p.ms);
     s.notes.push_back(note);
   }
-  // The horizon estimator's goal: a default whose mean and fitted errors are below today's
-  // default's (and every browser peer's) at no more than its cost. Written from the numbers.
+  // The estimator goal: a setting whose mean and fitted errors are below the default's at no
+  // more than its cost (the page compares it with the browser peers' AO too). Below means by
+  // kGoalMargin at least: a knob that moves an error by a few parts in a thousand (the bias) is
+  // not a better estimator. Written from the numbers: the most accurate setting that
+  // qualifies, else the most accurate horizon setting.
+  constexpr double kGoalMargin = 0.05;
   const Point* shippedDefault = nullptr;
-  const Point* bestHorizon = nullptr;
-  for (const Point& p : s.points) {
+  for (const Point& p : s.points)
     if (p.label == s.defaultLabel) shippedDefault = &p;
-    if (p.textParams[0].second == "horizon" && paramOf(p, "blur") == 1.0 &&
-        (!bestHorizon || p.error[0].second < bestHorizon->error[0].second))
-      bestHorizon = &p;
-  }
-  if (shippedDefault && bestHorizon) {
-    const bool met = bestHorizon->error[0].second < shippedDefault->error[0].second &&
-                     bestHorizon->error[2].second < shippedDefault->error[2].second &&
-                     bestHorizon->ms <= shippedDefault->ms;
-    std::snprintf(note, sizeof note,
-                  "Horizon estimator goal (mean and fitted error below the default's at no more than its cost): %s. "
-                  "Its most accurate setting, %s, has mean %.4f and fitted %.4f at %.1f ms, against the default "
-                  "%s's %.4f and %.4f at %.1f ms. The browser peers' AO is not measured here yet.",
-                  met ? "met" : "not met", bestHorizon->label.c_str(), bestHorizon->error[0].second,
-                  bestHorizon->error[2].second, bestHorizon->ms, shippedDefault->label.c_str(),
-                  shippedDefault->error[0].second, shippedDefault->error[2].second, shippedDefault->ms);
-    s.notes.push_back(note);
+  if (shippedDefault) {
+    const Point* better = nullptr;
+    const Point* bestHorizon = nullptr;
+    for (const Point& p : s.points) {
+      if (&p == shippedDefault) continue;
+      if (p.error[0].second < (1.0 - kGoalMargin) * shippedDefault->error[0].second &&
+          p.error[2].second < (1.0 - kGoalMargin) * shippedDefault->error[2].second &&
+          p.ms <= shippedDefault->ms && (!better || p.error[0].second < better->error[0].second))
+        better = &p;
+      if (p.textParams[0].second == "horizon" && paramOf(p, "blur") == 1.0 &&
+          (!bestHorizon || p.error[0].second < bestHorizon->error[0].second))
+        bestHorizon = &p;
+    }
+    const Point* shown = better ? better : bestHorizon;
+    if (shown) {
+      std::snprintf(note, sizeof note,
+                    "Estimator goal (mean and fitted error at least 5%% below the default's at no more than its cost): %s. "
+                    "%s %s has mean %.4f and fitted %.4f at %.1f ms, against the default %s's %.4f and %.4f at "
+                    "%.1f ms.",
+                    better ? "met" : "not met", better ? "The most accurate setting that meets it," :
+                    "No setting meets it; the most accurate horizon setting,", shown->label.c_str(),
+                    shown->error[0].second, shown->error[2].second, shown->ms, shippedDefault->label.c_str(),
+                    shippedDefault->error[0].second, shippedDefault->error[2].second, shippedDefault->ms);
+      s.notes.push_back(note);
+    }
+    if (!better && bestHorizon) {
+      const Point& h = *bestHorizon;
+      const Point& d = *shippedDefault;
+      std::snprintf(note, sizeof note,
+                    "Why, from the same points: on the city the horizon estimator's fitted strength is %.2f "
+                    "(the default's %.2f; above 1, it occludes less than the reference), after the fit its "
+                    "error is still %.4f against %.4f (its picture follows the reference's shape less well), "
+                    "and it flickers more: temporal %.4f against %.4f. On the tests' crease it is %s: %.4f "
+                    "against %.4f.",
+                    h.error[6].second, d.error[6].second, h.error[2].second, d.error[2].second, h.error[4].second,
+                    d.error[4].second, h.error[7].second < d.error[7].second ? "closer" : "not closer",
+                    h.error[7].second, d.error[7].second);
+      s.notes.push_back(note);
+    }
   }
   std::snprintf(note, sizeof note, "The reference took %.1f s for %zu frames (%zu triangles).", traceMs / 1000.0,
                 reference.size(), soup.indices.size() / 3);
   s.notes.push_back(note);
+  s.notes.push_back("Hard cases (the tests' scenes, 160x90): `crease` is the mean |AO - ray-traced AO| on the "
+                    "floor and wall seen from above and to the side; `grazing` is 1 - the darkest AO of an "
+                    "open floor seen 85 degrees off its normal, which is exactly open (0 is right).");
   s.notes.push_back("The distance from the most-samples point to the reference is the estimator's bias "
                     "(occluders only where the depth buffer has them, volume points instead of rays): "
                     "more samples do not remove it.");
-  s.notes.push_back("Not measured yet: half-resolution AO, the browser (WebGL2) path and the browser "
-                    "peers' AO.");
   return true;
 }
 

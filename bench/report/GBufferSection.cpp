@@ -500,16 +500,16 @@ bool measureGBuffer(const RunSettings& run, Section& s, std::string& error) {
   // Timed SSAO frames, interleaved; the last run's picture is compared with the first case's
   // (thesis-f32, the most precise layout).
   std::vector<std::vector<RenderResult>> timed(cases.size());
-  for (int r = 0; r < run.runs; ++r) {
-    for (size_t i = 0; i < cases.size(); ++i) {
-      RenderJob job;
-      job.options = optionsFor(cases[i], RenderPath::DeferredSsao, VisMode::Lit);
-      job.build = buildPrimitives;
-      RenderResult res;
-      if (!renderJob(run, job, run.frames, res, error)) return false;
-      timed[i].push_back(std::move(res));
-    }
-  }
+  if (!interleave(run.runs, cases.size(), [&](size_t i, int) {
+        RenderJob job;
+        job.options = optionsFor(cases[i], RenderPath::DeferredSsao, VisMode::Lit);
+        job.build = buildPrimitives;
+        RenderResult res;
+        if (!renderJob(run, job, run.frames, res, error)) return false;
+        timed[i].push_back(std::move(res));
+        return true;
+      }))
+    return false;
   // The AO alone (the ao view), once per layout.
   std::vector<Image> aoViews(cases.size());
   for (size_t i = 0; i < cases.size(); ++i) {

@@ -187,15 +187,17 @@ bool measureLights(const RunSettings& run, Section& s, std::string& error) {
   for (int n : counts)
     for (RenderPath path : {RenderPath::Forward, RenderPath::Deferred})
       for (bool culling : {true, false}) configs.push_back({path, n, culling, {}});
-  for (int r = 0; r < run.runs; ++r)
-    for (Config& c : configs) {
-      const bool point = c.lights == kKneeLights;
-      if (!point && r >= sweepRuns) continue;
-      RenderResult res;
-      if (!renderJob(run, job(c.path, c.lights, c.culling, false), point ? run.frames : sweepFrames, res, error))
-        return false;
-      c.runs.push_back(std::move(res));
-    }
+  if (!interleave(run.runs, configs.size(), [&](size_t i, int r) {
+        Config& c = configs[i];
+        const bool point = c.lights == kKneeLights;
+        if (!point && r >= sweepRuns) return true;
+        RenderResult res;
+        if (!renderJob(run, job(c.path, c.lights, c.culling, false), point ? run.frames : sweepFrames, res, error))
+          return false;
+        c.runs.push_back(std::move(res));
+        return true;
+      }))
+    return false;
   auto find = [&](RenderPath path, int n, bool culling) -> const Config& {
     return *std::find_if(configs.begin(), configs.end(),
                          [&](const Config& c) { return c.path == path && c.lights == n && c.culling == culling; });

@@ -137,15 +137,17 @@ bool measureOcclusion(const RunSettings& run, Section& s, std::string& error) {
       for (int t : thresholds)
         configs.push_back({prefix + "auto-" + std::to_string(t), name, OcclusionMode::Auto, t, w, {}, {}});
   }
-  for (int r = 0; r < run.runs; ++r)
-    for (Config& c : configs) {
-      Walked w;
-      if (!walk(run, city, c, timedFrames, r == 0, w, error)) return false;
-      RenderResult timing;
-      timing.frameMs = std::move(w.frameMs);
-      c.timings.push_back(std::move(timing));
-      if (r == 0) c.kept = std::move(w);
-    }
+  if (!interleave(run.runs, configs.size(), [&](size_t i, int r) {
+        Config& c = configs[i];
+        Walked w;
+        if (!walk(run, city, c, timedFrames, r == 0, w, error)) return false;
+        RenderResult timing;
+        timing.frameMs = std::move(w.frameMs);
+        c.timings.push_back(std::move(timing));
+        if (r == 0) c.kept = std::move(w);
+        return true;
+      }))
+    return false;
 
   char step[16];
   std::snprintf(step, sizeof step, "%.2f", double(street.step));

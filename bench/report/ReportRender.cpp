@@ -63,6 +63,13 @@ bool renderJob(const RunSettings& run, RenderJob job, int frames, RenderResult& 
   return true;
 }
 
+bool interleave(int rounds, size_t cases, const std::function<bool(size_t c, int round)>& measure) {
+  for (int r = 0; r < rounds; ++r)
+    for (size_t i = 0; i < cases; ++i)
+      if (!measure((i + size_t(r)) % cases, r)) return false;
+  return true;
+}
+
 double passMs(const std::vector<RenderResult>& runs, const std::string& pass) {
   std::vector<double> v;
   for (const RenderResult& r : runs)

@@ -31,6 +31,12 @@ struct RenderResult {
 bool renderJob(const RunSettings& run, RenderJob job, int frames, RenderResult& out,
                std::string& error);
 
+// Interleaved measuring: `rounds` rounds, each measuring every one of `cases` once, the order
+// rotated by one each round, so that no case always runs first (cold caches, shader compiles)
+// or always after the same neighbour, and slow drift on a shared machine falls on every case
+// alike. `measure(c, round)` measures case c; the first false stops it and is returned.
+bool interleave(int rounds, size_t cases, const std::function<bool(size_t c, int round)>& measure);
+
 // The median of a pass's GPU time over the given results (0 when no result timed it).
 double passMs(const std::vector<RenderResult>& runs, const std::string& pass);
 // The median over runs of each run's median frame time.

@@ -69,20 +69,20 @@ bool measureSrgb(const RunSettings& run, Section& s, std::string& error) {
   codes.series.push_back(share);
   s.curves = {sweep, codes};
 
-  // Both curves on the GPU, interleaved run by run, which goes first alternating.
+  // Both curves on the GPU, interleaved run by run (case 1 is the exact curve).
   std::vector<RenderResult> fast, exact;
-  for (int r = 0; r < run.runs; ++r) {
-    for (bool second : {false, true}) {
-      const bool isExact = second != (r % 2 == 1);
-      RenderJob job;
-      job.options.renderPath = RenderPath::Forward;
-      job.options.exactSrgb = isExact;
-      job.build = [](Engine& e, std::string& err) { return buildBuiltinScene("materials", e.scene(), err); };
-      RenderResult res;
-      if (!renderJob(run, job, run.frames, res, error)) return false;
-      (isExact ? exact : fast).push_back(std::move(res));
-    }
-  }
+  if (!interleave(run.runs, 2, [&](size_t c, int) {
+        const bool isExact = c == 1;
+        RenderJob job;
+        job.options.renderPath = RenderPath::Forward;
+        job.options.exactSrgb = isExact;
+        job.build = [](Engine& e, std::string& err) { return buildBuiltinScene("materials", e.scene(), err); };
+        RenderResult res;
+        if (!renderJob(run, job, run.frames, res, error)) return false;
+        (isExact ? exact : fast).push_back(std::move(res));
+        return true;
+      }))
+    return false;
   const std::vector<uint8_t>& a = fast.back().picture.pixels;
   const std::vector<uint8_t>& b = exact.back().picture.pixels;
   long gpuDiffering = 0, channels = 0;

@@ -30,9 +30,10 @@ constexpr uint32_t DDPF_ALPHAPIXELS = 0x1, DDPF_FOURCC = 0x4, DDPF_RGB = 0x40;
 constexpr uint32_t DDSCAPS_COMPLEX = 0x8, DDSCAPS_TEXTURE = 0x1000, DDSCAPS_MIPMAP = 0x400000;
 constexpr uint32_t DDSCAPS2_CUBEMAP = 0x200, DDSCAPS2_VOLUME = 0x200000;
 
-// The largest 2D texture any target we build for is required to accept; anything larger
-// is far more likely a corrupt header than a real texture, and would cost gigabytes.
-constexpr uint32_t kMaxDimension = 16384;
+// The largest 2D texture any target we build for is required to accept (image.side, 16384 by
+// default); anything larger is far more likely a corrupt header than a real texture, and
+// would cost gigabytes.
+uint32_t maxDimension() { return uint32_t(std::min<int64_t>(inputLimits().imageSide, UINT32_MAX)); }
 
 constexpr uint32_t fourCC(char a, char b, char c, char d) {
   return uint32_t(uint8_t(a)) | uint32_t(uint8_t(b)) << 8 | uint32_t(uint8_t(c)) << 16 |
@@ -209,9 +210,9 @@ bool checkHeader(const Header& h, std::string& cause) {
     cause = "bad pixel format size " + std::to_string(h.pf.size) + " (must be 32)";
     return false;
   }
-  if (h.width == 0 || h.height == 0 || h.width > kMaxDimension || h.height > kMaxDimension) {
-    cause = "size " + std::to_string(h.width) + "x" + std::to_string(h.height) +
-            " is outside 1..16384";
+  if (h.width == 0 || h.height == 0 || h.width > maxDimension() || h.height > maxDimension()) {
+    cause = "size " + std::to_string(h.width) + "x" + std::to_string(h.height) + " is outside 1.." +
+            std::to_string(maxDimension()) + " (image.side)";
     return false;
   }
   if (h.caps2 & DDSCAPS2_CUBEMAP) {
@@ -365,7 +366,8 @@ bool loadDds(const std::string& path, DdsImage& out, std::string& error) {
   // Mapped, so a path naming a device or a pipe (a DDS symlinked to /dev/zero) is refused
   // at once instead of being read until memory runs out; every size the header claims is
   // then checked against the file's real size before anything is allocated.
-  const std::shared_ptr<const MappedFile> file = MappedFile::open(path, error);
+  const std::shared_ptr<const MappedFile> file =
+      MappedFile::open(path, error, true, &InputLimits::ddsFileBytes);
   if (!file) return false;
   return parseDds(file->data(), file->size(), path, out, error);
 }

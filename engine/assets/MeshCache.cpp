@@ -5,12 +5,14 @@
 #include <cmath>
 #include <cstddef>
 #include <cstring>
+#include <map>
 #include <type_traits>
 
 #include "core/AtomicFile.h"
 #include "core/Checksum.h"
 #include "core/Clock.h"
 #include "core/MappedFile.h"
+#include "core/PathConfinement.h"
 
 namespace td {
 
@@ -88,9 +90,13 @@ Bounds getBounds(const float in[6]) {
 
 class Strings {
  public:
-  StringRef add(const std::string& s) {
-    StringRef r{uint32_t(bytes.size()), uint32_t(s.size())};
-    bytes += s;
+  // `maxBytes`: a name or path is cut to what the reader accepts (cache.string-bytes), so a
+  // cache made from an OBJ with a 1 MiB group name is still read back.
+  StringRef add(const std::string& s, size_t maxBytes = SIZE_MAX) {
+    size_t n = std::min(s.size(), maxBytes);
+    while (n < s.size() && n > 0 && (static_cast<unsigned char>(s[n]) & 0xC0) == 0x80) --n;
+    StringRef r{uint32_t(bytes.size()), uint32_t(n)};
+    bytes.append(s, 0, n);
     return r;
   }
   std::string bytes;
@@ -122,6 +128,7 @@ std::string resolveFrom(const std::string& folder, const std::string& p) {
 bool writeMeshCache(const std::string& path, const PackedMesh& mesh, const ObjLoadReport& source,
                     std::string& error) {
   const std::string folder = folderOf(path);
+  const size_t maxName = size_t(inputLimits().cacheStringBytes);
   Strings strings;
   std::string info, materials, shapes, chunks;
 
@@ -147,9 +154,9 @@ bool writeMeshCache(const std::string& path, const PackedMesh& mesh, const ObjLo
 
   for (const ObjMaterial& m : mesh.materials) {
     MaterialRecord r{};
-    r.name = strings.add(m.name);
-    r.diffuseMap = strings.add(relativeTo(folder, m.diffuseMap));
-    r.bumpMap = strings.add(relativeTo(folder, m.bumpMap));
+    r.name = strings.add(m.name, maxName);
+    r.diffuseMap = strings.add(relativeTo(folder, m.diffuseMap), maxName);
+    r.bumpMap = strings.add(relativeTo(folder, m.bumpMap), maxName);
     std::memcpy(r.ambient, &m.ambient, 12);
     std::memcpy(r.diffuse, &m.diffuse, 12);
     std::memcpy(r.specular, &m.specular, 12);
@@ -162,7 +169,7 @@ bool writeMeshCache(const std::string& path, const PackedMesh& mesh, const ObjLo
   uint32_t chunkCount = 0;
   for (const PackedShape& s : mesh.shapes) {
     ShapeRecord r{};
-    r.name = strings.add(s.name);
+    r.name = strings.add(s.name, maxName);
     r.materialIndex = s.materialIndex;
     r.encoding = uint32_t(s.format.encoding);
     r.flags = (s.format.tangents ? kFlagTangents : 0) | (s.format.floatUv ? kFlagFloatUv : 0);
@@ -287,13 +294,38 @@ bool parseMeshCache(const uint8_t* data, size_t size, const std::string& name, P
     if (!sec[k]) return bad("missing section " + std::to_string(k));
   const uint8_t* strings = data + sec[kStrings]->offset;
   const uint64_t stringsSize = sec[kStrings]->size;
+  // Every record's strings are copied out (names and paths outlive the mapping), and records
+  // may all point at one string: the copies, not the section, are what is bounded. Each
+  // reference counts, before it is copied; the first string over a limit stops the reading.
+  const InputLimits& limits = inputLimits();
+  uint64_t stringBytesRead = 0;
+  std::string stringsOver;  // the limit a string broke, for the error
   bool stringsOk = true;
-  auto str = [&](const StringRef& r) {
+  auto str = [&](const StringRef& r, bool nameOrPath = true) {
+    if (!stringsOk) return std::string();
     if (uint64_t(r.offset) + r.length > stringsSize) {
       stringsOk = false;
       return std::string();
     }
+    if (nameOrPath && int64_t(r.length) > limits.cacheStringBytes) {
+      stringsOver = "a name or path of " + std::to_string(r.length) + " bytes is " +
+                    overLimit(&InputLimits::cacheStringBytes);
+    } else if (int64_t(r.length) > limits.cacheStringTotalBytes - int64_t(stringBytesRead)) {
+      stringsOver = "the records' names and paths reach " +
+                    std::to_string(stringBytesRead + r.length) + " bytes (each reference counted), " +
+                    overLimit(&InputLimits::cacheStringTotalBytes);
+    }
+    if (!stringsOver.empty()) {
+      stringsOk = false;
+      return std::string();
+    }
+    stringBytesRead += r.length;
     return std::string(reinterpret_cast<const char*>(strings) + r.offset, r.length);
+  };
+  auto stringsFailed = [&]() {
+    if (stringsOver.empty()) return bad("a name lies outside the string section");
+    error = withErrorId(ErrorId::InputLimit, name + ": " + stringsOver);
+    return false;
   };
   if (sec[kInfo]->size < sizeof(InfoRecord)) return bad("info section too small");
   InfoRecord ir;
@@ -310,13 +342,37 @@ bool parseMeshCache(const uint8_t* data, size_t size, const std::string& name, P
   const uint64_t materialCount = sec[kMaterials]->count;
   if (materialCount > sec[kMaterials]->size / sizeof(MaterialRecord))
     return bad("material count larger than its section");
+  // Each count is at most the file's size over its record's, so the sum cannot wrap.
+  const uint64_t records = materialCount + std::min(sec[kShapes]->count, uint64_t(size)) +
+                           std::min(sec[kChunks]->count, uint64_t(size));
+  if (records > uint64_t(limits.cacheRecords)) {
+    error = withErrorId(ErrorId::InputLimit, name + ": " + std::to_string(records) +
+                                                 " materials, shapes and chunks is " +
+                                                 overLimit(&InputLimits::cacheRecords));
+    return false;
+  }
+  const PathConfinement confinement(folder, options.allowOutsidePaths, "the cache's folder");
+  std::string refusedMaps;  // warnings, one per line
+  std::map<std::string, bool> inside;  // each path resolved once, however many records name it
+  auto confined = [&](const std::string& path, bool& refused) {
+    if (path.empty()) return path;
+    auto [it, fresh] = inside.try_emplace(path, true);
+    std::string why;
+    if (fresh && !confinement.allows(path, why)) {
+      it->second = false;
+      refusedMaps += name + ": texture " + why + " (the placeholder is used)\n";
+    }
+    refused = !it->second;
+    return path;
+  };
   for (uint64_t i = 0; i < materialCount; ++i) {
     MaterialRecord r;
     std::memcpy(&r, data + sec[kMaterials]->offset + i * sizeof r, sizeof r);
     ObjMaterial m;
     m.name = str(r.name);
-    m.diffuseMap = resolveFrom(folder, str(r.diffuseMap));
-    m.bumpMap = resolveFrom(folder, str(r.bumpMap));
+    m.diffuseMap = confined(resolveFrom(folder, str(r.diffuseMap)), m.diffuseMapRefused);
+    m.bumpMap = confined(resolveFrom(folder, str(r.bumpMap)), m.bumpMapRefused);
+    if (!stringsOk) return stringsFailed();
     std::memcpy(&m.ambient, r.ambient, 12);
     std::memcpy(&m.diffuse, r.diffuse, 12);
     std::memcpy(&m.specular, r.specular, 12);
@@ -339,6 +395,7 @@ bool parseMeshCache(const uint8_t* data, size_t size, const std::string& name, P
     if (r.encoding != ir.encoding) return bad(where + ": encoding differs from the mesh's");
     PackedShape s;
     s.name = str(r.name);
+    if (!stringsOk) return stringsFailed();
     s.format = VertexFormat::make(VertexEncoding(r.encoding), r.flags & kFlagTangents,
                                   r.flags & kFlagFloatUv);
     if (s.format.stride != r.stride) return bad(where + ": vertex stride does not match its format");
@@ -393,7 +450,8 @@ bool parseMeshCache(const uint8_t* data, size_t size, const std::string& name, P
     if (expect != s.indexCount) return bad(where + ": chunks do not cover its indices");
     mesh.shapes.push_back(std::move(s));
   }
-  if (!stringsOk) return bad("a name lies outside the string section");
+  const std::string sourceWarnings = report ? str(ir.warnings, false) : std::string();
+  if (!stringsOk) return stringsFailed();
   if (report) {
     ObjLoadReport& rep = *report;
     rep.file = name;
@@ -410,7 +468,7 @@ bool parseMeshCache(const uint8_t* data, size_t size, const std::string& name, P
     rep.repairedNormals = ir.repairedNormals;
     rep.nonFinitePositions = ir.nonFinitePositions;
     rep.badAttributeIndices = ir.badAttributeIndices;
-    rep.warnings = str(ir.warnings);
+    rep.warnings = sourceWarnings + refusedMaps;
     rep.vertices = mesh.vertexCount();
     rep.triangles = mesh.triangleCount();
     rep.shapes = mesh.shapes.size();
@@ -426,7 +484,8 @@ bool parseMeshCache(const uint8_t* data, size_t size, const std::string& name, P
 bool readMeshCache(const std::string& path, PackedMesh& out, std::string& error,
                    ObjLoadReport* report, const MeshCacheReadOptions& options) {
   const int64_t start = monotonicNs();
-  std::shared_ptr<const MappedFile> file = MappedFile::open(path, error, options.prefault);
+  std::shared_ptr<const MappedFile> file =
+      MappedFile::open(path, error, options.prefault, &InputLimits::cacheFileBytes);
   if (!file) return false;
   const double readMs = double(monotonicNs() - start) / 1e6;
   const int64_t parseStart = monotonicNs();

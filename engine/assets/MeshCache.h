@@ -20,10 +20,15 @@ bool writeMeshCache(const std::string& path, const PackedMesh& mesh, const ObjLo
 struct MeshCacheReadOptions {
   bool verifyChecksum = true;  // off only for fuzzing the structure checks behind it
   bool prefault = true;        // map all pages up front
+  // Texture paths outside the cache's folder are marked refused (ObjMaterial::*Refused) with a
+  // warning, unless this is set, as ObjLoadOptions::allowOutsidePaths for an OBJ.
+  bool allowOutsidePaths = false;
 };
 
 // Reads and validates a cache. False with `error` as "FILE: cause" for a wrong magic,
-// version, endianness, size, checksum or an inconsistent section. `report` gets the stored
+// version, endianness, size, checksum or an inconsistent section, or one over the cache's
+// InputLimits (cache.records, cache.string-bytes, cache.strings-total-bytes: a file whose
+// records all name one big string is refused before the copies are made). `report` gets the stored
 // source counts plus this read's timings.
 bool readMeshCache(const std::string& path, PackedMesh& out, std::string& error,
                    ObjLoadReport* report = nullptr, const MeshCacheReadOptions& options = {});

@@ -53,7 +53,9 @@ std::string cachePathFor(const std::string& objPath) {
 
 bool loadModel(const std::string& path, const ModelLoadOptions& options, PackedMesh& out,
                std::string& error, ObjLoadReport* report) {
-  if (endsWith(path, ".tdmesh")) return readMeshCache(path, out, error, report);
+  MeshCacheReadOptions cacheOptions;
+  cacheOptions.allowOutsidePaths = options.obj.allowOutsidePaths;
+  if (endsWith(path, ".tdmesh")) return readMeshCache(path, out, error, report, cacheOptions);
   const int64_t start = monotonicNs();
   const CachePolicy policy = policyFromEnvironment(options.cache);
   const std::string cachePath = cachePathFor(path);
@@ -64,7 +66,7 @@ bool loadModel(const std::string& path, const ModelLoadOptions& options, PackedM
     if (cache.exists && cache.mtimeNs >= obj.mtimeNs) {
       ObjLoadReport cached;
       std::string why;
-      if (!readMeshCache(cachePath, out, why, &cached)) {
+      if (!readMeshCache(cachePath, out, why, &cached, cacheOptions)) {
         notes += why + " (ignored; parsing the OBJ)\n";
       } else if (cached.sourceBytes != obj.size) {
         notes += cachePath + ": made from a " + std::to_string(cached.sourceBytes) +

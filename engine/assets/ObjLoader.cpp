@@ -7,8 +7,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <filesystem>
 #include <istream>
 #include <map>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <streambuf>
 
@@ -16,6 +19,8 @@
 #include "Tangents.h"
 #include "core/Clock.h"
 #include "core/MappedFile.h"
+#include "core/PathConfinement.h"
+#include "core/QuotedText.h"
 
 namespace td {
 
@@ -142,6 +147,22 @@ struct ObjParse {
 
   std::vector<tinyobj::material_t> materials;
   std::vector<std::string> materialFolder;  // per material: the folder of its MTL file
+  std::optional<PathConfinement> confinement;  // the OBJ's folder
+  std::set<std::string> librariesRead;         // real paths of the MTL files read
+  // Per texture path, what resolving it found: many materials naming one file resolve it once.
+  struct TextureCheck {
+    std::string outside;  // why it is refused; empty: inside
+    bool exists = false;
+  };
+  std::map<std::string, TextureCheck> textureChecks;
+  size_t maxLineBytes = 0;
+
+  // One warning line (without its '\n'). Whatever it quotes from the file is quotedText():
+  // at most kQuotedChars of it.
+  void warn(const std::string& line) {
+    warnings += line;
+    warnings += '\n';
+  }
 
   const char* scanned = nullptr;  // lines before this were looked at for `s`
   uint32_t smoothing = kDefaultSmoothing;
@@ -289,7 +310,7 @@ struct ObjParse {
     corners_.resize(size_t(n));
     for (int i = 0; i < n; ++i) {
       Corner& c = corners_[size_t(i)];
-      if (idx[i].vertex_index == 0) return fail("face vertex index 0 (OBJ indices start at 1)");
+      if (idx[i].vertex_index == 0) return fail(cornerWithoutIndex(i));
       if (!resolve(idx[i].vertex_index, positions.size(), c.v))
         return fail("face vertex index " + std::to_string(idx[i].vertex_index) +
                     " is out of range (the file has " + std::to_string(positions.size()) +
@@ -337,6 +358,28 @@ struct ObjParse {
     }
   }
 
+  // tinyobjloader reads indices with atoi, which gives 0 for a word: "f a b c" reaches here as
+  // three zeros. The message names the corner as the file wrote it.
+  std::string cornerWithoutIndex(int corner) const {
+    const char* p = lastLineStart();
+    const char* end = buf->position();
+    const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+    while (p < end && space(*p)) ++p;
+    if (p < end && *p == 'f') ++p;  // the statement
+    std::string_view token;
+    for (int i = 0; i <= corner && p < end; ++i) {
+      while (p < end && space(*p)) ++p;
+      const char* start = p;
+      while (p < end && !space(*p)) ++p;
+      token = std::string_view(start, size_t(p - start));
+    }
+    const std::string_view v = token.substr(0, token.find('/'));
+    const bool zero = !v.empty() && v.find_first_not_of("-+0") == std::string_view::npos;
+    if (zero) return "face vertex index 0 (OBJ indices start at 1)";
+    return "face corner " + std::to_string(corner + 1) + " is " + quotedText(token) +
+           ", not a vertex index (expected v, v/vt, v//vn or v/vt/vn with integers)";
+  }
+
   // tinyobjloader reads indices with atoi, which wraps silently past int's range (so
   // 99999999999 could become a valid -1); a run of 10+ digits on the face line is refused.
   bool hasOverlongNumber() const {
@@ -351,9 +394,9 @@ struct ObjParse {
   void badIndex(const char* what, int raw, size_t count) {
     ++report.badAttributeIndices;
     if (report.badAttributeIndices > 1) return;
-    warnings += path + ":" + std::to_string(lineOf(lastLineStart())) + ": face " + what +
-                " index " + std::to_string(raw) + " is out of range (the file has " +
-                std::to_string(count) + " so far); treated as absent (this and any later ones)\n";
+    warn(path + ":" + std::to_string(lineOf(lastLineStart())) + ": face " + what + " index " +
+         std::to_string(raw) + " is out of range (the file has " + std::to_string(count) +
+         " so far); treated as absent (this and any later ones)");
   }
 
   std::vector<Corner> corners_;
@@ -361,47 +404,80 @@ struct ObjParse {
   size_t brokenNormalCorners_ = 0;
 };
 
-// Records which MTL file each material came from, so textures resolve against its folder.
+// Reads the MTL files an OBJ names, through the engine's one checked way to open a file
+// (MappedFile: regular files only, never blocking, size bounded by file.mtl-bytes), each at
+// most once, inside the OBJ's folder (PathConfinement), with lines bounded as the OBJ's are;
+// and records which file each material came from, so textures resolve against its folder.
 class RecordingMaterialReader : public tinyobj::MaterialReader {
  public:
-  explicit RecordingMaterialReader(ObjParse& p) : p_(p), inner_(p.folder.empty() ? "./" : p.folder) {}
+  explicit RecordingMaterialReader(ObjParse& p) : p_(p) {}
   bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
                   std::map<std::string, int>* map, std::string* warn,
                   std::string* err) override {
+    if (err) err->clear();
+    // An absolute name is that file (then refused as outside, unless outside paths are allowed).
+    const std::string file = !name.empty() && name[0] == '/' ? name : p_.folder + name;
+    std::string why;
+    if (!p_.confinement->allows(file, why)) {
+      p_.warn(p_.path + ": mtllib " + why + "; its materials use the default");
+      return false;
+    }
+    std::error_code ec;
+    const std::string real = std::filesystem::weakly_canonical(file, ec).string();
+    // Named again (or by another spelling of the same path): read already. True, so
+    // tinyobjloader counts the library as found; nothing new is added.
+    if (p_.librariesRead.count(real)) return true;
+    if (int64_t(p_.librariesRead.size()) >= inputLimits().materialLibraries) {
+      p_.warn(p_.path + ": mtllib " + quotedText(file) + ": not read, the model has read " +
+              std::to_string(p_.librariesRead.size()) + " material libraries, " +
+              overLimit(&InputLimits::materialLibraries) + " [" +
+              std::string(errorIdName(ErrorId::InputLimit)) + "]");
+      return false;
+    }
+    std::string cause;
+    const std::shared_ptr<const MappedFile> mapped =
+        MappedFile::open(file, cause, false, &InputLimits::mtlFileBytes);
+    if (!mapped) {
+      if (cause.rfind(file + ": ", 0) == 0) cause.erase(0, file.size() + 2);
+      p_.warn(file + ": cannot read the material library (" + cause +
+              "); its materials use the default");
+      return false;
+    }
+    p_.librariesRead.insert(real);
     const size_t before = materials->size();
-    const std::string file = p_.folder + name;
-    // tinyobjloader reads whatever opens, and a device never ends: `mtllib ../../dev/zero`
-    // grew one line until memory ran out. Only regular files are material libraries.
-    if (!fileExists(file)) {
-      p_.warnings += file + ": cannot read the material library (not found, or not a regular "
-                            "file); its materials use the default\n";
-      if (err) err->clear();
-      return false;
-    }
+    MemoryStreambuf text(reinterpret_cast<const char*>(mapped->data()), mapped->size(), p_.maxLineBytes);
+    std::istream in(&text);
     std::string w, e;
-    const bool ok = inner_(name, materials, map, &w, &e);
-    if (!ok) {
-      p_.warnings += file + ": cannot read the material library (" +
-                     (e.empty() ? std::string("not found") : trim(e)) +
-                     "); its materials use the default\n";
-      if (err) err->clear();
-      return false;
-    }
-    if (!w.empty()) p_.warnings += file + ": " + trim(w) + "\n";
+    tinyobj::LoadMtl(map, materials, &in, &w, &e);
+    if (text.overlongLine())
+      p_.warn(file + ": a line longer than " + std::to_string(p_.maxLineBytes) +
+              " bytes (obj.line-bytes); the materials after it are not read [" +
+              std::string(errorIdName(ErrorId::ObjLineTooLong)) + "]");
+    if (!w.empty()) p_.warn(file + ": " + trim(w));
     if (!e.empty() && warn) *warn += e;
     for (size_t i = before; i < materials->size(); ++i) p_.materialFolder.push_back(folderOf(file));
     return true;
   }
 
  private:
+  // tinyobjloader's notes quote the file's words: each cut to kQuotedChars, one line.
   static std::string trim(std::string s) {
     while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
-    for (auto& ch : s)
-      if (ch == '\n') ch = ' ';
-    return s;
+    std::string out;
+    size_t from = 0;
+    while (from <= s.size()) {
+      size_t nl = s.find('\n', from);
+      if (nl == std::string::npos) nl = s.size();
+      const std::string_view part(s.data() + from, nl - from);
+      if (!part.empty()) {
+        if (!out.empty()) out += ' ';
+        out += part.size() > kQuotedChars ? quotedText(part) : std::string(part);
+      }
+      from = nl + 1;
+    }
+    return out;
   }
   ObjParse& p_;
-  tinyobj::MaterialFileReader inner_;
 };
 
 // Carves the GPU-ready bytes of all pieces out of a few big blobs: blocks this size get huge
@@ -434,8 +510,7 @@ class BlobArena {
   size_t used_ = 0, next_;
 };
 
-ObjMaterial toObjMaterial(const tinyobj::material_t& t, const std::string& folder,
-                          std::string& warnings, const std::string& mtlName) {
+ObjMaterial toObjMaterial(const tinyobj::material_t& t, const std::string& folder, ObjParse& p) {
   ObjMaterial om;
   om.name = t.name;
   om.ambient = {t.ambient[0], t.ambient[1], t.ambient[2]};
@@ -443,16 +518,30 @@ ObjMaterial toObjMaterial(const tinyobj::material_t& t, const std::string& folde
   om.specular = {t.specular[0], t.specular[1], t.specular[2]};
   om.shininess = t.shininess;
   om.opacity = t.dissolve;
-  auto resolveTexture = [&](const std::string& name) {
+  // A texture outside the OBJ's folder keeps its path, for the warning and the cache, and is
+  // marked refused: the scene shows the placeholder without reading it.
+  auto resolveTexture = [&](const std::string& name, bool& refused) {
     if (name.empty()) return std::string();
-    const std::string p = name[0] == '/' ? name : folder + name;
-    if (!fileExists(p))
-      warnings += mtlName + ": material '" + t.name + "': texture '" + p +
-                  "' not found (the placeholder is used)\n";
-    return p;
+    const std::string path = name[0] == '/' ? name : folder + name;
+    auto [it, fresh] = p.textureChecks.try_emplace(path);
+    ObjParse::TextureCheck& check = it->second;
+    if (fresh && p.confinement->allows(path, check.outside)) {
+      check.outside.clear();
+      check.exists = fileExists(path);
+    }
+    if (!check.outside.empty()) {
+      refused = true;
+      p.warn(p.path + ": material " + quotedText(t.name) + ": texture " + check.outside +
+             " (the placeholder is used)");
+    } else if (!check.exists) {
+      p.warn(p.path + ": material " + quotedText(t.name) + ": texture " + quotedText(path) +
+             " not found (the placeholder is used)");
+    }
+    return path;
   };
-  om.diffuseMap = resolveTexture(t.diffuse_texname);
-  om.bumpMap = resolveTexture(t.bump_texname.empty() ? t.normal_texname : t.bump_texname);
+  om.diffuseMap = resolveTexture(t.diffuse_texname, om.diffuseMapRefused);
+  om.bumpMap = resolveTexture(t.bump_texname.empty() ? t.normal_texname : t.bump_texname,
+                              om.bumpMapRefused);
   return om;
 }
 
@@ -467,7 +556,8 @@ bool loadObjPacked(const std::string& path, const ObjLoadOptions& options, Packe
                    std::string& error, ObjLoadReport* reportOut) {
   const int64_t start = monotonicNs();
   // Not prefaulted: the parse reads it once, front to back, and gives pages back as it goes.
-  std::shared_ptr<const MappedFile> file = MappedFile::open(path, error, false);
+  std::shared_ptr<const MappedFile> file =
+      MappedFile::open(path, error, false, &InputLimits::objFileBytes);
   if (!file) return false;
   const double readMs = msSince(start);
   ObjLoadReport report;
@@ -497,6 +587,8 @@ bool loadObjBytes(const char* data, size_t size, const std::string& path,
   p.folder = folderOf(path);
   p.report.file = path;
   p.report.bytes = size;
+  p.confinement.emplace(p.folder, options.allowOutsidePaths);
+  p.maxLineBytes = options.maxLineBytes;
   p.begin = data;
   p.size = size;
   if (std::memchr(p.begin, '\0', std::min<size_t>(p.size, 4096))) {
@@ -539,14 +631,17 @@ bool loadObjBytes(const char* data, size_t size, const std::string& path,
   cb.usemtl_cb = [](void* u, const char* name, int id) {
     auto& q = *static_cast<ObjParse*>(u);
     if (id < 0 && q.error.empty())
-      q.warnings += q.path + ":" + std::to_string(q.lineOf(q.lastLineStart())) + ": usemtl '" +
-                    name + "': no such material in the MTL files; the default is used\n";
+      q.warn(q.path + ":" + std::to_string(q.lineOf(q.lastLineStart())) + ": usemtl " +
+             quotedText(name) + ": no such material in the MTL files; the default is used");
     q.material = id;
     q.current = -1;
   };
   cb.mtllib_cb = [](void* u, const tinyobj::material_t* m, int n) {
     auto& q = *static_cast<ObjParse*>(u);
-    q.materials.assign(m, m + n);
+    // tinyobjloader passes every material read so far, on every `mtllib` line, even one naming
+    // a library it read before: only the new ones are copied, or a million such lines would
+    // copy the whole list a million times.
+    if (size_t(n) > q.materials.size()) q.materials.insert(q.materials.end(), m + q.materials.size(), m + n);
   };
   cb.group_cb = [](void* u, const char** names, int n) {
     auto& q = *static_cast<ObjParse*>(u);
@@ -577,7 +672,7 @@ bool loadObjBytes(const char* data, size_t size, const std::string& path,
     return false;
   }
   progress.report("parse", p.size, p.size);
-  if (!err.empty()) p.warnings += path + ": " + err;
+  if (!err.empty()) p.warn(path + ": " + quotedText(err, kQuotedChars * 4));
   releaseMemory(p.head);
   releaseMemory(p.links);
 
@@ -599,7 +694,7 @@ bool loadObjBytes(const char* data, size_t size, const std::string& path,
   mesh.encoding = options.encoding;
   for (size_t i = 0; i < p.materials.size(); ++i) {
     const std::string folder = i < p.materialFolder.size() ? p.materialFolder[i] : p.folder;
-    mesh.materials.push_back(toObjMaterial(p.materials[i], folder, p.warnings, path));
+    mesh.materials.push_back(toObjMaterial(p.materials[i], folder, p));
   }
 
   // Per shape: bounds, generated normals, chunks.

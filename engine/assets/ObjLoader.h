@@ -5,6 +5,7 @@
 #include "MeshData.h"
 #include "ObjMaterial.h"
 #include "PackedMesh.h"
+#include "core/InputLimits.h"
 #include "core/Progress.h"
 
 namespace td {
@@ -23,9 +24,13 @@ struct ObjLoadOptions {
   // bump map get them.
   bool tangentsForAll = false;
   // The parser holds a whole line in memory (and a face line's corners besides), so a line
-  // is bounded: a 200 MB line with no line break is a corrupt file, not a model. 1 MiB is
-  // over a hundred thousand corners on one face, far past what exporters write.
-  size_t maxLineBytes = size_t(1) << 20;
+  // is bounded: a 200 MB line with no line break is a corrupt file, not a model. 1 MiB
+  // (obj.line-bytes) is over a hundred thousand corners on one face, far past what exporters
+  // write. MTL lines have the same bound.
+  size_t maxLineBytes = size_t(inputLimits().objLineBytes);
+  // MTL files and textures outside the OBJ's folder (after `..` and symbolic links) are
+  // refused with a warning unless this is set (--allow-outside-paths; core/PathConfinement.h).
+  bool allowOutsidePaths = false;
   ProgressCallback progress;
 };
 
@@ -57,7 +62,9 @@ struct ObjLoadReport {
 // GPU-ready mesh: one shape per (object, material), n-gons fan-triangulated, unique vertices
 // (position, uv, normal) with indices, normals generated where missing or broken (area
 // weighted, within smoothing groups; `s off` facets), degenerate faces dropped and counted,
-// big shapes split into spatial chunks. Texture paths resolve against the MTL's folder.
+// big shapes split into spatial chunks. Texture paths resolve against the MTL's folder; MTL
+// files and textures outside the OBJ's folder are refused by name unless
+// options.allowOutsidePaths.
 // On failure returns false and sets `error` as "FILE:LINE: cause" (or "FILE: cause").
 bool loadObjPacked(const std::string& path, const ObjLoadOptions& options, PackedMesh& out,
                    std::string& error, ObjLoadReport* report = nullptr);

@@ -15,6 +15,9 @@ struct ObjMaterial {
   float opacity = 1.0f;    // d
   std::string diffuseMap;  // map_Kd
   std::string bumpMap;     // map_Bump / bump
+  // The map lies outside the model's folder (core/PathConfinement.h) and outside paths were
+  // not allowed: the path is kept for messages, the file is never read (the placeholder shows).
+  bool diffuseMapRefused = false, bumpMapRefused = false;
   bool operator==(const ObjMaterial&) const = default;
 };
 

@@ -18,6 +18,9 @@ namespace td {
   X(FileNotRegular, "file.not-regular", "the path is a directory, a device or a pipe")             \
   X(FileRead, "file.read", "reading or mapping an opened file failed")                             \
   X(FileWrite, "file.write", "writing a file failed; what was there before is kept")               \
+  X(FileChanged, "file.changed", "the file grew or shrank while it was being read")                \
+  X(InputLimit, "input.limit", "an input over one of the limits in docs/limits.md (InputLimits)")  \
+  X(PathOutside, "path.outside", "a model's file outside its folder, without --allow-outside-paths")\
   X(ImageDecode, "image.decode", "the bytes are not a PNG, JPEG, BMP or TGA the decoder reads")    \
   X(ImageTooLarge, "image.too-large", "an image header claims more than ImageLimits allow")        \
   X(DdsInvalid, "dds.invalid", "not a DDS file, or its header contradicts itself or the file")     \

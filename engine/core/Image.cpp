@@ -70,9 +70,18 @@ bool decodeImage(const uint8_t* bytes, size_t size, const std::string& name, Ima
     // an image with no pixels is refused whatever the format.
     if (w <= 0 || h <= 0) return pixels + ": the image is empty";
     if (w > limits.maxSide || h > limits.maxSide)
-      return pixels + " is over the limit of " + std::to_string(limits.maxSide) + " per side";
+      return pixels + " is over the limit of " + std::to_string(limits.maxSide) +
+             " per side (image.side)";
     if (w * h > limits.maxPixels)
-      return pixels + " is over the budget of " + std::to_string(limits.maxPixels) + " pixels";
+      return pixels + " is over the budget of " + std::to_string(limits.maxPixels) +
+             " pixels (image.pixels)";
+    // Compressed formats decode to at most ~1032 bytes per byte (deflate) and uncompressed
+    // ones hold their pixels, so a header claiming far more than its file can encode is no
+    // image: stb_image would allocate and "decode" it as black.
+    if (double(w) * double(h) * 4.0 > double(limits.maxExpansion) * double(size))
+      return pixels + " (" + std::to_string(w * h * 4) + " bytes of RGBA) from a file of " +
+             std::to_string(size) + " bytes is more than " + std::to_string(limits.maxExpansion) +
+             " bytes per byte of file, " + overLimit(&InputLimits::imageExpansion, limits.maxExpansion);
     return "";
   };
   int64_t pngW = 0, pngH = 0;
@@ -98,13 +107,42 @@ bool loadImage(const std::string& path, Image& out, std::string& error,
   // Mapped, not read: MappedFile refuses what is not a regular file, so a scene naming
   // /dev/zero as a texture fails at once instead of reading until memory runs out.
   std::string cause;
-  const std::shared_ptr<const MappedFile> file = MappedFile::open(path, cause);
+  const std::shared_ptr<const MappedFile> file =
+      MappedFile::open(path, cause, true, &InputLimits::imageFileBytes);
   if (!file) {
     if (cause.rfind(path + ": ", 0) == 0) cause.erase(0, path.size() + 2);
     error = "cannot open image '" + path + "': " + cause;  // the cause ends with its id
     return false;
   }
   return decodeImage(file->data(), file->size(), path, out, error, limits);
+}
+
+Image downscaled(const Image& image, int width, int height) {
+  Image out;
+  out.width = std::clamp(width, 1, std::max(image.width, 1));
+  out.height = std::clamp(height, 1, std::max(image.height, 1));
+  out.pixels.assign(size_t(out.width) * out.height * 4, 0);
+  if (image.width <= 0 || image.height <= 0) return out;
+  // Output x covers input columns [x * w / W, (x + 1) * w / W), at least one.
+  const auto span = [](int i, int from, int to) {
+    const int a = int(int64_t(i) * from / to);
+    const int b = std::max(a + 1, int(int64_t(i + 1) * from / to));
+    return std::pair<int, int>(a, b);
+  };
+  for (int y = 0; y < out.height; ++y) {
+    const auto [y0, y1] = span(y, image.height, out.height);
+    for (int x = 0; x < out.width; ++x) {
+      const auto [x0, x1] = span(x, image.width, out.width);
+      uint64_t sum[4] = {0, 0, 0, 0};
+      for (int sy = y0; sy < y1; ++sy)
+        for (int sx = x0; sx < x1; ++sx)
+          for (int c = 0; c < 4; ++c) sum[c] += image.at(sx, sy)[c];
+      const uint64_t n = uint64_t(y1 - y0) * uint64_t(x1 - x0);
+      uint8_t* p = &out.pixels[(size_t(y) * out.width + x) * 4];
+      for (int c = 0; c < 4; ++c) p[c] = uint8_t((sum[c] + n / 2) / n);
+    }
+  }
+  return out;
 }
 
 static bool writeWithTemporary(const std::string& path, std::string& error,

@@ -356,7 +356,7 @@ class JsonParser {
   }
 
   bool tooDeep() {
-    return fail("nesting deeper than " + std::to_string(options_.maxDepth) + " arrays and objects");
+    return fail("nesting deeper than " + std::to_string(options_.maxDepth) + " arrays and objects (json.depth)");
   }
 
   bool array(JsonValue& out, int depth) {
@@ -504,9 +504,10 @@ bool readJsonFile(const std::string& path, JsonValue& out, std::string& error,
   const std::shared_ptr<const MappedFile> file = MappedFile::open(path, error);
   if (!file) return false;
   if (file->size() > options.maxFileBytes) {
-    error = withErrorId(ErrorId::FileRead,
-                        path + ": " + std::to_string(file->size()) + " bytes is over the limit of " +
-                            std::to_string(options.maxFileBytes) + " for a JSON file");
+    error = withErrorId(ErrorId::InputLimit,
+                        path + ": " + std::to_string(file->size()) + " bytes is " +
+                            overLimit(&InputLimits::sceneFileBytes, int64_t(options.maxFileBytes)) +
+                            " for a JSON file");
     return false;
   }
   const std::string_view text(reinterpret_cast<const char*>(file->data()), file->size());

@@ -5,6 +5,8 @@
 #include <utility>
 #include <vector>
 
+#include "InputLimits.h"
+
 namespace td {
 
 // One parsed JSON value (RFC 8259). Read-only once parsed: the typed accessors never throw and
@@ -66,10 +68,10 @@ class JsonValue {
 struct JsonParseOptions {
   // Arrays and objects nested deeper than this are an error: the parser recurses, and a file
   // of 100000 '[' must fail with a message, not overflow the stack.
-  int maxDepth = 256;
+  int maxDepth = int(inputLimits().jsonDepth);  // json.depth
   // readJsonFile refuses longer files before reading them: a scene or view file is a few
   // kilobytes to a few megabytes, and the parsed tree costs several times the text.
-  size_t maxFileBytes = size_t(64) << 20;
+  size_t maxFileBytes = size_t(inputLimits().sceneFileBytes);  // file.scene-bytes
 };
 
 // Parses exactly one JSON value (surrounding whitespace and a leading UTF-8 byte-order mark

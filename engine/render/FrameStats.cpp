@@ -56,7 +56,8 @@ std::string RunStats::toJson() const {
   j.field("gbuffer_bytes_per_pixel", f.gbufferBytesPerPixel);
   if (f.ssaoSamples > 0)
     j.key("ssao").beginObject().field("estimator", f.ssaoEstimator).field("samples", f.ssaoSamples)
-        .field("radius", double(f.ssaoRadius)).endObject();
+        .field("radius", double(f.ssaoRadius))
+        .field("resolution", f.ssaoHalfResolution ? "half" : "full").endObject();
   if (!visMode.empty()) j.field("vis", visMode);
   j.key("programs").beginArray();
   for (const auto& p : f.programs) j.value(p);

@@ -51,6 +51,7 @@ struct FrameStats {
   int ssaoSamples = 0;           // depth reads a pixel (kernel points, or 2 x slices x steps); 0: no AO
   float ssaoRadius = 0.0f;
   std::string ssaoEstimator;     // "hemisphere" or "horizon" when AO ran
+  bool ssaoHalfResolution = false;  // AO computed at half width and height, then upsampled
   GpuMemory memory;
   std::vector<std::string> programs;  // shader variants compiled so far
   std::vector<std::string> shaderErrors;  // hot-reload failures this frame (last good kept)

@@ -194,26 +194,35 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
       const bool halfAo = ssao_.halfFloatTarget &&
                           (caps_.colorBufferHalfFloat.available || caps_.colorBufferFloat.available);
       const std::string aoFormat = halfAo ? "R16F" : "R8";
-      const auto aoRaw = graph.createTexture("ao.raw", {aoFormat});
-      const auto aoHalf = graph.createTexture("ao.blurred-x", {aoFormat});
-      const auto aoBlurred = graph.createTexture("ao.blurred", {aoFormat});
+      const bool halfSize = ssao_.halfResolution;
+      const float aoScale = halfSize ? 0.5f : 1.0f;
+      const auto aoRaw = graph.createTexture("ao.raw", {aoFormat, aoScale});
+      const auto aoHalf = graph.createTexture("ao.blurred-x", {aoFormat, aoScale});
+      const auto aoBlurred = graph.createTexture("ao.blurred", {aoFormat, aoScale});
+      const auto aoUpsampled = graph.createTexture("ao.upsampled", {aoFormat});
       // Without the blur the lighting reads the raw AO, and the blur passes are not set up.
-      const auto aoShown = ssao_.blur ? aoBlurred : aoRaw;
+      const auto aoSmall = ssao_.blur ? aoBlurred : aoRaw;
+      const char* aoSmallName = ssao_.blur ? "ao.blurred" : "ao.raw";
+      const auto aoShown = halfSize ? aoUpsampled : aoSmall;
+      std::vector<std::string> aoDefines = ssaoDefines();
+      if (halfSize) aoDefines.push_back("TD_AO_HALF");
       graph.addPass("ssao",
                     [&](RenderGraph::PassBuilder& b) {
                       b.read(packed);
                       b.read(position);
                       b.write(aoRaw);
                     },
-                    [&] {
+                    [&, aoDefines] {
                       if (!ssaoKernel_) ssaoKernel_ = std::make_unique<SsaoKernelBuffer>(memory_);
                       ssaoKernel_->update(ssao_);
                       const char* estimator = ssao_.estimator == AoEstimator::Horizon ? "gtao" : "ssao";
                       ok = ok && drawToTarget(estimator, "ao.raw",
                                                 {{"td_gbufferPacked", "gbuffer.packed"}, positionInput()},
-                                                target, error, ssaoDefines());
+                                                target, error, aoDefines);
                     });
       // The blur, separable: along x into ao.blurred-x, then along y into ao.blurred.
+      std::vector<std::string> blurX{"TD_BLUR_X"}, blurY;
+      if (halfSize) blurX.push_back("TD_AO_HALF"), blurY.push_back("TD_AO_HALF");
       if (ssao_.blur) graph.addPass("ssao-blur-x",
                     [&](RenderGraph::PassBuilder& b) {
                       b.read(aoRaw);
@@ -221,11 +230,11 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
                       b.read(position);
                       b.write(aoHalf);
                     },
-                    [&] {
+                    [&, blurX] {
                       ok = ok && drawToTarget("ssao_blur", "ao.blurred-x",
                                                 {{"td_aoRaw", "ao.raw"},
                                                  {"td_gbufferPacked", "gbuffer.packed"}, positionInput()},
-                                                target, error, {"TD_BLUR_X"});
+                                                target, error, blurX);
                     });
       if (ssao_.blur) graph.addPass("ssao-blur-y",
                     [&](RenderGraph::PassBuilder& b) {
@@ -234,9 +243,22 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
                       b.read(position);
                       b.write(aoBlurred);
                     },
-                    [&] {
+                    [&, blurY] {
                       ok = ok && drawToTarget("ssao_blur", "ao.blurred",
                                                 {{"td_aoRaw", "ao.blurred-x"},
+                                                 {"td_gbufferPacked", "gbuffer.packed"}, positionInput()},
+                                                target, error, blurY);
+                    });
+      if (halfSize) graph.addPass("ssao-upsample",
+                    [&](RenderGraph::PassBuilder& b) {
+                      b.read(aoSmall);
+                      b.read(packed);
+                      b.read(position);
+                      b.write(aoUpsampled);
+                    },
+                    [&, aoSmallName] {
+                      ok = ok && drawToTarget("ao_upsample", "ao.upsampled",
+                                                {{"td_aoSmall", aoSmallName},
                                                  {"td_gbufferPacked", "gbuffer.packed"}, positionInput()},
                                                 target, error);
                     });
@@ -263,6 +285,7 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
                                   : std::clamp(ssao_.samples, 1, kMaxSsaoSamples);
     stats.ssaoRadius = readsAo ? ssao_.radius : 0.0f;
     stats.ssaoEstimator = readsAo ? aoEstimatorName(ssao_.estimator) : "";
+    stats.ssaoHalfResolution = readsAo && ssao_.halfResolution;
   }
   if (text_.hasText(scene)) {
     graph.addPass("gui",
@@ -376,7 +399,10 @@ bool SceneRenderer::drawToTarget(const std::string& shader, const std::string& o
   if (!program) return false;
   const unsigned fbo = targets_.framebuffer({output}, "", error);
   if (!fbo) return false;
-  drawFullScreen(*program, {fbo, target.width, target.height}, inputs);
+  // The output's own size: a scaled target (half-resolution AO) is smaller than the frame.
+  int width = target.width, height = target.height;
+  targets_.size(output, width, height);
+  drawFullScreen(*program, {fbo, width, height}, inputs);
   return true;
 }
 
@@ -417,7 +443,8 @@ bool SceneRenderer::drawLighting(Scene& scene, const RenderTarget& target, bool 
   if (!program) return false;
   std::vector<std::pair<std::string, std::string>> inputs = {{"td_gbufferPacked", "gbuffer.packed"},
                                                              positionInput()};
-  if (withAo) inputs.push_back({"td_ao", ssao_.blur ? "ao.blurred" : "ao.raw"});
+  if (withAo)
+    inputs.push_back({"td_ao", ssao_.halfResolution ? "ao.upsampled" : ssao_.blur ? "ao.blurred" : "ao.raw"});
   drawFullScreen(*program, target, inputs, [&] {
     glUniform1i(program->uniform("td_visMode"), int(vis_));
     glUniform3fv(program->uniform("td_background"), 1, glm::value_ptr(scene.background));

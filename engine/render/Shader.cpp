@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/MappedFile.h"
 #include "platform/ShaderSource.h"
 #include "platform/gl.h"
 
@@ -19,15 +20,11 @@ namespace td {
 namespace {
 
 bool readFile(const std::string& path, std::string& out, std::string& error) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    error = withErrorId(ErrorId::FileNotFound, "cannot open shader '" + path + "': " + std::strerror(errno));
-    return false;
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  out = ss.str();
-  return true;
+  std::string cause;
+  if (readTextFile(path, out, cause, &InputLimits::shaderFileBytes)) return true;
+  if (cause.rfind(path + ": ", 0) == 0) cause.erase(0, path.size() + 2);
+  error = "cannot open shader '" + path + "': " + cause;  // the cause ends with its id
+  return false;
 }
 
 std::string infoLog(unsigned object, bool program) {

@@ -5,6 +5,7 @@
 #include <iterator>
 
 #include "core/Log.h"
+#include "core/MappedFile.h"
 
 namespace td {
 
@@ -63,12 +64,12 @@ bool ShaderLibrary::rebuild(Entry& e, std::vector<std::string>& errors) {
 bool ShaderLibrary::fragmentIncludes(const std::string& name, const std::string& file) {
   const std::string key = name + "|" + file;
   if (auto it = includes_.find(key); it != includes_.end()) return it->second;
-  std::ifstream in(directory_ + "/" + name + ".frag", std::ios::binary);
-  std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::string expanded, error;
+  std::string body, expanded, error;
+  const bool read = readTextFile(directory_ + "/" + name + ".frag", body, error,
+                                 &InputLimits::shaderFileBytes);
   std::vector<std::string> files;
   // A file that cannot be read or expanded answers false; compiling it reports the error.
-  const bool found = in && expandIncludes(directory_, name + ".frag", body, expanded, files, error) &&
+  const bool found = read && expandIncludes(directory_, name + ".frag", body, expanded, files, error) &&
                      std::find(files.begin(), files.end(), file) != files.end();
   includes_[key] = found;
   return found;

@@ -42,6 +42,13 @@ struct SsaoSettings {
   // The AO targets' format: R8 (1/255 steps), or R16F where half floats are colour-renderable
   // (R8 elsewhere). R16F resolves AO below an 8-bit step: what the report measures AO on.
   bool halfFloatTarget = false;
+  // AO at half the output's width and height (a quarter of the pixels): each AO texel is
+  // computed on the top-left G-buffer pixel of its 2x2 block, blurred at that size, and an
+  // `ssao-upsample` pass brings it back to full size, weighting the four nearest texels by
+  // distance and by whether they lie on this pixel's surface (so edges stay sharp). On by
+  // default: the knee of the report's ao section (about half the AO passes' cost of full
+  // resolution, within 10% of the best mean error, and less flicker).
+  bool halfResolution = true;
 };
 
 // std140 block TdSsao (shaders_es/ssao.frag): kernel then parameters, all vec4.

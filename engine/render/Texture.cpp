@@ -55,6 +55,48 @@ Texture::~Texture() { release(); }
 int Texture::width() const { return isDds_ ? dds_.width : image_.width; }
 int Texture::height() const { return isDds_ ? dds_.height : image_.height; }
 
+int64_t Texture::decodedBytes() const {
+  if (!isDds_) return int64_t(image_.pixels.size());
+  int64_t bytes = 0;
+  for (const DdsLevel& l : dds_.levels) bytes += int64_t(l.data.size());
+  return bytes;
+}
+
+void Texture::fitTo(int maxSize) {
+  const int w = width(), h = height();
+  if (maxSize <= 0 || (w <= maxSize && h <= maxSize)) return;
+  auto warning = log::warning();
+  warning << name_ << ": " << w << "x" << h << " pixels is past this context's maximum texture size of "
+          << maxSize << " (GL_MAX_TEXTURE_SIZE); ";
+  if (!isDds_) {
+    // The longer side becomes the limit, the other keeps the proportion.
+    const double scale = double(maxSize) / double(std::max(w, h));
+    const int fw = std::clamp(int(double(w) * scale), 1, maxSize);
+    const int fh = std::clamp(int(double(h) * scale), 1, maxSize);
+    image_ = downscaled(image_, fw, fh);
+    warning << "downscaled to " << fw << "x" << fh;
+    return;
+  }
+  // A DDS carries its own smaller levels: the first that fits becomes the base.
+  size_t first = 0;
+  while (first < dds_.levels.size() &&
+         (dds_.levels[first].width > maxSize || dds_.levels[first].height > maxSize))
+    ++first;
+  if (first < dds_.levels.size()) {
+    dds_.levels.erase(dds_.levels.begin(), dds_.levels.begin() + long(first));
+    dds_.width = dds_.levels[0].width;
+    dds_.height = dds_.levels[0].height;
+    warning << "its level " << first << " (" << dds_.width << "x" << dds_.height
+            << ") is the base now";
+    return;
+  }
+  warning << "it has no level that fits, the placeholder is shown";
+  auto stand = placeholder();
+  image_ = stand->image_;
+  dds_ = DdsImage{};
+  isDds_ = false;
+}
+
 void Texture::release() {
   // Only while the renderer that made it lives: after it, its context is gone too, and the
   // name means nothing (deleting it could delete another context's texture).
@@ -173,6 +215,7 @@ bool Texture::upload(const platform::Capabilities& caps, const std::shared_ptr<G
     error = withErrorId(ErrorId::ImageDecode, name_ + ": empty image");
     return false;
   }
+  fitTo(caps.limits.maxTextureSize);
   glGenTextures(1, &id_);
   glBindTexture(GL_TEXTURE_2D, id_);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);

@@ -45,6 +45,8 @@ class Texture {
   ColorSpace colorSpace() const { return space_; }
   int width() const;
   int height() const;
+  // Bytes the texture holds on the CPU (what ModelTextures counts against model.texture-bytes).
+  int64_t decodedBytes() const;
   // Creates the GL texture on first call. False with `error` when the context cannot take it
   // (BC data without S3TC support: names the file, the format and the missing extension).
   // The texture belongs to the renderer whose `memory` it was uploaded with, and may outlive
@@ -52,6 +54,9 @@ class Texture {
   // and the next upload, to another engine, makes the texture again.
   // `maxAnisotropy` > 1 turns on anisotropic filtering, where the context has it, up to the
   // context's limit; 1 (the default) is trilinear only.
+  // An image past the context's GL_MAX_TEXTURE_SIZE is scaled down to fit first (a DDS drops
+  // its levels that do not fit, or becomes the placeholder when none does), with a warning
+  // naming the file and both sizes: one big texture never fails the frame.
   bool upload(const platform::Capabilities& caps, const std::shared_ptr<GpuMemory>& memory, std::string& error,
               float maxAnisotropy = 1.0f);
   bool uploaded() const { return id_ != 0 && !memory_.expired(); }
@@ -60,6 +65,7 @@ class Texture {
   void releaseGpu() { release(); }
 
  private:
+  void fitTo(int maxSize);
   bool uploadImage();
   bool uploadDds(const platform::Capabilities& caps, std::string& error);
   void release();

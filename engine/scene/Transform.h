@@ -11,6 +11,10 @@ namespace td {
 // Position, rotation (unit quaternion) and scale of a GameObject, relative to its parent.
 // World = parent's world x local. Angles are in degrees, as in the thesis' API.
 // Convention: the object looks down its local -Z, with local +Y up (OpenGL's camera frame).
+// World matrices are cached: a change marks the transform and its descendants dirty, and
+// worldMatrix() recomputes only the dirty part of the chain above it, root first, without
+// recursion. Asking every object of a chain 100000 deep for its world matrix costs linear
+// time (it recursed, at quadratic cost, and overflowed the stack).
 class Transform final : public Component {
  public:
   using Component::Component;
@@ -19,14 +23,20 @@ class Transform final : public Component {
   const glm::vec3& position() const { return position_; }
   const glm::quat& rotation() const { return rotation_; }
   const glm::vec3& scale() const { return scale_; }
-  void setPosition(const glm::vec3& p) { position_ = p; }
-  void setPosition(float x, float y, float z) { position_ = {x, y, z}; }
+  void setPosition(const glm::vec3& p) {
+    position_ = p;
+    markDirty();
+  }
+  void setPosition(float x, float y, float z) { setPosition({x, y, z}); }
   void setRotation(const glm::quat& q);  // normalised; a zero or non-finite quaternion is ignored
-  void setScale(const glm::vec3& s) { scale_ = s; }
-  void setScale(float uniform) { scale_ = glm::vec3(uniform); }
+  void setScale(const glm::vec3& s) {
+    scale_ = s;
+    markDirty();
+  }
+  void setScale(float uniform) { setScale(glm::vec3(uniform)); }
 
   // Moves by `delta` in the parent's space.
-  void translate(const glm::vec3& delta) { position_ += delta; }
+  void translate(const glm::vec3& delta) { setPosition(position_ + delta); }
   void translate(float x, float y, float z) { translate({x, y, z}); }
   // Moves by `delta` along the object's own axes (x right, y up, -z forward).
   void translateLocal(const glm::vec3& delta);
@@ -50,7 +60,7 @@ class Transform final : public Component {
   glm::vec3 up() const;       // +Y
 
   glm::mat4 localMatrix() const;   // T * R * S
-  glm::mat4 worldMatrix() const;   // parent's world * local
+  glm::mat4 worldMatrix() const;   // parent's world * local (cached)
   glm::vec3 worldPosition() const;
 
   // Hierarchy. setParent keeps the local values (the object moves with its new parent);
@@ -65,6 +75,10 @@ class Transform final : public Component {
   glm::vec3 scale_{1.0f};
   Transform* parent_ = nullptr;
   std::vector<Transform*> children_;
+  // Invariant: a dirty transform's descendants are all dirty, so marking stops at one that is.
+  void markDirty();
+  mutable glm::mat4 world_{1.0f};
+  mutable bool worldDirty_ = true;
 };
 
 }  // namespace td

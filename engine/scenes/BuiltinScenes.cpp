@@ -5,6 +5,8 @@
 
 #include "assets/Primitives.h"
 #include "assets/ProceduralTextures.h"
+#include "core/Log.h"
+#include "scenes/ModelTextures.h"
 #include "render/Material.h"
 #include "render/Renderer.h"
 #include "scene/Camera.h"
@@ -184,14 +186,26 @@ bool buildBuiltinScene(const std::string& name, Scene& scene, std::string& error
 // them), Ns as the shininess, map_Kd as the diffuse map. The ambient factor stays 1: MTL
 // files mostly leave Ka at 0, which would make the scene's ambient light vanish. A missing
 // texture shows the placeholder and is logged with its name.
-std::shared_ptr<Material> fromObjMaterial(const ObjMaterial& o) {
+std::shared_ptr<Material> fromObjMaterial(const ObjMaterial& o, ModelTextures& textures,
+                                          std::string& warning) {
   auto toLinear = [](const glm::vec3& c) { return srgb(c.r, c.g, c.b); };
   std::shared_ptr<Texture> map;
-  if (!o.diffuseMap.empty()) map = Texture::fromFileOrPlaceholder(o.diffuseMap);
+  warning.clear();
+  // Refused (outside the model's folder): the loader warned, naming it; it is never read.
+  if (o.diffuseMapRefused) map = Texture::placeholder();
+  else if (!o.diffuseMap.empty()) map = textures.load(o.diffuseMap, ColorSpace::Srgb, warning);
   // Kd multiplies map_Kd (MTL specification), so one formula serves both.
   auto m = Material::phong(toLinear(o.diffuse), toLinear(o.specular), std::max(o.shininess, 1.0f),
                            map);
   m->setName(o.name);
+  return m;
+}
+
+std::shared_ptr<Material> fromObjMaterial(const ObjMaterial& o) {
+  ModelTextures textures;
+  std::string warning;
+  auto m = fromObjMaterial(o, textures, warning);
+  if (!warning.empty()) log::warning() << warning;
   return m;
 }
 
@@ -208,7 +222,12 @@ void buildMeshScene(std::shared_ptr<const PackedMesh> data, Scene& scene) {
   scene.background = srgb(0.12f, 0.14f, 0.18f);
   // One material per shape: the shape's MTL material, or a neutral grey without one.
   std::vector<std::shared_ptr<Material>> fromFile;
-  for (const ObjMaterial& o : data->materials) fromFile.push_back(fromObjMaterial(o));
+  ModelTextures textures;
+  std::string warning;
+  for (const ObjMaterial& o : data->materials) {
+    fromFile.push_back(fromObjMaterial(o, textures, warning));
+    if (!warning.empty()) log::warning() << warning;
+  }
   const auto grey = Material::phong(srgb(0.78f, 0.78f, 0.75f), glm::vec3(0.3f), 32.0f);
   std::vector<std::shared_ptr<Material>> perShape;
   for (const PackedShape& s : data->shapes)

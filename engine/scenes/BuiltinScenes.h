@@ -11,6 +11,7 @@
 namespace td {
 
 class Material;
+class ModelTextures;
 
 // Names of the scenes built into the engine (for --scene NAME).
 std::vector<std::string> builtinSceneNames();
@@ -23,7 +24,12 @@ bool buildModelScene(const std::string& objPath, Scene& scene, std::string& erro
                      ObjLoadReport* report = nullptr, const ModelLoadOptions& load = {});
 
 // An engine material for an MTL one: Phong with the file's colours (sRGB), Ns as the
-// shininess, map_Kd as the diffuse map (a missing texture shows the placeholder).
+// shininess, map_Kd as the diffuse map (a missing or refused texture shows the placeholder).
+// `textures` loads the maps: the materials of one model share it, so each file is decoded
+// once and all within model.texture-bytes; `warning` receives why a map is the placeholder
+// (empty when none is). Without `textures`, warnings are logged.
+std::shared_ptr<Material> fromObjMaterial(const ObjMaterial& o, ModelTextures& textures,
+                                          std::string& warning);
 std::shared_ptr<Material> fromObjMaterial(const ObjMaterial& o);
 
 // The same scene around a mesh that is already loaded (its materials become engine ones).

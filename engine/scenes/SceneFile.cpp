@@ -24,6 +24,9 @@
 #include "scene/Script.h"
 #include "scene/FPSController.h"
 #include "scenes/BuiltinScenes.h"
+#include "scenes/ModelTextures.h"
+#include "core/PathConfinement.h"
+#include "core/QuotedText.h"
 
 namespace td {
 
@@ -62,8 +65,15 @@ bool makeSpin(GameObject& o, const JsonValue& params, std::string& error) {
   }
   float rate = 45.0f;
   if (const JsonValue* r = params.find("degrees_per_second")) {
-    if (!r->isNumber() || !(std::fabs(r->asNumber()) <= FLT_MAX)) {
+    if (!r->isNumber()) {
       error = std::string("degrees_per_second: expected a number, found ") + r->typeName();
+      return false;
+    }
+    if (!(std::fabs(r->asNumber()) <= FLT_MAX)) {
+      char value[32];
+      std::snprintf(value, sizeof value, "%.9g", r->asNumber());
+      error = std::string("degrees_per_second: ") + value +
+              " is out of range for a float (at most 3.4e38 either way)";
       return false;
     }
     rate = float(r->asNumber());
@@ -188,7 +198,7 @@ class SceneReader {
     std::string s = name_;
     if (at.line() > 0) s += ":" + std::to_string(at.line()) + ":" + std::to_string(at.column());
     if (!path.empty()) s += ": " + path;
-    if (!object_.empty()) s += " (object '" + object_ + "')";
+    if (!object_.empty()) s += " (object " + quotedText(object_) + ")";
     return s;
   }
   // A message that already ends with an id (a model's loader error) keeps it: it names the cause.
@@ -209,15 +219,16 @@ class SceneReader {
                  const std::vector<std::string>& known) {
     for (const auto& [key, value] : object.members())
       if (std::find(known.begin(), known.end(), key) == known.end())
-        warn(value, child(path, key), "unknown key, ignored (known here: " + joined(known) + ")");
+        warn(value, child(path, key.size() > kQuotedChars ? quotedText(key) : key),
+             "unknown key, ignored (known here: " + joined(known) + ")");
   }
   void checkKeys(const JsonValue& object, const std::string& path, Keys known) {
     checkKeys(object, path, std::vector<std::string>(known.begin(), known.end()));
   }
   bool unknownScript(const JsonValue& type, const std::string& path) {
     return fail(type, path,
-                "unknown script type '" + type.asString() +
-                    "' (registered: " + joined(sceneScriptTypes()) + ")");
+                "unknown script type " + quotedText(type.asString()) +
+                    " (registered: " + joined(sceneScriptTypes()) + ")");
   }
   bool section(const JsonValue& v, const std::string& path) {
     return v.isObject() || typeError(v, path, "an object");
@@ -233,7 +244,7 @@ class SceneReader {
     return fail(at, path,
                 "the file's generated " + std::string(what) + " would reach " +
                     std::to_string(used + amount) + ", over the budget of " +
-                    std::to_string(budget) + " (SceneFileLimits)",
+                    std::to_string(budget) + " (scene.generated-" + what + ")",
                 ErrorId::SceneOverBudget);
   }
   bool texels(const JsonValue& at, const std::string& path, int size) {
@@ -336,6 +347,12 @@ class SceneReader {
     if (p.is_absolute() || base_.empty()) return p.lexically_normal().string();
     return (std::filesystem::path(base_) / p).lexically_normal().string();
   }
+  // The file's models, textures and fonts come from its folder, as a model's own files do
+  // (core/PathConfinement.h), unless the user or the file allows outside paths.
+  bool inside(const std::string& resolved, std::string& why) const {
+    return PathConfinement(base_, load_.obj.allowOutsidePaths, "the scene file's folder")
+        .allows(resolved, why);
+  }
 
   bool renderer(const JsonValue& v, const std::string& path, bool engineLevel,
                 std::optional<RenderPath>& outPath, std::optional<VisMode>& outVis);
@@ -362,7 +379,9 @@ class SceneReader {
   std::optional<glm::vec3> background_;
   std::vector<ObjectSpec> specs_;
   // Loaded once per file, shared by every object that names them.
-  std::map<std::pair<std::string, int>, std::shared_ptr<Texture>> textures_;
+  // Texture files, the scene's and its models' materials': each decoded once, all together
+  // within model.texture-bytes.
+  ModelTextures textures_;
   std::map<std::pair<std::string, int>, std::shared_ptr<PackedMesh>> models_;
 };
 
@@ -378,7 +397,7 @@ bool SceneReader::colorValue(const JsonValue& v, const std::string& path, bool a
     if (!shapeOk || s[0] != '#' || !std::all_of(s.begin() + 1, s.end(), [](char c) {
           return std::isxdigit((unsigned char)c);
         }))
-      return fail(v, path, "expected " + expected + ", found \"" + s + "\"");
+      return fail(v, path, "expected " + expected + ", found " + quotedText(s));
     float c[4] = {0, 0, 0, 1};
     for (size_t i = 0; i + 1 < s.size(); i += 2)
       c[i / 2] = float(std::stoi(s.substr(i + 1, 2), nullptr, 16)) / 255.0f;
@@ -451,7 +470,7 @@ bool SceneReader::renderer(const JsonValue& v, const std::string& path, bool eng
     RenderPath p;
     if (!parseRenderPath(name, p))
       return fail(v.get("path"), path + ".path",
-                  "unknown render path '" + name + "' (expected forward, deferred or ssao)");
+                  "unknown render path " + quotedText(name) + " (expected forward, deferred or ssao)");
     outPath = p;
   }
   if (!string(v, "vis", path, name)) return false;
@@ -460,12 +479,12 @@ bool SceneReader::renderer(const JsonValue& v, const std::string& path, bool eng
     if (!parseVisMode(name, m))
       return fail(
           v.get("vis"), path + ".vis",
-          "unknown view '" + name + "' (expected lit, normals, positions, albedo, material or ao)");
+          "unknown view " + quotedText(name) + " (expected lit, normals, positions, albedo, material or ao)");
     // As on the command line: G-buffer views need a G-buffer, the AO view needs SSAO.
     const std::optional<RenderPath> effective = outPath ? outPath : settings_.renderPath;
     if (m != VisMode::Lit && (!effective || *effective == RenderPath::Forward))
       return fail(v.get("vis"), path + ".vis",
-                  "'" + name + "' shows G-buffer channels: it needs path deferred or ssao");
+                  quotedText(name) + " shows G-buffer channels: it needs path deferred or ssao");
     if (m == VisMode::Ao && *effective != RenderPath::DeferredSsao)
       return fail(v.get("vis"), path + ".vis", "'ao' needs path ssao");
     outVis = m;
@@ -476,7 +495,7 @@ bool SceneReader::renderer(const JsonValue& v, const std::string& path, bool eng
     GBufferLayout l;
     if (!parseGBufferLayout(name, l))
       return fail(v.get("gbuffer"), path + ".gbuffer",
-                  "unknown G-buffer layout '" + name + "' (expected thesis or compact)");
+                  "unknown G-buffer layout " + quotedText(name) + " (expected thesis or compact)");
     settings_.gbufferLayout = l;
   }
   if (!string(v, "occlusion", path, name)) return false;
@@ -484,13 +503,13 @@ bool SceneReader::renderer(const JsonValue& v, const std::string& path, bool eng
     OcclusionMode m;
     if (!parseOcclusionMode(name, m))
       return fail(v.get("occlusion"), path + ".occlusion",
-                  "unknown occlusion mode '" + name + "' (expected auto, on or off)");
+                  "unknown occlusion mode " + quotedText(name) + " (expected auto, on or off)");
     settings_.occlusion = m;
   }
   if (const JsonValue* s = v.find("ssao")) {
     const std::string spath = path + ".ssao";
     if (!section(*s, spath)) return false;
-    checkKeys(*s, spath, {"estimator", "samples", "slices", "steps", "radius", "bias", "intensity"});
+    checkKeys(*s, spath, {"estimator", "samples", "slices", "steps", "radius", "bias", "intensity", "resolution"});
     std::string estimatorName;
     AoEstimator estimator = AoEstimator::Hemisphere;
     if (!string(*s, "estimator", spath, estimatorName)) return false;
@@ -502,6 +521,13 @@ bool SceneReader::renderer(const JsonValue& v, const std::string& path, bool eng
     if (s->has("estimator")) settings_.ssaoEstimator = estimator;
     if (s->has("slices")) settings_.ssaoSlices = slices;
     if (s->has("steps")) settings_.ssaoSteps = steps;
+    std::string resolution;
+    if (!string(*s, "resolution", spath, resolution)) return false;
+    if (s->has("resolution")) {
+      if (resolution != "full" && resolution != "half")
+        return fail(s->get("resolution"), spath + ".resolution", "expected \"full\" or \"half\"");
+      settings_.ssaoHalfResolution = resolution == "half";
+    }
     int samples = SsaoSettings{}.samples;
     float radius = 0.5f, bias = 0.02f, intensity = 1.0f;
     if (!integer(*s, "samples", spath, samples, 1, kMaxSsaoSamples) ||
@@ -588,17 +614,16 @@ bool SceneReader::texture(const JsonValue& v, const std::string& path, ColorSpac
   }
   if (file.empty()) return fail(*fileAt, filePath, "the texture file name is empty");
   const std::string resolved = resolve(file);
-  auto& cached = textures_[{resolved, int(space)}];
-  if (!cached) {
-    std::string error;
-    cached = Texture::fromFile(resolved, error, space);
-    if (!cached) {
-      // As Texture::fromFileOrPlaceholder: a missing texture shows, it does not stop the scene.
-      warn(*fileAt, filePath, error + " (showing the placeholder texture)");
-      cached = Texture::placeholder();
-    }
+  // As Texture::fromFileOrPlaceholder: a missing or refused texture shows, it does not stop
+  // the scene.
+  std::string warning;
+  if (!inside(resolved, warning)) {
+    warn(*fileAt, filePath, warning + " (showing the placeholder texture)");
+    out = Texture::placeholder();
+    return true;
   }
-  out = cached;
+  out = textures_.load(resolved, space, warning);
+  if (!warning.empty()) warn(*fileAt, filePath, warning);
   return true;
 }
 
@@ -654,8 +679,8 @@ bool SceneReader::material(const JsonValue& v, const std::string& path,
     out = Material::normalMapped(diffuse, normals, scale, map);
   } else {
     return fail(v.get("type"), path + ".type",
-                "unknown material type '" + type +
-                    "' (expected basic, phong, rim, matcap or normal_mapped)");
+                "unknown material type " + quotedText(type) +
+                    " (expected basic, phong, rim, matcap or normal_mapped)");
   }
   if (!name.empty()) out->setName(name);
   return true;
@@ -718,6 +743,7 @@ bool SceneReader::mesh(const JsonValue& v, const std::string& path, ObjectSpec& 
     ModelLoadOptions options = load_;
     options.obj.encoding = compact ? VertexEncoding::Compact : VertexEncoding::Exact;
     const std::string resolved = resolve(file);
+    if (std::string why; !inside(resolved, why)) return fail(v.get("model"), path + ".model", why);
     auto& cached = models_[{resolved, int(options.obj.encoding)}];
     if (!cached) {
       auto data = std::make_shared<PackedMesh>();
@@ -796,7 +822,7 @@ bool SceneReader::mesh(const JsonValue& v, const std::string& path, ObjectSpec& 
   } else {
     return fail(
         v.get("primitive"), path + ".primitive",
-        "unknown primitive '" + primitive + "' (expected cube, plane, sphere, torus or cylinder)");
+        "unknown primitive " + quotedText(primitive) + " (expected cube, plane, sphere, torus or cylinder)");
   }
   auto data = std::make_shared<MeshData>(primitives::single(std::move(shape)));
   spec.steps.push_back([data](GameObject& o) { o.addComponent<Mesh>()->setData(*data); });
@@ -819,7 +845,7 @@ bool SceneReader::light(const JsonValue& v, const std::string& path, ObjectSpec&
                 "spot lights are not in the engine yet (expected directional or point)");
   else
     return fail(v.get("type"), path + ".type",
-                "unknown light type '" + type + "' (expected directional or point)");
+                "unknown light type " + quotedText(type) + " (expected directional or point)");
   // Light's own defaults, from a default-constructed one (one place keeps them).
   GameObject holder;
   const Light defaults(holder);
@@ -888,15 +914,38 @@ bool SceneReader::guiText(const JsonValue& v, const std::string& path, ObjectSpe
   glm::vec2 position = defaults.position;
   float size = defaults.size;
   glm::vec4 color = defaults.color;
-  if (!string(v, "text", path, text) || !vec2(v, "position", path, position) ||
-      !positive(v, "size", path, size) || !color4(v, "color", path, color) ||
-      !string(v, "font", path, font))
+  if (const JsonValue* t = v.find("text")) {
+    if (!t->isString()) return typeError(*t, child(path, "text"), "a string");
+    // Laid out and drawn every frame: 5 MB of text cost 2 GB and seconds. Longer text is cut
+    // at text.chars characters (UTF-8), before it is copied.
+    const std::string& full = t->asString();
+    const int64_t most = inputLimits().textChars;
+    int64_t chars = 0;
+    size_t cut = 0;
+    while (cut < full.size()) {
+      if ((static_cast<unsigned char>(full[cut]) & 0xC0) != 0x80 && chars++ == most) break;
+      ++cut;
+    }
+    if (cut < full.size()) {
+      int64_t total = chars;
+      for (size_t i = cut + 1; i < full.size(); ++i)
+        total += (static_cast<unsigned char>(full[i]) & 0xC0) != 0x80;
+      warn(*t, child(path, "text"),
+           std::to_string(total) + " characters is " + overLimit(&InputLimits::textChars) +
+               "; cut there (it begins " + quotedText(full) + ") [" +
+               std::string(errorIdName(ErrorId::InputLimit)) + "]");
+    }
+    text.assign(full, 0, cut);
+  }
+  if (!vec2(v, "position", path, position) || !positive(v, "size", path, size) ||
+      !color4(v, "color", path, color) || !string(v, "font", path, font))
     return false;
   if (!font.empty()) {
     font = resolve(font);
+    if (std::string why; !inside(font, why)) return fail(v.get("font"), child(path, "font"), why);
     std::error_code ec;
     if (!std::filesystem::is_regular_file(font, ec))
-      return fail(v.get("font"), child(path, "font"), "font file not found: " + font);
+      return fail(v.get("font"), child(path, "font"), "font file not found: " + cappedText(font));
   }
   spec.steps.push_back([=](GameObject& o) {
     GuiText* g = o.addComponent<GuiText>();
@@ -925,7 +974,7 @@ bool SceneReader::scripts(const JsonValue& v, const std::string& path, ObjectSpe
       known.insert(known.begin(), "type");
       checkKeys(s, spath, known);
     }
-    spec.scripts.push_back({found->factory, &s, where(s, spath) + " (script '" + type + "')"});
+    spec.scripts.push_back({found->factory, &s, where(s, spath) + " (script " + quotedText(type) + ")"});
   }
   return true;
 }
@@ -965,7 +1014,11 @@ bool SceneReader::object(const JsonValue& v, size_t index) {
     } else if (model) {
       // As --model shows a model: each shape's MTL material, a neutral grey where it has none.
       std::vector<std::shared_ptr<Material>> fromFile;
-      for (const ObjMaterial& o : *mtl) fromFile.push_back(fromObjMaterial(o));
+      std::string warning;
+      for (const ObjMaterial& o : *mtl) {
+        fromFile.push_back(fromObjMaterial(o, textures_, warning));
+        if (!warning.empty()) warn(*m, child(path, "mesh"), warning);
+      }
       const auto grey = Material::phong(srgb(0.78f, 0.78f, 0.75f), glm::vec3(0.3f), 32.0f);
       for (const PackedShape& s : model->shapes)
         perShape.push_back(s.materialIndex >= 0 ? fromFile[size_t(s.materialIndex)] : grey);
@@ -998,11 +1051,11 @@ bool SceneReader::resolveParents() {
     auto it = byName.find(spec.parentName);
     if (it == byName.end())
       return fail(*spec.parentAt, path,
-                  "no object in this file is named '" + spec.parentName + "'", ErrorId::SceneParent);
+                  "no object in this file is named " + quotedText(spec.parentName), ErrorId::SceneParent);
     if (it->second.size() > 1)
       return fail(*spec.parentAt, path,
-                  std::to_string(it->second.size()) + " objects are named '" + spec.parentName +
-                      "': a parent's name must be unique",
+                  std::to_string(it->second.size()) + " objects are named " + quotedText(spec.parentName) +
+                      ": a parent's name must be unique",
                   ErrorId::SceneParent);
     if (it->second[0] == int(i))
       return fail(*spec.parentAt, path, "an object cannot parent itself", ErrorId::SceneParent);
@@ -1019,10 +1072,14 @@ bool SceneReader::resolveParents() {
       j = specs_[size_t(j)].parent;
     }
     if (j >= 0 && state[size_t(j)] == 1) {
-      std::string cycle = specs_[size_t(j)].name;
-      for (int k = specs_[size_t(j)].parent; k != j; k = specs_[size_t(k)].parent)
-        cycle += " -> " + specs_[size_t(k)].name;
-      cycle += " -> " + specs_[size_t(j)].name;
+      const auto named = [&](int k) { return cappedText(specs_[size_t(k)].name); };
+      // At most 16 of them: a cycle through 100000 objects is one line, not megabytes.
+      std::string cycle = named(j);
+      size_t length = 1;
+      for (int k = specs_[size_t(j)].parent; k != j; k = specs_[size_t(k)].parent, ++length)
+        if (length < 16) cycle += " -> " + named(k);
+      if (length > 16) cycle += " -> ... (" + std::to_string(length) + " objects)";
+      cycle += " -> " + named(j);
       object_ = specs_[size_t(j)].name;
       return fail(*specs_[size_t(j)].parentAt, child(specs_[size_t(j)].path, "parent"),
                   "the parents form a cycle: " + cycle, ErrorId::SceneParent);
@@ -1043,7 +1100,7 @@ bool SceneReader::resolveParents() {
         object_ = deep.name;
         return fail(*deep.parentAt, child(deep.path, "parent"),
                     "more than " + std::to_string(limits_.parentDepth) +
-                        " ancestors (SceneFileLimits::parentDepth)",
+                        " ancestors (scene.parent-depth)",
                     ErrorId::SceneParent);
       }
     }
@@ -1054,10 +1111,15 @@ bool SceneReader::resolveParents() {
 
 bool SceneReader::read(const JsonValue& root) {
   if (!root.isObject()) return typeError(root, "", "an object with \"objects\"");
-  checkKeys(root, "", {"version", "background", "renderer", "objects"});
+  checkKeys(root, "", {"version", "background", "renderer", "allow_outside_paths", "objects"});
   if (const JsonValue* version = root.find("version"))
     if (!version->isInt() || version->asInt() != 1)
       return fail(*version, "version", "this engine reads version 1 scene files");
+  // The file's own say on where its files and its models' files may come from: true lets
+  // them lie outside its folder (as --allow-outside-paths does); false keeps the default.
+  bool allowOutside = false;
+  if (!boolean(root, "allow_outside_paths", "", allowOutside)) return false;
+  if (allowOutside) load_.obj.allowOutsidePaths = true;
   if (root.has("background")) {
     glm::vec3 background(0.0f);
     if (!color(root, "background", "", background)) return false;
@@ -1125,6 +1187,7 @@ void applySceneFileSettings(const SceneFileSettings& s, EngineOptions& options) 
   if (s.ssaoEstimator) options.ssao.estimator = *s.ssaoEstimator;
   if (s.ssaoSlices) options.ssao.slices = *s.ssaoSlices;
   if (s.ssaoSteps) options.ssao.steps = *s.ssaoSteps;
+  if (s.ssaoHalfResolution) options.ssao.halfResolution = *s.ssaoHalfResolution;
   if (s.ssaoSamples) options.ssao.samples = *s.ssaoSamples;
   if (s.ssaoRadius) options.ssao.radius = *s.ssaoRadius;
   if (s.ssaoBias) options.ssao.bias = *s.ssaoBias;
@@ -1157,6 +1220,7 @@ std::vector<std::string> applySceneFileSettings(const SceneFileSettings& s, Scen
   if (s.ssaoEstimator) late.push_back("renderer.ssao.estimator");
   if (s.ssaoSlices) late.push_back("renderer.ssao.slices");
   if (s.ssaoSteps) late.push_back("renderer.ssao.steps");
+  if (s.ssaoHalfResolution) late.push_back("renderer.ssao.resolution");
   if (s.ssaoSamples) late.push_back("renderer.ssao.samples");
   if (s.ssaoRadius) late.push_back("renderer.ssao.radius");
   if (s.ssaoBias) late.push_back("renderer.ssao.bias");

@@ -1,4 +1,6 @@
 #pragma once
+#include <algorithm>
+#include <climits>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -7,6 +9,7 @@
 #include <vector>
 
 #include "assets/ModelLoader.h"
+#include "core/InputLimits.h"
 #include "core/JsonReader.h"
 #include "render/RenderSettings.h"
 #include "render/SsaoKernel.h"
@@ -31,6 +34,7 @@ struct SceneFileSettings {
   std::optional<float> ssaoRadius, ssaoBias, ssaoIntensity;
   std::optional<AoEstimator> ssaoEstimator;
   std::optional<int> ssaoSlices, ssaoSteps;
+  std::optional<bool> ssaoHalfResolution;  // renderer.ssao.resolution: "half" or "full"
   // Unknown keys, missing textures (shown as the placeholder) and the model loader's warnings,
   // each naming the file and where: "FILE:LINE:COL: objects[2].light: unknown key 'colour'".
   std::vector<std::string> warnings;
@@ -41,13 +45,14 @@ struct SceneFileSettings {
 // primitive and generated texture has its own bound (4 M vertices, 4096 x 4096 texels), but a
 // file could ask for the largest in every object, gigabytes from kilobytes; over a budget is
 // an error naming the object. Models and texture files are bounded by their own size instead.
+// The defaults are the process's InputLimits (docs/limits.md) when the struct is made.
 struct SceneFileLimits {
-  int64_t generatedVertices = int64_t(1) << 23;  // 8 M: twice the largest single primitive
-  int64_t generatedTexels = int64_t(1) << 26;    // 64 M: ImageLimits::maxPixels, four 4096^2
-  // How long a chain of parents may be: Transform::worldMatrix recurses up it and setParent
-  // walks it, so a file of 100000 chained objects would load in quadratic time and then
-  // recurse 100000 deep.
-  int parentDepth = 1024;
+  int64_t generatedVertices = inputLimits().generatedVertices;  // scene.generated-vertices
+  int64_t generatedTexels = inputLimits().generatedTexels;      // scene.generated-texels
+  // scene.parent-depth: how long a chain of parents may be. World matrices cost linear time
+  // in the depth (Transform), but no scene needs thousands of ancestors: a file of 100000
+  // chained objects is refused by name.
+  int parentDepth = int(std::min<int64_t>(inputLimits().parentDepth, INT32_MAX));
 };
 
 // Before the engine starts: copies what the file set into `options`, as the command-line

@@ -91,11 +91,10 @@ std::unique_ptr<FontAtlas> FontAtlas::load(const std::string& path, std::string&
   // is checked before a byte is copied.
   const std::shared_ptr<const MappedFile> file = MappedFile::open(path, error, false);
   if (!file) return nullptr;
-  if (file->size() > kMaxFontFileBytes) {
+  if (file->size() > uint64_t(inputLimits().fontFileBytes)) {
     error = withErrorId(ErrorId::FontInvalid,
-                        path + ": font file of " + std::to_string(file->size()) +
-                            " bytes is over the limit of " + std::to_string(kMaxFontFileBytes) +
-                            " bytes (kMaxFontFileBytes)");
+                        path + ": font file of " + std::to_string(file->size()) + " bytes is " +
+                            overLimit(&InputLimits::fontFileBytes));
     return nullptr;
   }
   return fromMemory(std::vector<uint8_t>(file->data(), file->data() + file->size()), path, error,

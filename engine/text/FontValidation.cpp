@@ -90,9 +90,8 @@ class FontChecker {
   FontChecker(const uint8_t* data, uint64_t size) : d_(data), size_(size) {}
 
   std::string run() {
-    if (size_ > kMaxFontFileBytes)
-      return cat("font file of ", size_, " bytes is over the limit of ", kMaxFontFileBytes,
-                 " bytes (kMaxFontFileBytes)");
+    if (size_ > uint64_t(inputLimits().fontFileBytes))
+      return cat("font file of ", size_, " bytes is ", overLimit(&InputLimits::fontFileBytes));
     if (std::string cause = checkDirectory(); !cause.empty()) return cause;
     if (!checkTables() || !checkHead() || !checkMaxp() || !checkHorizontalMetrics() ||
         !checkGlyphs() || !checkCmap() || !checkKern() || !checkGpos())

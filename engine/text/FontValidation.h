@@ -3,6 +3,8 @@
 #include <cstdint>
 #include <string>
 
+#include "core/InputLimits.h"
+
 namespace td {
 
 // Fonts are untrusted input (a scene file's text object names any file), and stb_truetype reads
@@ -24,7 +26,7 @@ namespace td {
 // subtables or composite arguments stb asserts on, glyph indices from cmap at or past
 // numGlyphs (stb would read hmtx past its end), and more GPOS pair-adjustment subtables than
 // kMaxPairSubtables (stb walks them all for every kerning pair).
-constexpr size_t kMaxFontFileBytes = size_t{32} << 20;  // 32 MiB; DejaVu Sans is 0.7 MiB
+constexpr size_t kMaxFontFileBytes = size_t(InputLimits{}.fontFileBytes);  // the default of file.font-bytes
 constexpr int kMaxCompositeDepth = 16;    // real fonts nest 1 to 3 levels (maxComponentDepth)
 constexpr int kMaxPairSubtables = 4096;   // DejaVu Sans has 2 (in 16 lookups)
 

@@ -137,7 +137,7 @@ test("switching renderer changes the passes the viewer reports", { timeout: 1200
       return v.stats().passes;
     }, name);
     assert.deepEqual(await passesAfter("deferred"), ["gbuffer", "lighting"]);
-    assert.deepEqual(await passesAfter("ssao"), ["gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "lighting"]);
+    assert.deepEqual(await passesAfter("ssao"), ["gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample", "lighting"]);
     assert.deepEqual(await passesAfter("forward"), ["forward"]);
     // The panel drives the same call.
     await page.selectOption("#renderer", "deferred");

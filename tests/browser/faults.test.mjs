@@ -203,3 +203,41 @@ test("a server that stalls mid-download is an error after the viewer's stallTime
     await page.close();
   }
 });
+
+test("files outside the model's folder or origin are refused by name before anything is fetched", { timeout: 120000 }, async () => {
+  const { page, logs } = await openViewerPage();
+  try {
+    await page.evaluate(pageHelpers);
+    const requested = [];
+    page.on("request", (r) => requested.push(r.url()));
+    const result = await page.evaluate(async () => {
+      const v = await window.makeViewer({});
+      const out = [];
+      for (const f of ["https://example.com/x.mtl", "//example.com/x.mtl", "/etc/passwd", "../cornell_box.mtl",
+                       "a/../../cornell_box.mtl", "..\\cornell_box.mtl"]) {
+        const events = [];
+        const listener = (e) => events.push(e.detail);
+        v.addEventListener("error", listener);
+        let rejection = "";
+        try {
+          await v.load("generated/small.obj", { files: [f] });
+        } catch (e) {
+          rejection = e.message;
+        }
+        v.removeEventListener("error", listener);
+        out.push({ f, rejection, codes: events.map((e) => e.code) });
+      }
+      // A path inside the folder still loads.
+      const ok = await v.load("generated/small.obj", { files: ["cornell_box.mtl"] });
+      return { out, materials: ok.materials };
+    }).catch((e) => assert.fail(e.message + "\n" + logs.slice(-20).join("\n")));
+    for (const r of result.out) {
+      assert.match(r.rejection, /^generated\/small\.obj: file ".*" is outside the model's folder/, r.f);
+      assert.deepEqual(r.codes, ["path.outside"], r.f);
+    }
+    assert.ok(!requested.some((u) => u.includes("example.com") || u.includes("passwd")), requested.join("\n"));
+    assert.ok(result.materials > 0, "the confined MTL was read");
+  } finally {
+    await page.close();
+  }
+});

@@ -118,7 +118,7 @@ for (const vis of ["lit", "ao"]) {
       await page.waitForFunction(() => window.teardropError || window.teardropFrames >= 4, null, { timeout: 60000 });
       assert.equal(await page.evaluate(() => window.teardropError), undefined, logs.join("\n"));
       const stats = await page.evaluate(() => window.viewer.stats());
-      assert.deepEqual(stats.passes, ["gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "lighting"]);
+      assert.deepEqual(stats.passes, ["gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample", "lighting"]);
       const captured = await readCapture(page);
       mkdirSync(outDir, { recursive: true });
       writeFileSync(join(outDir, `ssao_${vis}_webgl2.png`), writePng(join(outDir, "s"), captured));

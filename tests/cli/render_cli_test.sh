@@ -83,4 +83,15 @@ if "$bin" render --occlusion sometimes 2>"$out/err3_$api.txt"; then fail "bad --
 grep -q "occlusion sometimes: expected auto, on or off" "$out/err3_$api.txt" || fail "--occlusion error: $(cat "$out/err3_$api.txt")"
 if "$bin" render --ao-intensity -1 2>"$out/err4_$api.txt"; then fail "negative --ao-intensity accepted"; fi
 grep -q "ao-intensity -1" "$out/err4_$api.txt" || fail "--ao-intensity error: $(cat "$out/err4_$api.txt")"
+if "$bin" render --ao-resolution quarter 2>"$out/err5_$api.txt"; then fail "bad --ao-resolution accepted"; fi
+grep -q "ao-resolution quarter: expected full or half" "$out/err5_$api.txt" || fail "--ao-resolution error: $(cat "$out/err5_$api.txt")"
+# Half-resolution AO: the stats say so and list the upsample pass.
+"$bin" render --api "$api" --scene primitives --renderer ssao --ao-resolution half --size 64x36 \
+  --out "$out/half_ao_$api.png" --stats "$out/half_ao_$api.json" 2>/dev/null || fail "--ao-resolution half render"
+node -e '
+  const s = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8"));
+  const f = s.last_frame ?? s.lastFrame ?? s;
+  const text = JSON.stringify(f);
+  if (!text.includes("\"resolution\":\"half\"") || !text.includes("ssao-upsample")) throw new Error(text.slice(0, 400));
+' "$out/half_ao_$api.json" || fail "half-resolution stats"
 echo "render CLI ($api): ok"

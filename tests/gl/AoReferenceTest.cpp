@@ -11,25 +11,16 @@
 #include "scene/Camera.h"
 #include "scene/Mesh.h"
 #include "scenes/BuiltinScenes.h"
+#include "scenes/HardCaseScenes.h"
 
 namespace td {
 namespace {
 
 constexpr int kW = 160, kH = 90;
 
-// A floor and, when `wall`, a wall 1 high and 4 deep standing on it (its face the plane
-// x = 0), seen from above and to the side.
+// The floor and wall of HardCaseScenes (a crease at x = 0), seen from above and to the side.
 void floorScene(Scene& s, bool wall) {
-  GameObject& floor = s.createObject("floor");
-  floor.addComponent<Mesh>()->setData(primitives::single(primitives::plane(40.0f, 40.0f)));
-  floor.addComponent<Renderer>()->setMaterial(Material::phong(glm::vec3(0.7f)));
-  if (wall) {
-    GameObject& w = s.createObject("wall");
-    w.addComponent<Mesh>()->setData(primitives::single(primitives::cube(1.0f)));
-    w.addComponent<Renderer>()->setMaterial(Material::phong(glm::vec3(0.7f)));
-    w.transform().setScale({4.0f, 1.0f, 20.0f});
-    w.transform().setPosition(2.0f, 0.5f, 0.0f);
-  }
+  addFloorAndWall(s, wall);
   s.createObject("camera").addComponent<Camera>();
   placeCamera(s, {-2.5f, 3.0f, 2.5f}, {0.0f, 0.0f, 0.0f});
 }

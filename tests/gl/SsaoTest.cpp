@@ -11,6 +11,7 @@
 #include "scene/Light.h"
 #include "scene/Mesh.h"
 #include "scenes/BuiltinScenes.h"
+#include "scenes/HardCaseScenes.h"
 
 namespace td {
 namespace {
@@ -35,7 +36,8 @@ TEST(Ssao, LitAndAoViewsMatchTheirGoldens) {
   for (VisMode vis : {VisMode::Lit, VisMode::Ao}) {
     const test::Capture c = test::runHeadless(ssao(vis, 320, 180, 3), buildPrimitives);
     ASSERT_EQ(c.exitCode, 0) << c.error;
-    EXPECT_EQ(c.stats.lastFrame.passes, (std::vector<std::string>{"gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "lighting"}));
+    EXPECT_EQ(c.stats.lastFrame.passes,
+              (std::vector<std::string>{"gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample", "lighting"}));
     EXPECT_EQ(c.stats.lastFrame.ssaoSamples, SsaoSettings{}.samples);
     EXPECT_TRUE(test::matchesGolden(c.image, std::string("ssao_") + visModeName(vis),
                                     kAoTolerance));
@@ -62,7 +64,8 @@ TEST(Ssao, DeferredWithoutAoRunsNoAoPassAndAllocatesNoAoTarget) {
   const test::Capture normals = test::runHeadless(ssao(VisMode::Normals, 32, 32), buildPrimitives);
   ASSERT_EQ(normals.exitCode, 0) << normals.error;
   EXPECT_EQ(normals.stats.lastFrame.passes, (std::vector<std::string>{"gbuffer", "lighting"}));
-  EXPECT_EQ(normals.stats.lastFrame.culledPasses, (std::vector<std::string>{"ssao", "ssao-blur-x", "ssao-blur-y"}));
+  EXPECT_EQ(normals.stats.lastFrame.culledPasses,
+            (std::vector<std::string>{"ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample"}));
   EXPECT_FALSE(hasTarget(normals.stats.lastFrame, "ao.raw"));
 }
 
@@ -107,14 +110,9 @@ TEST(Ssao, HorizonEstimatorLeavesAFlatFloorExactlyOpen) {
     EXPECT_EQ(darkestOpenFloor(o, degrees), 255) << "at " << degrees << " degrees";
 }
 
-// A floor and, on it, a wall 1 high whose face is the plane x = 0; a camera at `eye`.
+// The floor and wall of HardCaseScenes (a crease at x = 0); a camera at `eye`.
 void buildFloorAndWall(Scene& s, const glm::vec3& eye, const glm::vec3& target) {
-  addPlane(s, 40.0f);
-  GameObject& wall = s.createObject("wall");
-  wall.addComponent<Mesh>()->setData(primitives::single(primitives::cube(1.0f)));
-  wall.addComponent<Renderer>()->setMaterial(Material::phong({0.7f, 0.7f, 0.7f}));
-  wall.transform().setScale({4.0f, 1.0f, 20.0f});
-  wall.transform().setPosition(2.0f, 0.5f, 0.0f);
+  addFloorAndWall(s);
   s.createObject("camera").addComponent<Camera>();
   placeCamera(s, eye, target);
 }
@@ -208,11 +206,13 @@ TEST(Ssao, HorizonEstimatorRunsItsOwnProgram) {
   EXPECT_TRUE(gtao);
 }
 
-// Without the blur the lighting reads the raw AO: the blur passes and their targets are not set
-// up. With halfFloatTarget the AO targets are R16F where half floats render.
+// Without the blur the lighting reads the raw AO (upsampled at half resolution): the blur
+// passes and their targets are not set up. With halfFloatTarget the AO targets are R16F where
+// half floats render.
 TEST(Ssao, BlurOffSkipsTheBlurPassesAndHalfFloatTargetsAreR16F) {
   EngineOptions o = ssao(VisMode::Ao, 64, 48);
   o.ssao.blur = false;
+  o.ssao.halfResolution = false;
   o.ssao.halfFloatTarget = true;
   const test::Capture c = test::runHeadless(o, buildPrimitives);
   ASSERT_EQ(c.exitCode, 0) << c.error;
@@ -232,8 +232,8 @@ TEST(Ssao, EveryPassIsTimed) {
   const test::Capture c = test::runHeadless(ssao(VisMode::Lit, 64, 36, 3), buildPrimitives);
   ASSERT_EQ(c.exitCode, 0) << c.error;
   const auto& times = c.stats.lastFrame.passTimes;
-  ASSERT_EQ(times.size(), 5u);
-  const std::vector<std::string> expected = {"gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "lighting"};
+  ASSERT_EQ(times.size(), 6u);
+  const std::vector<std::string> expected = {"gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample", "lighting"};
   const bool gpu = c.capabilities.gpuTimerQuery.available;
   for (size_t i = 0; i < times.size(); ++i) {
     EXPECT_EQ(times[i].pass, expected[i]);
@@ -292,6 +292,101 @@ TEST(Ssao, NaNNormalsAndExtremeLightsGiveNoNaN) {
   size_t bad = 0;
   for (float v : c.floatPixels) bad += std::isfinite(v) ? 0 : 1;
   EXPECT_EQ(bad, 0u);
+}
+
+const RenderTargetStat* targetNamed(const FrameStats& f, const std::string& name) {
+  for (const auto& t : f.renderTargets)
+    if (t.name == name) return &t;
+  return nullptr;
+}
+
+// Half-resolution AO: the AO targets are half the output's size (rounded; an odd size too),
+// an upsample pass brings the result to full size, and the statistics say so. A flat floor
+// stays exactly open with both estimators: the upsample adds no darkening of its own.
+TEST(Ssao, HalfResolutionComputesAQuarterOfThePixelsAndUpsamples) {
+  for (AoEstimator estimator : {AoEstimator::Hemisphere, AoEstimator::Horizon}) {
+    EngineOptions o = ssao(VisMode::Ao, 63, 47);
+    o.ssao.estimator = estimator;
+    o.ssao.halfResolution = true;
+    const test::Capture c = test::runHeadless(o, buildPrimitives);
+    ASSERT_EQ(c.exitCode, 0) << c.error;
+    EXPECT_EQ(c.stats.lastFrame.passes,
+              (std::vector<std::string>{"gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample", "lighting"}));
+    EXPECT_TRUE(c.stats.lastFrame.ssaoHalfResolution);
+    for (const char* name : {"ao.raw", "ao.blurred-x", "ao.blurred"}) {
+      const RenderTargetStat* t = targetNamed(c.stats.lastFrame, name);
+      ASSERT_NE(t, nullptr) << name;
+      EXPECT_EQ(t->width, 32) << name;
+      EXPECT_EQ(t->height, 24) << name;
+    }
+    const RenderTargetStat* up = targetNamed(c.stats.lastFrame, "ao.upsampled");
+    ASSERT_NE(up, nullptr);
+    EXPECT_EQ(up->width, 63);
+    EXPECT_EQ(up->height, 47);
+    EngineOptions floor = ssao(VisMode::Ao, 96, 64);
+    floor.ssao = o.ssao;
+    floor.ssao.slices = 4, floor.ssao.steps = 8;
+    for (float degrees : {0.0f, 60.0f, 85.0f})
+      EXPECT_GE(darkestOpenFloor(floor, degrees), estimator == AoEstimator::Horizon ? 255 : int(0.98 * 255))
+          << aoEstimatorName(estimator) << " at " << degrees << " degrees";
+  }
+  // Full resolution: no upsample pass and no upsampled target.
+  EngineOptions fullSize = ssao(VisMode::Ao, 64, 48);
+  fullSize.ssao.halfResolution = false;
+  const test::Capture full = test::runHeadless(fullSize, buildPrimitives);
+  ASSERT_EQ(full.exitCode, 0) << full.error;
+  EXPECT_FALSE(full.stats.lastFrame.ssaoHalfResolution);
+  EXPECT_FALSE(hasTarget(full.stats.lastFrame, "ao.upsampled"));
+}
+
+// Seen from above, the wall's open top face (AO 1) borders the floor beside it, darkened by
+// the wall, across a depth edge. At half resolution an AO texel next to the edge may have been
+// computed on the floor; the upsample takes only texels computed on the pixel's own surface,
+// so every pixel of the top stays exactly open (a plain bilinear upsample darkens the top's
+// first column by the floor's AO).
+TEST(Ssao, HalfResolutionUpsampleDoesNotBleedAcrossAnEdge) {
+  EngineOptions full = ssao(VisMode::Ao, 160, 80);
+  full.ssao.radius = 1.0f;
+  full.ssao.samples = 16;
+  full.ssao.halfResolution = false;
+  EngineOptions half = full;
+  half.ssao.halfResolution = true;
+  EngineOptions positions = full;
+  positions.visMode = VisMode::Positions;
+  // The camera slides by half a pixel (about 0.05 units at the wall's top) between runs, so the
+  // edges fall on even and on odd columns: on an even one every top pixel has its own texel.
+  int top = 0, darkened = 0, worst = 0;
+  for (float shift : {0.0f, 0.05f, 0.1f, 0.15f}) {
+    auto build = [shift](Scene& s) {
+      buildFloorAndWall(s, {1.0f + shift, 8.0f, 0.001f}, {1.0f + shift, 0.0f, 0.0f});
+    };
+    const test::Capture a = test::runHeadless(full, build);
+    const test::Capture b = test::runHeadless(half, build);
+    const test::Capture p = test::runHeadless(positions, build);
+    ASSERT_EQ(a.exitCode, 0) << a.error;
+    ASSERT_EQ(b.exitCode, 0) << b.error;
+    ASSERT_EQ(p.exitCode, 0) << p.error;
+    const int w = a.image.width, h = a.image.height;
+    double meanA = 0, meanB = 0;
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x) {
+        const int va = a.image.at(x, y)[0], vb = b.image.at(x, y)[0];
+        meanA += (255 - va) / 255.0, meanB += (255 - vb) / 255.0;
+        // The positions view shows fract(y / 4): 0 on the floor, 0.25 (64) on the top at y = 1.
+        if (std::abs(int(p.image.at(x, y)[1]) - 64) > 2) continue;
+        ++top;
+        EXPECT_EQ(va, 255) << "the top is open at full size (" << x << ", " << y << ")";
+        if (vb != 255) ++darkened, worst = std::max(worst, 255 - vb);
+      }
+    meanA /= double(w * h), meanB /= double(w * h);
+    EXPECT_GT(meanA, 0.01);  // there is occlusion to compare
+    // Half resolution keeps most of the occlusion: its blur spans twice the pixels, and beside
+    // the edge it is one-sided, which lightens the floor's darkest columns there (measured:
+    // about 25% less occlusion over this picture).
+    EXPECT_NEAR(meanB, meanA, 0.35 * meanA) << "shift " << shift;
+  }
+  EXPECT_GT(top, 4 * 40 * 80) << "the wall's top was not found";
+  EXPECT_EQ(darkened, 0) << "top pixels darkened by up to " << worst << "/255";
 }
 
 }  // namespace

@@ -111,7 +111,7 @@ TEST(Image, DecodesAPngFromMemory) {
 
 // The bounds: headers are checked before stb_image allocates anything (ImageLimits).
 TEST(Image, HeadersClaimingMoreThanTheSideLimitAreRefusedBeforeDecoding) {
-  const std::string cause = "100000x100000 pixels is over the limit of 16384 per side";
+  const std::string cause = "100000x100000 pixels is over the limit of 16384 per side (image.side)";
   EXPECT_EQ(test::withoutId(decodeError(pngClaiming(100000, 100000)), ErrorId::ImageTooLarge),
             "cannot decode image 'bomb.img': " + cause);
   EXPECT_EQ(errorIdOf(decodeError(pngClaiming(16385, 1))), ErrorId::ImageTooLarge);

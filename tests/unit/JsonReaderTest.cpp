@@ -172,7 +172,7 @@ TEST(JsonReader, DuplicateKeysAreFoundInLargeObjectsToo) {
 
 TEST(JsonReader, DeepNestingIsAnErrorNotAStackOverflow) {
   const std::string deep(100000, '[');
-  EXPECT_EQ(parseError(deep), "t.json:1:257: nesting deeper than 256 arrays and objects");
+  EXPECT_EQ(parseError(deep), "t.json:1:257: nesting deeper than 256 arrays and objects (json.depth)");
   std::string objects;
   for (int i = 0; i < 100000; ++i) objects += "{\"a\":";
   EXPECT_NE(parseError(objects).find("nesting deeper than 256"), std::string::npos);

@@ -80,7 +80,11 @@ TEST(MeshCache, ExactRoundTripIsBitIdentical) {
     ASSERT_TRUE(loadObjPacked(kModels + "/" + model, options, fromObj, error, &objReport)) << error;
     const std::string cache = (dir / (std::string(model) + ".tdmesh")).string();
     ASSERT_TRUE(writeMeshCache(cache, fromObj, objReport, error)) << error;
-    ASSERT_TRUE(readMeshCache(cache, fromCache, error, &cacheReport)) << error;
+    // The cache lies in another folder than the model's textures: read as the model was,
+    // allowing paths outside it (without, its textures are refused: UntrustedInputTest).
+    MeshCacheReadOptions outside;
+    outside.allowOutsidePaths = true;
+    ASSERT_TRUE(readMeshCache(cache, fromCache, error, &cacheReport, outside)) << error;
     expectSameGeometry(fromObj, fromCache);
     EXPECT_EQ(cacheReport.source, "cache");
     EXPECT_EQ(cacheReport.positions, objReport.positions);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/ErrorId.h"
+#include "core/InputLimits.h"
 #include "ErrorAssertions.h"
 #include "assets/ObjLoader.h"
 
@@ -404,7 +405,8 @@ TEST(ObjLoaderBounds, AWarningOnEveryLineNamesEachLineAndStaysLinear) {
 }
 
 TEST(ObjLoaderBounds, AMaterialLibraryThatIsADeviceIsNotRead) {
-  // tinyobjloader read /dev/zero as one endless line; now it is a warning like a missing file.
+  // tinyobjloader read /dev/zero as one endless line; now it lies outside the model's folder,
+  // and where outside paths are allowed it is refused as what it is, a device.
   const std::string path =
       writeTemp("devzero.obj", "mtllib ../../../../../../../../../dev/zero\nv 0 0 0\nv 1 0 0\n"
                                "v 0 1 0\nf 1 2 3\n");
@@ -413,8 +415,42 @@ TEST(ObjLoaderBounds, AMaterialLibraryThatIsADeviceIsNotRead) {
   std::string error;
   ASSERT_TRUE(loadObjPacked(path, {}, mesh, error, &report)) << error;
   EXPECT_EQ(mesh.triangleCount(), 1u);
-  EXPECT_NE(report.warnings.find("dev/zero: cannot read the material library (not found, or not "
-                                 "a regular file)"),
+  EXPECT_EQ(errorIdOf(report.warnings), ErrorId::PathOutside) << report.warnings;
+  ObjLoadOptions allow;
+  allow.allowOutsidePaths = true;
+  ASSERT_TRUE(loadObjPacked(path, allow, mesh, error, &report)) << error;
+  EXPECT_NE(report.warnings.find("dev/zero: cannot read the material library (cannot read: it is "
+                                 "a character device, not a regular file"),
+            std::string::npos)
+      << report.warnings;
+}
+
+TEST(ObjLoaderBounds, EachMaterialLibraryIsReadOnceAndTheirNumberIsBounded) {
+  // tinyobjloader hands every `mtllib` line all the materials so far: a million lines naming
+  // one library copied the whole list a million times. Now each library is read once (by its
+  // real path, however it is spelt), and at most obj.material-libraries are read.
+  const fs::path dir = fs::temp_directory_path() / "teardrop-obj-tests" / "libraries";
+  fs::create_directories(dir);
+  std::string mtl;
+  for (int i = 0; i < 200; ++i) mtl += "newmtl m" + std::to_string(i) + "\nKd 1 0 0\n";
+  std::ofstream(dir / "lib.mtl") << mtl;
+  for (int i = 0; i < 4; ++i) std::ofstream(dir / ("l" + std::to_string(i) + ".mtl")) << "newmtl x" << i << "\n";
+  std::string obj;
+  for (int i = 0; i < 20000; ++i) obj += i % 2 ? "mtllib ./lib.mtl\n" : "mtllib lib.mtl\n";
+  for (int i = 0; i < 4; ++i) obj += "mtllib l" + std::to_string(i) + ".mtl\n";
+  obj += "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl m199\nf 1 2 3\n";
+  std::ofstream(dir / "many.obj") << obj;
+  InputLimits three = inputLimits();
+  three.materialLibraries = 3;
+  ScopedInputLimits scope(three);
+  PackedMesh mesh;
+  ObjLoadReport report;
+  std::string error;
+  ASSERT_TRUE(loadObjPacked((dir / "many.obj").string(), {}, mesh, error, &report)) << error;
+  EXPECT_EQ(mesh.materials.size(), 202u);  // lib.mtl once, l0 and l1; l2 and l3 refused
+  EXPECT_EQ(mesh.shapes[0].materialIndex, 199);
+  EXPECT_NE(report.warnings.find("l2.mtl': not read, the model has read 3 material libraries, "
+                                 "over the limit of 3 (obj.material-libraries)"),
             std::string::npos)
       << report.warnings;
 }

@@ -229,6 +229,23 @@ TEST(SceneFile, TheAoEstimatorIsASetting) {
   EXPECT_NE(many.error.find("expected an integer from 1 to 8"), std::string::npos) << many.error;
 }
 
+TEST(SceneFile, TheAoResolutionIsASetting) {
+  Scene scene;
+  const Loaded r = load(R"({"renderer": {"path": "ssao", "ssao": {"resolution": "full"}},
+                            "objects": [{"name": "cam", "camera": {}}]})",
+                        scene);
+  ASSERT_TRUE(r.ok) << r.error;
+  EngineOptions options;
+  EXPECT_TRUE(options.ssao.halfResolution);  // the default
+  applySceneFileSettings(r.settings, options);
+  EXPECT_FALSE(options.ssao.halfResolution);
+  Scene other;
+  const Loaded bad = load(R"({"renderer": {"ssao": {"resolution": "quarter"}}})", other);
+  ASSERT_FALSE(bad.ok);
+  EXPECT_NE(bad.error.find("renderer.ssao.resolution: expected \"full\" or \"half\""), std::string::npos)
+      << bad.error;
+}
+
 TEST(SceneFile, RendererSettingsAreReturnedForTheCallerToApply) {
   Scene scene;
   const Loaded r = load(R"({"renderer": {"path": "ssao", "vis": "ao", "gbuffer": "compact",

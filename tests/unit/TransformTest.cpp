@@ -1,5 +1,8 @@
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <memory>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
@@ -210,6 +213,64 @@ TEST(Transform, DestroyingAParentOrphansItsChildren) {
   }
   EXPECT_EQ(child.transform().parent(), nullptr);
   expectNear(child.transform().worldPosition(), {1, 0, 0});
+}
+
+// World matrices are cached and recomputed root first without recursion: a chain 100000
+// deep, every world matrix asked for, is linear. Recursing (as worldMatrix did) cost the
+// square of the depth, 5e9 matrix products (the issue measured 19 s at this depth in a scene
+// file), and ran 100000 calls deep. Also set up top down in linear time: setParent skips its
+// cycle walk for a leaf.
+TEST(Transform, AChainAHundredThousandDeepCostsLinearTime) {
+  constexpr int kDepth = 100000;
+  const auto start = std::chrono::steady_clock::now();
+  std::vector<std::unique_ptr<GameObject>> chain;
+  chain.reserve(kDepth);
+  for (int i = 0; i < kDepth; ++i) {
+    chain.push_back(std::make_unique<GameObject>("o"));
+    Transform& t = chain.back()->transform();
+    t.setPosition(float(i % 7), 1.0f, 0.0f);  // world y of object i is i + 1
+    if (i > 0) {
+      ASSERT_TRUE(t.setParent(&chain[size_t(i) - 1]->transform()));
+    }
+  }
+  double sumY = 0;
+  for (const auto& o : chain) sumY += double(o->transform().worldPosition().y);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_DOUBLE_EQ(sumY, double(kDepth) * (kDepth + 1) / 2);  // 1 + 2 + ... + kDepth
+  double sumX = 0;
+  for (int i = 0; i < kDepth; ++i) sumX += i % 7;
+  EXPECT_NEAR(chain.back()->transform().worldPosition().x, sumX, 1e-3 * sumX);
+  // Moving the root moves every descendant, once recomputed.
+  chain.front()->transform().translate(0, 0, 2);
+  EXPECT_FLOAT_EQ(chain.back()->transform().worldPosition().z, 2.0f);
+  EXPECT_FLOAT_EQ(chain[kDepth / 2]->transform().worldPosition().z, 2.0f);
+  // Linear here is milliseconds; the quadratic way was minutes.
+  EXPECT_LT(seconds, 2.0);
+  // Destroyed from the leaf up: no recursion there either.
+  while (!chain.empty()) chain.pop_back();
+}
+
+TEST(Transform, CachedWorldMatricesFollowEveryChange) {
+  GameObject a("a"), b("b"), c("c");
+  b.transform().setParent(&a.transform());
+  c.transform().setParent(&b.transform());
+  c.transform().setPosition(1, 0, 0);
+  expectNear(c.transform().worldPosition(), {1, 0, 0});  // cached from here
+  a.transform().setPosition(0, 5, 0);
+  expectNear(c.transform().worldPosition(), {1, 5, 0});
+  b.transform().yaw(90);  // c's +X turns to -Z
+  expectNear(c.transform().worldPosition(), {0, 5, -1});
+  b.transform().setScale(2);
+  expectNear(c.transform().worldPosition(), {0, 5, -2});
+  c.transform().setParent(&a.transform());
+  expectNear(c.transform().worldPosition(), {1, 5, 0});
+  a.transform().lookAt({0, 5, -1});  // a faces -Z already: unchanged
+  expectNear(c.transform().worldPosition(), {1, 5, 0});
+  a.transform().rotate(0, 180, 0);
+  expectNear(c.transform().worldPosition(), {-1, 5, 0});
+  c.transform().translateLocal({1, 0, 0});
+  expectNear(c.transform().worldPosition(), {-2, 5, 0});
 }
 
 }  // namespace

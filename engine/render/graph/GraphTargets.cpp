@@ -102,6 +102,13 @@ unsigned GraphTargets::texture(const std::string& name) const {
   return it == targets_.end() ? 0 : it->second.texture;
 }
 
+bool GraphTargets::size(const std::string& name, int& width, int& height) const {
+  auto it = targets_.find(name);
+  if (it == targets_.end()) return false;
+  width = it->second.width, height = it->second.height;
+  return true;
+}
+
 unsigned GraphTargets::framebuffer(const std::vector<std::string>& colors, const std::string& depth,
                                    std::string& error) {
   std::string key = depth;

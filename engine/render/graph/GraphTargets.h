@@ -24,6 +24,9 @@ class GraphTargets {
   bool realize(const RenderGraph& graph, const RenderGraph::Plan& plan, int width, int height,
                std::string& error);
   unsigned texture(const std::string& name) const;  // 0 when not allocated
+  // The allocated size of `name` (a scaled target is smaller than the output); false when
+  // it is not allocated.
+  bool size(const std::string& name, int& width, int& height) const;
   // A framebuffer with these colour targets (in order) and optional depth target, cached.
   unsigned framebuffer(const std::vector<std::string>& colors, const std::string& depth,
                        std::string& error);
