@@ -54,6 +54,7 @@ add_library(teardrop_engine STATIC
   render/PassTimer.cpp
   render/RenderSettings.cpp
   render/SceneRenderer.cpp
+  render/FrameLights.cpp
   render/FrameStats.cpp
   render/FrameUniforms.cpp
   render/GpuMesh.cpp

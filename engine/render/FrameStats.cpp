@@ -38,6 +38,10 @@ std::string RunStats::toJson() const {
   j.field("restarted", f.occlusion.restarted).endObject();
   j.key("lights").beginObject().field("in_block", f.lights).field("dropped", f.lightsDropped);
   j.field("skipped", f.lightsSkipped).field("object_pairs_culled", f.lightObjectPairsCulled);
+  j.field("dark", f.lightsDark).field("out_of_view", f.lightsOutOfView);
+  j.endObject();
+  j.key("effects").beginObject();
+  for (const auto& e : f.effects) j.key(e.name).beginObject().field("ran", e.ran).field("reason", e.reason).endObject();
   j.endObject();
   j.key("uniform_uploads").beginObject().field("frame_block", f.frameBlockUploads);
   j.field("per_draw_calls", f.uniformCalls).endObject();

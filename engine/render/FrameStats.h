@@ -40,6 +40,8 @@ struct FrameStats {
   } occlusion;
   int lights = 0;                  // in the frame's light block
   int lightsDropped = 0;           // beyond the block's capacity
+  int lightsDark = 0;              // left out: no colour after intensity (FrameLights)
+  int lightsOutOfView = 0;         // left out: point light whose range misses the view
   int lightsSkipped = 0;           // whose range reaches no drawn object
   int lightObjectPairsCulled = 0;  // (light, object) pairs not evaluated: out of range
   int frameBlockUploads = 0;       // per-frame uniform block uploads (1 when anything drew)
@@ -52,6 +54,17 @@ struct FrameStats {
   float ssaoRadius = 0.0f;
   std::string ssaoEstimator;     // "hemisphere" or "horizon" when AO ran
   bool ssaoHalfResolution = false;  // AO computed at half width and height, then upsampled
+  // Why each effect ran or did not, from the scene's content and the settings: "ssao",
+  // "lights", "text", "occlusion" (stats JSON "effects": {name: {"ran", "reason"}}).
+  struct Effect {
+    std::string name;
+    bool ran = false;
+    std::string reason;
+  };
+  std::vector<Effect> effects;
+  void decide(const std::string& name, bool ran, std::string reason) {
+    effects.push_back({name, ran, std::move(reason)});
+  }
   GpuMemory memory;
   std::vector<std::string> programs;  // shader variants compiled so far
   std::vector<std::string> shaderErrors;  // hot-reload failures this frame (last good kept)

@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "FrameLights.h"
 #include "Frustum.h"
 #include "GpuMesh.h"
 #include "Renderer.h"
@@ -287,7 +288,18 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
     stats.ssaoEstimator = readsAo ? aoEstimatorName(ssao_.estimator) : "";
     stats.ssaoHalfResolution = readsAo && ssao_.halfResolution;
   }
-  if (text_.hasText(scene)) {
+  // Why AO and text run, or not (the lights and occlusion decide in drawScene).
+  if (!hasDrawable(scene)) stats.decide("ssao", false, "nothing to draw");
+  else if (path_ != RenderPath::DeferredSsao)
+    stats.decide("ssao", false, std::string("the ") + renderPathName(path_) + " path has no AO");
+  else if (vis_ != VisMode::Lit && vis_ != VisMode::Ao)
+    stats.decide("ssao", false, std::string("the view shows ") + visModeName(vis_) + ", which does not read AO");
+  else
+    stats.decide("ssao", true, std::string("the ssao path, and the view reads AO (") +
+                                   (ssao_.halfResolution ? "half" : "full") + " resolution)");
+  const bool hasText = text_.hasText(scene);
+  stats.decide("text", hasText, hasText ? "the scene has GUI text" : "the scene has no GUI text");
+  if (hasText) {
     graph.addPass("gui",
                   [&](RenderGraph::PassBuilder& b) {
                     b.read(output);
@@ -457,6 +469,9 @@ void SceneRenderer::cullOccluded(const Camera& camera, const glm::vec3& eye, Fra
   const bool active = occlusionMode_ == OcclusionMode::On ||
                       (occlusionMode_ == OcclusionMode::Auto && int(chunks.size()) >= occlusionAutoChunks_);
   stats.occlusion.active = active;
+  const std::string inView = std::to_string(chunks.size()) + " chunks in view";
+  if (occlusionMode_ != OcclusionMode::Auto) stats.decide("occlusion", active, active ? "on (the setting)" : "off (the setting)");
+  else stats.decide("occlusion", active, "auto: " + inView + (active ? " >= " : " < ") + std::to_string(occlusionAutoChunks_));
   if (!active) return;
   if (!occlusionCuller_) occlusionCuller_ = std::make_unique<OcclusionCuller>(caps_);
   OcclusionCuller& culler = *occlusionCuller_;
@@ -532,23 +547,32 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
     block.viewProjection = block.projection * block.view;
     block.inverseViewProjection = glm::inverse(block.viewProjection);
     block.cameraPosition = glm::vec4(camera->owner().transform().worldPosition(), 1.0f);
-    const std::vector<Light*> lights = scene.lights();
+    // Only lights that can change a visible pixel are uploaded and shaded (FrameLights).
+    std::vector<GpuLight> sceneLights;
+    for (Light* l : scene.lights()) sceneLights.push_back(toGpu(*l));
+    const FrameLightChoice chosen = chooseFrameLights(sceneLights, Frustum(block.viewProjection), lightRangeCulling_);
     int count = 0;
-    for (Light* l : lights) {
-      if (count == kMaxLights) break;
-      block.lights[count++] = toGpu(*l);
-    }
+    for (const GpuLight& l : chosen.kept) block.lights[count++] = l;
     stats.lights = count;
+    stats.lightsDark = chosen.dark;
+    stats.lightsOutOfView = chosen.outOfView;
     frameLights_ = count;
     framePointMask_ = frameSpecularMask_ = 0;
     for (int i = 0; i < std::min(count, kLightVariants); ++i) {
       framePointMask_ |= isPoint(block.lights[i]) ? 1u << i : 0u;
       frameSpecularMask_ |= hasSpecular(block.lights[i]) ? 1u << i : 0u;
     }
-    if (int(lights.size()) > kMaxLights) {
-      stats.lightsDropped = int(lights.size()) - kMaxLights;
-      log::warning() << "the scene has " << lights.size() << " lights; the first " << kMaxLights
-                     << " are used";
+    {
+      char why[160];
+      if (sceneLights.empty()) std::snprintf(why, sizeof why, "the scene has no lights");
+      else std::snprintf(why, sizeof why, "%d of the scene's %zu lights can change a visible pixel (%d dark, %d out of view left out)",
+                         count + chosen.overCapacity, sceneLights.size(), chosen.dark, chosen.outOfView);
+      stats.decide("lights", count > 0, why);
+    }
+    if (chosen.overCapacity > 0) {
+      stats.lightsDropped = chosen.overCapacity;
+      log::warning() << "the frame has " << count + chosen.overCapacity << " lights that reach the view; the first "
+                     << kMaxLights << " are used";
     }
     block.lightCount = glm::ivec4(count, 0, 0, 0);
     frameUniforms_->upload(block);

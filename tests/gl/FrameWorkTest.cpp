@@ -1,6 +1,8 @@
 // Only the work a scene calls for: an empty scene is one clear on every path; forward and
 // deferred programs are compiled per light count without changing a pixel; GL errors are
 // still caught where the renderer does not check after every frame.
+#include <map>
+
 #include <gtest/gtest.h>
 
 #include "core/ErrorId.h"
@@ -64,9 +66,10 @@ TEST(FrameWork, EmptySceneIsOneClearOnEveryPath) {
 // Two spheres, a sun and a lamp whose range reaches only the right sphere. With the lamp
 // first in the scene the left sphere's list is [1] (an indexed variant) and the right one's
 // [0, 1]; with the sun first the lists are [0] and [0, 1] (both in frame order). The
-// general loop (more lights than variants) gets the same lights plus eight dark ones. The
-// lamp has no specular colour: the variants skip its specular term, the general loop not.
-void twoSpheres(Scene& s, bool lampFirst, int darkLights) {
+// general loop (more lights than variants) gets the same lights plus eight faint ones (too
+// faint to change a pixel, yet not dark: a dark light is left out of the frame, FrameLights).
+// The lamp has no specular colour: the variants skip its specular term, the general loop not.
+void twoSpheres(Scene& s, bool lampFirst, int faintLights, float faintIntensity = 1e-20f) {
   auto addLamp = [&] {
     GameObject& lamp = s.createObject("lamp");
     Light* l = lamp.addComponent<Light>();
@@ -84,10 +87,10 @@ void twoSpheres(Scene& s, bool lampFirst, int darkLights) {
   if (lampFirst) addLamp();
   addSun();
   if (!lampFirst) addLamp();
-  for (int i = 0; i < darkLights; ++i) {
-    GameObject& o = s.createObject("dark" + std::to_string(i));
+  for (int i = 0; i < faintLights; ++i) {
+    GameObject& o = s.createObject("faint" + std::to_string(i));
     Light* l = o.addComponent<Light>();
-    l->intensity = 0.0f;  // reaches everything, adds nothing
+    l->intensity = faintIntensity;  // reaches everything, adds (next to) nothing
   }
   const float x[2] = {-1.1f, 1.1f};
   for (int i = 0; i < 2; ++i) {
@@ -136,6 +139,53 @@ TEST(FrameWork, LightCountVariantsShadeLikeTheGeneralLoop) {
   EXPECT_TRUE(a.passes(t)) << a.describe();
   const ImageComparison b = compareImages(general.image, ordered.image, t);
   EXPECT_TRUE(b.passes(t)) << b.describe();
+}
+
+// Dark lights (intensity 0) are left out before the variant is chosen: eight of them beside
+// the sun and the lamp leave the two-light programs and the picture exactly as they were, and
+// the statistics count them and say why the lights ran.
+TEST(FrameWork, DarkLightsAreLeftOutOfTheFrame) {
+  for (RenderPath path : {RenderPath::Forward, RenderPath::Deferred}) {
+    const EngineOptions o = onPath(path, VisMode::Lit, 160, 80, 1);
+    const test::Capture plain = test::runHeadless(o, [](Scene& s) { twoSpheres(s, false, 0); });
+    const test::Capture dark = test::runHeadless(o, [](Scene& s) { twoSpheres(s, false, 8, 0.0f); });
+    ASSERT_EQ(plain.exitCode, 0) << plain.error;
+    ASSERT_EQ(dark.exitCode, 0) << dark.error;
+    EXPECT_EQ(dark.stats.lastFrame.programs, plain.stats.lastFrame.programs);
+    EXPECT_EQ(dark.stats.lastFrame.lights, 2);
+    EXPECT_EQ(dark.stats.lastFrame.lightsDark, 8);
+    const ImageComparison cmp = compareImages(dark.image, plain.image, ImageTolerance{0, 0.0});
+    EXPECT_TRUE(cmp.passes(ImageTolerance{0, 0.0})) << cmp.describe();
+    bool explained = false;
+    for (const auto& e : dark.stats.lastFrame.effects)
+      explained = explained || (e.name == "lights" && e.ran &&
+                                e.reason == "2 of the scene's 10 lights can change a visible pixel (8 dark, 0 out of view left out)");
+    EXPECT_TRUE(explained);
+  }
+}
+
+// Every effect's decision is in the statistics, with its reason.
+TEST(FrameWork, EveryEffectSaysWhyItRanOrNot) {
+  auto decisions = [](const FrameStats& f) {
+    std::map<std::string, std::pair<bool, std::string>> m;
+    for (const auto& e : f.effects) m[e.name] = {e.ran, e.reason};
+    return m;
+  };
+  auto build = [](Scene& s) { twoSpheres(s, false, 0); };
+  const test::Capture forward = test::runHeadless(onPath(RenderPath::Forward, VisMode::Lit, 64, 32, 1), build);
+  const test::Capture normals = test::runHeadless(onPath(RenderPath::DeferredSsao, VisMode::Normals, 64, 32, 1), build);
+  const test::Capture lit = test::runHeadless(onPath(RenderPath::DeferredSsao, VisMode::Lit, 64, 32, 1), build);
+  ASSERT_EQ(forward.exitCode, 0) << forward.error;
+  ASSERT_EQ(normals.exitCode, 0) << normals.error;
+  ASSERT_EQ(lit.exitCode, 0) << lit.error;
+  using D = std::pair<bool, std::string>;
+  const auto f = decisions(forward.stats.lastFrame);
+  EXPECT_EQ(f.at("ssao"), D(false, "the forward path has no AO"));
+  EXPECT_EQ(f.at("text"), D(false, "the scene has no GUI text"));
+  EXPECT_EQ(f.at("lights"), D(true, "2 of the scene's 2 lights can change a visible pixel (0 dark, 0 out of view left out)"));
+  EXPECT_EQ(f.at("occlusion"), D(false, "auto: 2 chunks in view < 64"));
+  EXPECT_EQ(decisions(normals.stats.lastFrame).at("ssao"), D(false, "the view shows normals, which does not read AO"));
+  EXPECT_EQ(decisions(lit.stats.lastFrame).at("ssao"), D(true, "the ssao path, and the view reads AO (half resolution)"));
 }
 
 TEST(FrameWork, DeferredLightingHasAVariantPerFrameLightCount) {

@@ -1,0 +1,30 @@
+#pragma once
+// Which of the scene's lights a frame uploads and shades, decided on the CPU before any
+// shader variant is chosen: a light that cannot change a visible pixel is left out, so it
+// neither costs a loop iteration nor pushes the frame into a larger (or the general) light
+// variant. GL-free, unit-tested.
+#include <vector>
+
+#include "FrameUniforms.h"
+#include "Frustum.h"
+
+namespace td {
+
+struct FrameLightChoice {
+  std::vector<GpuLight> kept;  // in scene order, at most the block's capacity
+  int dark = 0;       // no colour left after intensity (0, negative or NaN): adds exactly nothing
+  int outOfView = 0;  // point lights whose range sphere misses the view and that have no
+                      // ambient term: exactly 0 on every visible pixel (range culling only)
+  int overCapacity = 0;  // beyond kMaxLights, after the others were left out
+};
+
+// `lights` as the renderer converts them (colours already times intensity). Out-of-view point
+// lights are left out only with `rangeCulling`: without it every light reaches every pixel
+// (EngineOptions::lightRangeCulling), and its ambient term with it.
+FrameLightChoice chooseFrameLights(const std::vector<GpuLight>& lights, const Frustum& view, bool rangeCulling);
+
+// Whether a sphere lies wholly outside one of the frustum's planes (conservative: false when
+// unsure, e.g. non-finite input).
+bool sphereOutside(const Frustum& f, const glm::vec3& centre, float radius);
+
+}  // namespace td
