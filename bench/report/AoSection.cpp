@@ -52,7 +52,7 @@ std::string labelOf(const Setting& s) {
   if (s.ao.bias != d.bias) std::snprintf(buf, sizeof buf, " bias %g", double(s.ao.bias)), label += buf;
   if (s.ao.intensity != d.intensity) std::snprintf(buf, sizeof buf, " intensity %g", double(s.ao.intensity)), label += buf;
   if (!s.ao.blur) label += " no blur";
-  if (s.ao.halfResolution) label += " half";
+  if (s.ao.halfResolution != d.halfResolution) label += s.ao.halfResolution ? " half" : " full";
   if (!s.ao.halfFloatTarget) label += " R8";
   return label;
 }
@@ -224,21 +224,23 @@ bool measureAo(const RunSettings& run, Section& s, std::string& error) {
     a.estimator = AoEstimator::Horizon;
     a.blur = false;
   });
-  // Half resolution (a quarter of the AO pixels, then the upsample), for both estimators.
-  const std::vector<int> halfCounts = run.quick ? std::vector<int>{4} : std::vector<int>{4, 8, 16, 32};
-  for (int n : halfCounts)
-    variant([n](SsaoSettings& a) {
+  // The other resolution than the default's (full: every AO pixel, no upsample), for both
+  // estimators; the sweeps above run at the default's.
+  const bool other = !SsaoSettings{}.halfResolution;
+  const std::vector<int> otherCounts = run.quick ? std::vector<int>{4} : std::vector<int>{4, 8, 16, 32};
+  for (int n : otherCounts)
+    variant([n, other](SsaoSettings& a) {
       a.samples = n;
-      a.halfResolution = true;
+      a.halfResolution = other;
     });
-  const std::vector<std::pair<int, int>> halfHorizons =
+  const std::vector<std::pair<int, int>> otherHorizons =
       run.quick ? std::vector<std::pair<int, int>>{{2, 4}} : std::vector<std::pair<int, int>>{{2, 4}, {4, 4}, {4, 8}};
-  for (const auto& [slices, steps] : halfHorizons)
-    variant([slices = slices, steps = steps](SsaoSettings& a) {
+  for (const auto& [slices, steps] : otherHorizons)
+    variant([slices = slices, steps = steps, other](SsaoSettings& a) {
       a.estimator = AoEstimator::Horizon;
       a.slices = slices;
       a.steps = steps;
-      a.halfResolution = true;
+      a.halfResolution = other;
     });
   if (!run.quick) {
     // The horizon estimator under-occludes the city's recesses (its fitted strength is above
@@ -290,17 +292,17 @@ bool measureAo(const RunSettings& run, Section& s, std::string& error) {
     if (!traceAmbientOcclusion(soup, o, reference[k], error)) return false;
     traceMs += reference[k].milliseconds;
   }
-  // Per estimator, its most expensive blurred setting: the estimator's noise-free limit (not
-  // the reference), which `noise` measures against.
+  // Per estimator and resolution, its most expensive blurred setting: the estimator's
+  // noise-free limit there (not the reference), which `noise` measures against.
   auto reads = [](const SsaoSettings& a) {
     return a.estimator == AoEstimator::Horizon ? 2 * a.slices * a.steps : a.samples;
   };
-  auto mostOf = [&](AoEstimator e) {
+  auto mostOf = [&](AoEstimator e, bool half) {
     size_t best = 0;
     bool found = false;
     for (size_t i = 0; i < settings.size(); ++i) {
       const SsaoSettings& a = settings[i].ao;
-      if (a.estimator != e || !a.halfFloatTarget || !a.blur || a.halfResolution) continue;
+      if (a.estimator != e || !a.halfFloatTarget || !a.blur || a.halfResolution != half) continue;
       if (!found || reads(a) > reads(settings[best].ao)) best = i, found = true;
     }
     return best;
@@ -334,7 +336,7 @@ bool measureAo(const RunSettings& run, Section& s, std::string& error) {
   for (size_t i = 0; i < settings.size(); ++i) {
     const Setting& st = settings[i];
     const Frames& f = measured[i][0];
-    const size_t most = mostOf(st.ao.estimator);
+    const size_t most = mostOf(st.ao.estimator, st.ao.halfResolution);
     double mean = 0, p95 = 0, fitted = 0, ssim = 0, noise = 0, temporal = 0, fitB = 0;
     const size_t n = f.ao.size();
     for (size_t k = 0; k < n; ++k) {
