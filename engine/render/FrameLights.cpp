@@ -20,8 +20,10 @@ bool sphereOutside(const Frustum& f, const glm::vec3& centre, float radius) {
   return false;
 }
 
-FrameLightChoice chooseFrameLights(const std::vector<GpuLight>& lights, const Frustum& view, bool rangeCulling) {
-  FrameLightChoice c;
+void chooseFrameLights(const std::vector<GpuLight>& lights, const Frustum& view, bool rangeCulling,
+                       FrameLightChoice& c) {
+  c.kept.clear();
+  c.dark = c.outOfView = c.overCapacity = 0;
   for (const GpuLight& l : lights) {
     if (black(l.diffuse) && black(l.specular) && black(l.ambient)) {
       ++c.dark;
@@ -40,7 +42,6 @@ FrameLightChoice chooseFrameLights(const std::vector<GpuLight>& lights, const Fr
     }
     c.kept.push_back(l);
   }
-  return c;
 }
 
 }  // namespace td

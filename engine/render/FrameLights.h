@@ -21,7 +21,10 @@ struct FrameLightChoice {
 // `lights` as the renderer converts them (colours already times intensity). Out-of-view point
 // lights are left out only with `rangeCulling`: without it every light reaches every pixel
 // (EngineOptions::lightRangeCulling), and its ambient term with it.
-FrameLightChoice chooseFrameLights(const std::vector<GpuLight>& lights, const Frustum& view, bool rangeCulling);
+// `out` is cleared and refilled, so a renderer can keep one across frames (no allocation per
+// frame once it has grown).
+void chooseFrameLights(const std::vector<GpuLight>& lights, const Frustum& view, bool rangeCulling,
+                       FrameLightChoice& out);
 
 // Whether a sphere lies wholly outside one of the frustum's planes (conservative: false when
 // unsure, e.g. non-finite input).

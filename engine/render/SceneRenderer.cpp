@@ -8,7 +8,6 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "FrameLights.h"
 #include "Frustum.h"
 #include "GpuMesh.h"
 #include "Renderer.h"
@@ -548,9 +547,11 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
     block.inverseViewProjection = glm::inverse(block.viewProjection);
     block.cameraPosition = glm::vec4(camera->owner().transform().worldPosition(), 1.0f);
     // Only lights that can change a visible pixel are uploaded and shaded (FrameLights).
-    std::vector<GpuLight> sceneLights;
+    std::vector<GpuLight>& sceneLights = sceneLights_;
+    sceneLights.clear();
     for (Light* l : scene.lights()) sceneLights.push_back(toGpu(*l));
-    const FrameLightChoice chosen = chooseFrameLights(sceneLights, Frustum(block.viewProjection), lightRangeCulling_);
+    FrameLightChoice& chosen = frameLightChoice_;
+    chooseFrameLights(sceneLights, Frustum(block.viewProjection), lightRangeCulling_, chosen);
     int count = 0;
     for (const GpuLight& l : chosen.kept) block.lights[count++] = l;
     stats.lights = count;

@@ -5,6 +5,7 @@
 #include <string>
 #include <tuple>
 
+#include "FrameLights.h"
 #include "FrameStats.h"
 #include "FrameUniforms.h"
 #include "GpuMemory.h"
@@ -155,6 +156,10 @@ class SceneRenderer {
   int occlusionAutoChunks_ = kAutoOcclusionChunks;
   std::unique_ptr<OcclusionCuller> occlusionCuller_;
   bool lightRangeCulling_ = true;
+  // The frame's lights before and after FrameLights' choice: kept between frames (cleared,
+  // not freed), as the draw list is.
+  std::vector<GpuLight> sceneLights_;
+  FrameLightChoice frameLightChoice_;
   int frameLights_ = 0;  // lights in this frame's block (the deferred program's variant)
   unsigned framePointMask_ = 0;     // ... bit k: light k is a point light
   unsigned frameSpecularMask_ = 0;  // ... bit k: light k has a specular colour

@@ -11,6 +11,13 @@
 namespace td {
 namespace {
 
+FrameLightChoice choose(const std::vector<GpuLight>& lights, const Frustum& f, bool rangeCulling) {
+  FrameLightChoice c;
+  c.dark = 99;  // refilled, not added to
+  chooseFrameLights(lights, f, rangeCulling, c);
+  return c;
+}
+
 // A camera at the origin looking down -z, 90 degrees, near 0.1, far 100.
 Frustum view() {
   const glm::mat4 projection = glm::perspective(glm::radians(90.0f), 1.0f, 0.1f, 100.0f);
@@ -34,7 +41,7 @@ GpuLight sun(float intensity) {
 }
 
 TEST(FrameLights, DarkLightsAreLeftOut) {
-  const FrameLightChoice c = chooseFrameLights({sun(0.0f), point({0, 0, -5}, 2, 0, 0), sun(1.0f)}, view(), true);
+  const FrameLightChoice c = choose({sun(0.0f), point({0, 0, -5}, 2, 0, 0), sun(1.0f)}, view(), true);
   EXPECT_EQ(c.dark, 2);
   ASSERT_EQ(c.kept.size(), 1u);
   EXPECT_EQ(c.kept[0].diffuse.r, 1.0f);
@@ -45,11 +52,11 @@ TEST(FrameLights, PointLightsWhoseRangeMissesTheViewAreLeftOutOnlyWithoutAmbient
   const GpuLight touching = point({0, 0, 1.5f}, 2);         // behind, but its sphere reaches the near plane
   const GpuLight inFront = point({0, 0, -5}, 1);
   const GpuLight behindWithAmbient = point({0, 0, 10}, 2, 0.1f);
-  const FrameLightChoice c = chooseFrameLights({behind, touching, inFront, behindWithAmbient}, view(), true);
+  const FrameLightChoice c = choose({behind, touching, inFront, behindWithAmbient}, view(), true);
   EXPECT_EQ(c.outOfView, 1);
   EXPECT_EQ(c.kept.size(), 3u);
   // Without range culling every light reaches every pixel: nothing is left out for its range.
-  const FrameLightChoice all = chooseFrameLights({behind, touching, inFront, behindWithAmbient}, view(), false);
+  const FrameLightChoice all = choose({behind, touching, inFront, behindWithAmbient}, view(), false);
   EXPECT_EQ(all.outOfView, 0);
   EXPECT_EQ(all.kept.size(), 4u);
 }
@@ -65,7 +72,7 @@ TEST(FrameLights, CapacityCountsOnlyTheLightsThatMatter) {
   std::vector<GpuLight> lights;
   for (int i = 0; i < 10; ++i) lights.push_back(sun(0.0f));  // dark first: they take no slot
   for (int i = 0; i < kMaxLights + 3; ++i) lights.push_back(sun(1.0f));
-  const FrameLightChoice c = chooseFrameLights(lights, view(), true);
+  const FrameLightChoice c = choose(lights, view(), true);
   EXPECT_EQ(c.dark, 10);
   EXPECT_EQ(int(c.kept.size()), kMaxLights);
   EXPECT_EQ(c.overCapacity, 3);
