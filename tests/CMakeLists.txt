@@ -34,6 +34,11 @@ target_link_libraries(teardrop_unit_tests PRIVATE teardrop_engine GTest::gtest_m
 target_compile_definitions(teardrop_unit_tests PRIVATE
   TEARDROP_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   TEARDROP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+# The AO values files of the ray-traced reference (bench/reference): CPU only, where Embree is.
+if(TARGET teardrop_ao_reference)
+  target_sources(teardrop_unit_tests PRIVATE unit/AoValuesFileTest.cpp)
+  target_link_libraries(teardrop_unit_tests PRIVATE teardrop_ao_reference)
+endif()
 gtest_discover_tests(teardrop_unit_tests DISCOVERY_TIMEOUT 60)
 
 # GL tests: headless EGL contexts, run once per API (the GLES run proves the web shaders).

@@ -25,7 +25,7 @@ export function streetCamera(bounds, view) {
   return cameraAt(bounds, view.eye.map(f), view.target.map(f));
 }
 
-function cameraAt(bounds, eye, target) {
+export function cameraAt(bounds, eye, target) {
   const { min, max } = bounds;
   let farthest = 0;
   for (let i = 0; i < 8; ++i) {

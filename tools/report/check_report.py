@@ -2,7 +2,9 @@
 """The quick report's test: every section the bench knows is on the page, measured or skipped
 with a reason; every number is finite; each measured section has points through both APIs, a
 knee, a default among its points, a rule, its CSV and plots; the sections' own checks (error
-not growing with a parameter) pass. Never timings.
+not growing with a parameter) pass; the browser sections (webgl2.py) have their WebGL2 part
+measured (the same checks, native labels, the ao section's peers with the points' error keys)
+or skipped with a reason. Never timings.
   check_report.py REPORT_DIR BENCH"""
 
 import json
@@ -11,6 +13,8 @@ import os
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
+
+import webgl2
 
 
 def finite_numbers(value, where, problems):
@@ -71,6 +75,8 @@ def check(out_dir, bench):
                 if not isinstance(p["ms"], (int, float)) or p["ms"] < 0:
                     problems.append("section %s point %s has no cost" % (name, p["label"]))
         finite_numbers(s["by_api"], "sections.%s" % name, problems)
+        finite_numbers(s.get("peers", []), "sections.%s.peers" % name, problems)
+        webgl2.check(s, problems)
         for failure in s["check_failures"]:
             problems.append("section %s: %s" % (name, failure))
         files = [s["csv"]] + s["plots"]

@@ -48,6 +48,40 @@ def points_table(section, api):
     return "".join(out)
 
 
+def peers_table(section):
+    """The browser peers' AO errors (ao), with the keys the section's points have."""
+    peers = section.get("peers", [])
+    if not peers:
+        return ""
+    keys = []
+    for p in peers:
+        keys += [k for k in p["error"] if k not in keys]
+    out = ["<table><tr><th class=l>browser peer</th>"]
+    out += ["<th>%s%s</th>" % (esc(k), " ★" if k == section["metric"] else "") for k in keys]
+    out += ["<th>frame ms (whole frame, context only)</th></tr>"]
+    for p in peers:
+        out.append("<tr><td class=l>%s</td>" % esc(p["label"]))
+        out += ["<td>%s</td>" % esc(fmt(p["error"].get(k))) for k in keys]
+        out.append("<td>%s</td></tr>" % esc(fmt(p.get("frame_ms"))))
+    out.append("</table>")
+    return "".join(out)
+
+
+def browser_html(s):
+    """What the browser half measured on, or why it did not run."""
+    h = []
+    for api, why in s.get("skipped_apis", {}).items():
+        h.append("<p class=skipped>Not measured through %s: %s</p>" % (esc(api), esc(why)))
+    data = s["by_api"].get("webgl2")
+    if data:
+        h.append("<p><b>Through webgl2:</b> %s. <b>Cost:</b> %s.%s</p>" % (
+            esc(data["workload"]), esc(data["cost"]),
+            " <b>AO read back as</b> %s." % esc(data["ao_readback"]) if data.get("ao_readback") else ""))
+    if s.get("peers_skipped"):
+        h.append("<p class=skipped>The browser peers were not measured: %s</p>" % esc(s["peers_skipped"]))
+    return "".join(h)
+
+
 def section_html(name, s, out_dir):
     h = ["<h2 id='%s'>%s <small>(<code>%s</code>)</small></h2>" % (esc(name), esc(s["title"]),
                                                                  esc(name))]
@@ -55,12 +89,14 @@ def section_html(name, s, out_dir):
     if s["skipped"]:
         h.append("<p class=skipped>Skipped: %s</p>" % esc(s["skipped"]))
         return "".join(h)
-    h.append("<p class=reading>%s</p>" % esc(s["reading"]))
+    h.append("<p class=reading>%s</p>" % esc(" ".join(
+        t for t in (s["reading"], s.get("reading_webgl2", ""), s.get("reading_peers", "")) if t)))
     h.append("<p><b>Rule:</b> the knee is %s. <b>Default:</b> <code>%s</code>%s.</p>" % (
         esc(s["rule_text"]), esc(s["default"]),
         " (at the knee)" if s["default_at_knee"] else " (not the knee)"))
     h.append("<p><b>Workload:</b> %s. <b>Cost:</b> %s. <b>Primary error</b> (★): %s.</p>" % (
         esc(s["workload"]), esc(s["cost"]), esc(s["metric_text"])))
+    h.append(browser_html(s))
     h.append("<div class=plots>")
     for svg in s.get("plots", []):
         with open(os.path.join(out_dir, svg)) as f:
@@ -69,14 +105,17 @@ def section_html(name, s, out_dir):
     h.append("</div>")
     for api in s["by_api"]:
         h.append(points_table(s, api))
+    h.append(peers_table(s))
     for n in s["notes"]:
         h.append("<p>%s</p>" % esc(n))
+    for n in s["by_api"].get("webgl2", {}).get("notes", []):
+        h.append("<p><b>webgl2:</b> %s</p>" % esc(n))
     if s["check_failures"]:
         h.append("<p class=fail>Checks that failed: %s</p>" % esc("; ".join(s["check_failures"])))
     h.append("<p>Data: <a href='%s'>%s</a>, <code>report.json</code> → <code>sections.%s</code>."
-             " Measured in %s s (gl) and %s s (gles).</p>" % (
+             " Measured in %s.</p>" % (
                  esc(s["csv"]), esc(s["csv"]), esc(name),
-                 fmt(s["by_api"]["gl"]["seconds"]), fmt(s["by_api"]["gles"]["seconds"])))
+                 " and ".join("%s s (%s)" % (fmt(d["seconds"]), esc(api)) for api, d in s["by_api"].items())))
     return "".join(h)
 
 

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """`teardrop report`: runs every section of teardrop-report-bench through GL 4.2 and GLES 3.0,
-finds each section's Pareto front and knee, and writes index.html, report.json, a CSV per
-section and the SVG plots into --out. README.md beside this file has the contract."""
+and the sections whose browser path differs through WebGL2 in headless Chromium (webgl2.py,
+web/), finds each section's Pareto front and knee, and writes index.html, report.json, a CSV
+per section and the SVG plots into --out. README.md beside this file has the contract."""
 
 import argparse
 import csv
@@ -18,6 +19,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import knee  # noqa: E402
 import page  # noqa: E402
 import plots  # noqa: E402
+import webgl2  # noqa: E402
 from text import fmt  # noqa: E402
 
 APIS = ["gl", "gles"]
@@ -120,7 +122,9 @@ def check_monotone(section):
     return failures
 
 
-def merge(name, per_api):
+def merge(name, per_api, web=None, web_failure=""):
+    """The section from each native API's JSON and, for the browser sections, the webgl2 JSON
+    (measured, or skipped with its reason) or the reason it failed."""
     first = per_api[PRIMARY_API]
     section = {k: first[k] for k in ("title", "question", "workload", "cost", "metric",
                                      "metric_text", "rule", "default", "default_reason",
@@ -138,10 +142,32 @@ def merge(name, per_api):
             "knee": knee.knee(s["points"], s["metric"], s["rule"], s["default"]),
             "seconds": s["_seconds"],
         }
+    section["skipped_apis"] = {}
+    if web_failure:
+        section["skipped_apis"][webgl2.API] = "the measurement failed: " + web_failure
+    elif web is not None and web.get("skipped"):
+        section["skipped_apis"][webgl2.API] = web["skipped"]
+    elif web is not None:
+        section["by_api"][webgl2.API] = {
+            "points": web["points"],
+            "front": knee.pareto_front(web["points"], web["metric"]),
+            "knee": knee.knee(web["points"], web["metric"], web["rule"], web["default"]),
+            "seconds": web["_seconds"],
+            # The browser's own workload, cost and run: its cameras and size are the native
+            # ones, how it renders and times is not.
+            "workload": web["workload"], "cost": web["cost"], "notes": web["notes"],
+            "run": {k: web[k] for k in ("quick", "width", "height", "runs", "frames")},
+            "ao_readback": web.get("ao_readback", ""), "browser": web.get("browser", {}),
+        }
+        if "peers" in web:
+            section["peers"] = web["peers"]
+            section["peers_skipped"] = web.get("peers_skipped", "")
     section["points"] = first["points"]
     section["knee"] = section["by_api"][PRIMARY_API]["knee"]
     section["default_at_knee"] = section["knee"] == section["default"]
     section["reading"] = reading(section)
+    section["reading_webgl2"] = webgl2.reading(section)
+    section["reading_peers"] = webgl2.peers_reading(section)
     section["check_failures"] = check_monotone(section)
     return section
 
@@ -162,6 +188,9 @@ def write_csv(path, section):
                            [p["error"].get(e, "") for e in errors] +
                            [p["ms"], int(p["label"] == data["knee"]),
                             int(p["label"] == section["default"])])
+        for p in section.get("peers", []):  # measured in the browser; no cost on the axis
+            w.writerow(["webgl2 peer", p["label"]] + [""] * len(params) +
+                       [p["error"].get(e, "") for e in errors] + ["", 0, 0])
 
 
 def main():
@@ -173,6 +202,8 @@ def main():
     ap.add_argument("--teardrop", required=True, help="the teardrop CLI (for `info`)")
     ap.add_argument("--data", required=True, help="where generated inputs are kept")
     ap.add_argument("--root", default=os.getcwd())
+    ap.add_argument("--web-site", default=None,
+                    help="the web build for the browser sections (default ROOT/build/web/site)")
     ap.add_argument("--reuse-raw", action="store_true",
                     help="redraw from OUT/raw/*.json where present instead of measuring again")
     args = ap.parse_args()
@@ -189,6 +220,8 @@ def main():
     os.makedirs(args.data, exist_ok=True)
     raw_dir = os.path.join(args.out, "raw")
     os.makedirs(raw_dir, exist_ok=True)
+    web_site = args.web_site or os.path.join(args.root, "build", "web", "site")
+    bin_dir = os.path.dirname(os.path.abspath(args.bench))
 
     report = {
         "generator": "teardrop report",
@@ -202,7 +235,12 @@ def main():
                    "(shader compiles, uploads) are dropped; figures are medians. The knee is the "
                    "cheapest point on the Pareto front (no other point both cheaper and more "
                    "accurate) whose primary error passes the section's rule; the primary API ("
-                   + PRIMARY_API + ") decides it."),
+                   + PRIMARY_API + ") decides it. The sections whose browser path differs ("
+                   + ", ".join(webgl2.SECTIONS) + ") also run through Teardrop's web build in headless "
+                   "Chromium (WebGL2 on SwiftShader, the CPU), on the native section's cameras and size, "
+                   "for the native points the browser can set (the same labels); there the cost is "
+                   "what the timer queries of EXT_disjoint_timer_query_webgl2 measure, and the ao "
+                   "section adds the browser peers' AO against the same reference."),
         "sections": {},
         "skipped": {},
     }
@@ -237,7 +275,28 @@ def main():
             print("report: %s" % e, file=sys.stderr)
             failed = True
             continue
-        section = merge(name, per_api)
+        web, web_failure = None, ""
+        if name in webgl2.SECTIONS and not per_api[PRIMARY_API]["skipped"]:
+            raw = os.path.join(raw_dir, "%s-%s.json" % (name, webgl2.API))
+            key = "%s-%s" % (name, webgl2.API)
+            try:
+                if args.reuse_raw and os.path.isfile(raw):
+                    with open(raw) as f:
+                        web = json.load(f)
+                    seconds = timing.get(key, math.nan)
+                    reused = True
+                else:
+                    web, seconds = webgl2.run(args.root, name, os.path.join(raw_dir, "%s-%s.json" % (
+                        name, PRIMARY_API)), raw, args.data, web_site, bin_dir, args.quick)
+                    timing[key] = round(seconds, 1)
+                web["_seconds"] = seconds
+                print("report: %s (%s) %.1f s%s" % (name, webgl2.API, seconds, (
+                    ": skipped: " + web["skipped"]) if web.get("skipped") else ""), file=sys.stderr)
+            except RuntimeError as e:
+                print("report: %s" % e, file=sys.stderr)
+                web_failure = str(e)[-600:]
+                failed = True
+        section = merge(name, per_api, web, web_failure)
         if section["skipped"]:
             report["skipped"][name] = section["skipped"]
             if args.sections:  # asked for by name: a skip is a failure, with its reason
@@ -249,7 +308,12 @@ def main():
             write_csv(os.path.join(args.out, section["csv"]), section)
             section["plots"] = ["%s.svg" % name]
             with open(os.path.join(args.out, section["plots"][0]), "w") as f:
-                f.write(plots.error_vs_cost(section))
+                f.write(plots.error_vs_cost(section, [a for a in APIS if a in section["by_api"]]))
+            if webgl2.API in section["by_api"]:  # its own axes: SwiftShader's ms are not llvmpipe's
+                svg = "%s-%s.svg" % (name, webgl2.API)
+                with open(os.path.join(args.out, svg), "w") as f:
+                    f.write(plots.error_vs_cost(section, [webgl2.API]))
+                section["plots"].append(svg)
             for i, c in enumerate(section["curves"]):
                 svg = "%s-curve%d.svg" % (name, i + 1)
                 with open(os.path.join(args.out, svg), "w") as f:

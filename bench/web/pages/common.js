@@ -70,7 +70,9 @@ export const linear3 = (rgb) => rgb.map(srgbToLinear);
 // city.view.json, meta.streetCamera); ?view=corner is the earlier rounds' view from the
 // bounds (meta.camera); ?view=detail looks down into the streets near the centre (with the
 // corner view's clip planes).
+// ?camera={"eye","target","near","far"} (JSON) is any camera (the report's: camera.mjs cameraAt).
 export function viewOf(meta) {
+  if (params.has("camera")) return { up: [0, 1, 0], fovY: 45, ...JSON.parse(params.get("camera")) };
   const view = params.get("view") ?? "street";
   if (view === "corner") return meta.camera;
   if (view === "detail") return { ...meta.camera, ...DETAIL };

@@ -13,6 +13,19 @@
 // parse, upload, shader compilation and the first frame all included).
 (() => {
   const params = new URLSearchParams(location.search);
+  // ?seed=N: Math.random as a fixed sequence (mulberry32), before any engine draws from it:
+  // three's SSAOPass and Babylon's SSAO2 make their kernels and noise at random, so without it
+  // their AO (and its error) changes from one page load to the next.
+  if (params.has("seed")) {
+    let a = Number(params.get("seed")) >>> 0;
+    Math.random = () => {
+      a = (a + 0x6d2b79f5) >>> 0;
+      let t = a;
+      t = Math.imul(t ^ (t >>> 15), t | 1);
+      t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+      return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+    };
+  }
   const native = window.requestAnimationFrame.bind(window);
   const nativeCancel = window.cancelAnimationFrame.bind(window);
   let pending = new Map(), nextId = 1, scheduled = 0;
@@ -56,6 +69,9 @@
     if (fb) gl.bindFramebuffer(gl.READ_FRAMEBUFFER, fb);
     B.lastFrame = { width: w, height: h, px };
   }
+  // The picture of the `settle`-th synchronised frame from now, as shot() returns it (the
+  // report's AO walk: tools/report/web/peers.mjs moves the camera, then takes this).
+  B.grabAfter = (settle = 1) => new Promise((resolve) => { B.grabWanted = { left: settle, resolve }; });
   B.shot = () => {
     if (!B.lastFrame) return null;
     const { width, height, px } = B.lastFrame;
@@ -81,6 +97,12 @@
       const pixel = sync(B.gl);
       const end = performance.now();
       B.frames.push({ start, end, ms: end - start, pixel });
+      if (B.grabWanted && --B.grabWanted.left <= 0) {
+        const wanted = B.grabWanted;
+        B.grabWanted = null;
+        grab(B.gl);
+        wanted.resolve(B.shot());
+      }
       if (B.frames.length >= 1 + B.warmup + B.wanted) {
         B.done = true;
         if (params.get("shot") === "1") grab(B.gl);  // after the timing: the picture of the last frame
