@@ -55,6 +55,8 @@ add_library(teardrop_engine STATIC
   render/RenderSettings.cpp
   render/SceneRenderer.cpp
   render/FrameLights.cpp
+  render/ShadowCascades.cpp
+  render/SunShadows.cpp
   render/FrameStats.cpp
   render/FrameUniforms.cpp
   render/GpuMesh.cpp

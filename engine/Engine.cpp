@@ -38,6 +38,7 @@ void Engine::createRenderer() {
   renderer_->setTextureAnisotropy(options_.textureAnisotropy);
   renderer_->setOcclusion(options_.occlusion);
   renderer_->setOcclusionAutoChunks(options_.occlusionAutoChunks);
+  renderer_->setShadows(options_.shadows);
   renderer_->setLightRangeCulling(options_.lightRangeCulling);
 }
 

@@ -35,6 +35,8 @@ struct EngineOptions {
   // Occlusion culling of mesh chunks (--occlusion auto|on|off); docs/occlusion.md.
   OcclusionMode occlusion = OcclusionMode::Auto;
   int occlusionAutoChunks = kAutoOcclusionChunks;  // auto: on from this many chunks in view
+  // Sun shadows (--shadows auto|on|off and their knobs); docs/shadows.md.
+  ShadowSettings shadows;
   // Point lights are evaluated only where their range reaches (per object forward, per pixel
   // deferred). false: every light for every pixel, the reference `teardrop report` measures
   // the culling against (a point light's ambient term is not attenuated by its range).

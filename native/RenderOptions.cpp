@@ -1,5 +1,6 @@
 #include "RenderOptions.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "core/Json.h"
@@ -95,6 +96,31 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
       if (!next()) return false;
       if (!parseOcclusionMode(value, o.engine.occlusion)) {
         error = "--occlusion " + value + ": expected auto, on or off";
+        return false;
+      }
+    } else if (flag == "--shadows") {
+      if (!next()) return false;
+      if (!parseShadowMode(value, o.engine.shadows.mode)) {
+        error = "--shadows " + value + ": expected auto, on or off";
+        return false;
+      }
+    } else if (flag == "--shadow-cascades" || flag == "--shadow-resolution" || flag == "--shadow-filter") {
+      if (!next()) return false;
+      ShadowSettings& sh = o.engine.shadows;
+      int& n = flag == "--shadow-cascades" ? sh.cascades : flag == "--shadow-resolution" ? sh.resolution : sh.filter;
+      const int least = flag == "--shadow-resolution" ? 16 : 1;
+      const int most = flag == "--shadow-cascades" ? kMaxShadowCascades
+                       : flag == "--shadow-resolution" ? kMaxShadowResolution : kMaxShadowFilter;
+      if (!parseInt(value, n) || n < least || n > most) {
+        error = flag + " " + value + ": expected " + std::to_string(least) + " to " + std::to_string(most);
+        return false;
+      }
+    } else if (flag == "--shadow-distance") {
+      if (!next()) return false;
+      char* end = nullptr;
+      o.engine.shadows.distance = std::strtof(value.c_str(), &end);
+      if (value.empty() || *end || !(o.engine.shadows.distance >= 0) || !std::isfinite(o.engine.shadows.distance)) {
+        error = "--shadow-distance " + value + ": expected a distance in world units (0: the camera's far plane)";
         return false;
       }
     } else if (flag == "--gbuffer") {

@@ -127,6 +127,8 @@ int usage(FILE* to) {
       "         --ao-estimator hemisphere|horizon  --ao-slices N  --ao-steps N (horizon)  --ao-resolution full|half\n"
       "         --gbuffer thesis|compact  --srgb fast|exact (8-bit output encode)\n"
       "         --occlusion auto|on|off (skip chunks hidden behind nearer ones)\n"
+      "         --shadows auto|on|off (sun shadows)  --shadow-cascades N  --shadow-resolution N\n"
+      "         --shadow-filter N (PCF taps per side)  --shadow-distance D\n"
       "         --size WxH  --frames N  --out FILE.png  --stats FILE.json  --overlay\n",
       to);
   return to == stdout ? 0 : 2;

@@ -45,6 +45,7 @@ void main() {
     s.ambient = vec3(1.0);
     s.specular = vec3(g.specular);
     s.shininess = g.position.w;
+    s.receivesShadows = g.receivesShadows;
     vec3 ambient, direct;
     td_shadeAllSplit(s, ambient, direct);
     color = ambient * ao + direct + g.emissive;

@@ -16,8 +16,13 @@ layout(std140) uniform TdFrame {
   mat4 td_inverseViewProjection;  // clip to world: positions from depth (compact G-buffer)
   vec4 td_cameraPosition;
   ivec4 td_lightCount;
+  mat4 td_shadowMatrix[4];     // sun shadows (shadow.glsl): world to atlas uv and depth
+  vec4 td_shadowSplits;        // view distance each cascade ends at
+  vec4 td_shadowNormalOffset;  // per cascade, world units along the receiver's normal
+  vec4 td_shadowParams;        // x: cascades, y: 1 / atlas width, z: 1 / atlas height
   TdLight td_lights[TD_MAX_LIGHTS];
 };
 
 uniform mat4 td_model;
 uniform mat3 td_normalMatrix;
+uniform float td_ignoresShadows;  // 1: no shadow falls on this object (receive_shadows off)

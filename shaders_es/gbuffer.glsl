@@ -1,7 +1,7 @@
 // Fragment outputs of every material shader. Forward: one sRGB (or linear) colour. Deferred
 // (TD_GBUFFER): the surface goes to the G-buffer instead, in the thesis' packed layout:
 //   packed.x = half(albedo.r, albedo.g)     packed.y = half(albedo.b, normal.x)
-//   packed.z = half(normal.y, normal.z)     packed.w = model | specular << 8 | emissive565 << 16
+//   packed.z = half(normal.y, normal.z)     packed.w = model (| no-shadows bit) | specular << 8 | emissive565 << 16
 //   position = (world xyz, shininess), RGBA32F or RGBA16F; RGBA32UI as raw float bits
 //   (TD_GBUFFER_POSITION_BITS) where no float target is colour-renderable.
 // The compact layout (TD_GBUFFER_COMPACT) has no position target (positions come back from
@@ -11,6 +11,8 @@
 #define TD_MODEL_BACKGROUND 0u
 #define TD_MODEL_UNLIT 1u
 #define TD_MODEL_LIT 2u
+// Flag bit of the model byte: no shadow falls on this surface (td_ignoresShadows).
+#define TD_MODEL_NO_SHADOWS 128u
 
 // Octahedral normal encoding (Cigolle et al. 2014): the unit sphere folded onto a square.
 vec2 td_octEncode(vec3 n) {

@@ -11,6 +11,7 @@ uniform highp sampler2D td_gbufferPosition;
 
 struct TdGSample {
   uint model;
+  float receivesShadows;  // 0 where the surface's object does not receive shadows
   vec3 albedo, normal, emissive;
   float specular;
   vec4 position;  // world xyz, shininess
@@ -19,7 +20,8 @@ struct TdGSample {
 TdGSample td_readGBuffer(ivec2 p) {
   uvec4 g = texelFetch(td_gbufferPacked, p, 0);
   TdGSample s;
-  s.model = g.w & 255u;
+  s.model = g.w & 127u;
+  s.receivesShadows = (g.w & TD_MODEL_NO_SHADOWS) == 0u ? 1.0 : 0.0;
   vec2 a = unpackHalf2x16(g.x), b = unpackHalf2x16(g.y), c = unpackHalf2x16(g.z);
   s.albedo = vec3(a, b.x);
 #ifdef TD_GBUFFER_COMPACT

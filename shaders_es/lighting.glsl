@@ -9,7 +9,17 @@ struct TdSurface {
   vec3 position, normal, toEye;  // world space, unit vectors
   vec3 albedo, ambient, specular;
   float shininess;
+  float receivesShadows;  // 1: light 0's sun shadow darkens it (TD_SHADOWS), 0: never
 };
+
+#ifdef TD_SHADOWS
+#include "shadow.glsl"
+// Light 0 is the shadow-casting sun whenever TD_SHADOWS is defined (the renderer puts it
+// first); its direct term is scaled by what of it reaches the surface.
+#define TD_SUN_VISIBILITY mix(1.0, td_sunVisibility(s.position, s.normal), s.receivesShadows)
+#else
+#define TD_SUN_VISIBILITY 1.0
+#endif
 
 // Bounded at distance 0 (1 / (1 + d^2) <= 1) and exactly 0 at `range`.
 float td_attenuation(float d, float range) {
@@ -40,8 +50,10 @@ void td_addDiffuse(TdSurface s, TdLight light, vec3 L, float attenuation, inout 
   direct += attenuation * (light.diffuse.rgb * s.albedo * nl);
 }
 
-void td_directionalDiffuse(TdSurface s, TdLight light, inout vec3 ambient, inout vec3 direct) {
-  td_addDiffuse(s, light, td_safeNormalize(light.position.xyz, s.normal), 1.0, ambient, direct);
+// Directional lights take their visibility (1, or the sun shadow's for light 0).
+void td_directionalDiffuse(TdSurface s, TdLight light, float visibility, inout vec3 ambient,
+                           inout vec3 direct) {
+  td_addDiffuse(s, light, td_safeNormalize(light.position.xyz, s.normal), visibility, ambient, direct);
 }
 
 void td_pointDiffuse(TdSurface s, TdLight light, inout vec3 ambient, inout vec3 direct) {
@@ -50,8 +62,9 @@ void td_pointDiffuse(TdSurface s, TdLight light, inout vec3 ambient, inout vec3 
                 td_attenuation(length(toLight), light.diffuse.a), ambient, direct);
 }
 
-void td_accumulateDirectional(TdSurface s, TdLight light, inout vec3 ambient, inout vec3 direct) {
-  td_addLight(s, light, td_safeNormalize(light.position.xyz, s.normal), 1.0, ambient, direct);
+void td_accumulateDirectional(TdSurface s, TdLight light, float visibility, inout vec3 ambient,
+                              inout vec3 direct) {
+  td_addLight(s, light, td_safeNormalize(light.position.xyz, s.normal), visibility, ambient, direct);
 }
 
 void td_accumulatePoint(TdSurface s, TdLight light, inout vec3 ambient, inout vec3 direct) {
@@ -61,9 +74,10 @@ void td_accumulatePoint(TdSurface s, TdLight light, inout vec3 ambient, inout ve
 }
 
 // A light of either kind (the general loop): the kind is read per light.
-void td_accumulateLight(TdSurface s, TdLight light, inout vec3 ambient, inout vec3 direct) {
+void td_accumulateLight(TdSurface s, TdLight light, float visibility, inout vec3 ambient,
+                        inout vec3 direct) {
   if (light.position.w > 0.5) td_accumulatePoint(s, light, ambient, direct);
-  else td_accumulateDirectional(s, light, ambient, direct);
+  else td_accumulateDirectional(s, light, visibility, ambient, direct);
 }
 
 // The renderer's variants for a known list of lights (up to 8), written out light by light:
@@ -83,7 +97,8 @@ void td_accumulateLight(TdSurface s, TdLight light, inout vec3 ambient, inout ve
 #else
 #define TD_LIGHT(k) td_lights[td_objectLights[(k) / 4][(k) % 4]]
 #endif
-#define TD_DIRECTIONAL(k, f) f(s, TD_LIGHT(k), ambient, direct)
+#define TD_DIRECTIONAL(k, f) f(s, TD_LIGHT(k), 1.0, ambient, direct)
+#define TD_SUN(f) f(s, TD_LIGHT(0), TD_SUN_VISIBILITY, ambient, direct)
 #ifdef TD_PER_PIXEL_RANGE
 #define TD_POINT(k, f) \
   if (distance(TD_LIGHT(k).position.xyz, s.position) <= TD_LIGHT(k).diffuse.a) f(s, TD_LIGHT(k), ambient, direct)
@@ -97,9 +112,9 @@ void td_shadeListed(TdSurface s, inout vec3 ambient, inout vec3 direct) {
 #elif (TD_LIGHT_POINT_MASK & 1) != 0
   TD_POINT(0, td_pointDiffuse);
 #elif (TD_LIGHT_SPECULAR_MASK & 1) != 0
-  TD_DIRECTIONAL(0, td_accumulateDirectional);
+  TD_SUN(td_accumulateDirectional);
 #else
-  TD_DIRECTIONAL(0, td_directionalDiffuse);
+  TD_SUN(td_directionalDiffuse);
 #endif
 #endif
 #if TD_LIGHT_COUNT > 1
@@ -188,9 +203,11 @@ vec3 td_shade(TdSurface s) {
 #ifdef TD_LIGHT_COUNT
   td_shadeListed(s, ambient, direct);
 #else
+  float sun = TD_SUN_VISIBILITY;
   for (int k = 0; k < TD_MAX_LIGHTS; ++k) {
     if (k >= td_objectLightCount) break;
-    td_accumulateLight(s, td_lights[td_objectLights[k / 4][k % 4]], ambient, direct);
+    int index = td_objectLights[k / 4][k % 4];
+    td_accumulateLight(s, td_lights[index], index == 0 ? sun : 1.0, ambient, direct);
   }
 #endif
   return ambient + direct;
@@ -204,13 +221,14 @@ void td_shadeAllSplit(TdSurface s, out vec3 ambient, out vec3 direct) {
 #ifdef TD_LIGHT_COUNT
   td_shadeListed(s, ambient, direct);
 #else
+  float sun = TD_SUN_VISIBILITY;
   for (int k = 0; k < TD_MAX_LIGHTS; ++k) {
     if (k >= td_lightCount.x) break;
     TdLight light = td_lights[k];
 #ifdef TD_PER_PIXEL_RANGE
     if (light.position.w > 0.5 && distance(light.position.xyz, s.position) > light.diffuse.a) continue;
 #endif
-    td_accumulateLight(s, light, ambient, direct);
+    td_accumulateLight(s, light, k == 0 ? sun : 1.0, ambient, direct);
   }
 #endif
 }

@@ -50,6 +50,7 @@ void main() {
   s.ambient = ambient;
   s.specular = specular;
   s.shininess = shininess;
+  s.receivesShadows = 1.0 - td_ignoresShadows;
   vec3 emissive = vec3(0.0);
 #ifdef TD_RIM
   float edge = 1.0 - max(dot(s.normal, s.toEye), 0.0);
@@ -59,7 +60,8 @@ void main() {
   // Deferred keeps one specular level (the colour's brightest channel) and an ambient factor
   // of 1: the packed layout has no room for more.
   td_writeGBuffer(s.albedo, s.normal, s.position, max(s.specular.r, max(s.specular.g, s.specular.b)),
-                  s.shininess, emissive, TD_MODEL_LIT);
+                  s.shininess, emissive,
+                  TD_MODEL_LIT | (td_ignoresShadows > 0.5 ? TD_MODEL_NO_SHADOWS : 0u));
 #else
   o_color = vec4(td_outputColor(td_shade(s) + emissive), 1.0);
 #endif

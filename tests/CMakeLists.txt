@@ -26,6 +26,7 @@ add_executable(teardrop_unit_tests
   unit/SceneFileTest.cpp
   unit/SceneTest.cpp
   unit/ShaderSourceTest.cpp
+  unit/ShadowCascadesTest.cpp
   unit/SupportTest.cpp
   unit/TransformTest.cpp
   unit/UntrustedInputTest.cpp
@@ -55,6 +56,7 @@ add_executable(teardrop_gl_tests
   gl/PackedMeshTest.cpp
   gl/RenderHardCasesTest.cpp
   gl/SsaoTest.cpp
+  gl/ShadowTest.cpp
   gl/TextureFilteringTest.cpp
 )
 target_link_libraries(teardrop_gl_tests PRIVATE teardrop_engine GTest::gtest_main)

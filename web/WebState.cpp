@@ -39,6 +39,11 @@ void setSsao(Engine& engine, const SsaoSettings& settings) {
   if (engine.renderer()) engine.renderer()->setSsao(settings);
 }
 
+void setShadows(Engine& engine, const ShadowSettings& settings) {
+  engine.options().shadows = settings;
+  if (engine.renderer()) engine.renderer()->setShadows(settings);
+}
+
 void setInputEnabled(bool on) {
   state.inputEnabled = on;
   if (app) app->input().setEnabled(on);

@@ -31,6 +31,7 @@ std::string statsWithCamera(Engine& engine);
 void setRenderPath(Engine& engine, RenderPath path);
 void setVisMode(Engine& engine, VisMode vis);
 void setSsao(Engine& engine, const SsaoSettings& settings);
+void setShadows(Engine& engine, const ShadowSettings& settings);
 
 void setInputEnabled(bool on);
 

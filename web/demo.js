@@ -1,6 +1,6 @@
 // The demo page: the generated Rungholt-class city with an FPS camera and a panel. URL
 // options: ?scale=0.05 (a smaller city; the scales ./teardrop demo generated are listed in
-// city/scales.json), ?renderer=forward|deferred|ssao, ?vis=..., ?model=URL&files=a,b (any
+// city/scales.json), ?renderer=forward|deferred|ssao, ?vis=..., ?shadows=auto|on|off, ?model=URL&files=a,b (any
 // other model, e.g. the real Rungholt), ?size=WxH, ?capture=N (tests: fixed time steps).
 // Once the first frame is drawn the viewer is window.teardropDemo.
 import { create } from "./teardrop.js";
@@ -51,6 +51,7 @@ async function main() {
 
   const options = { renderer, overlay: false };
   if (params.has("vis")) options.vis = params.get("vis");
+  if (params.has("shadows")) options.shadows = $("shadows").value = params.get("shadows");
   if (params.has("capture")) options.capture = Number(params.get("capture"));
   if (params.has("dt")) options.dt = Number(params.get("dt"));
   const viewer = await create(canvas, options);
@@ -94,8 +95,9 @@ async function main() {
     viewer.setRenderer($("renderer").value);
     viewer.setVis($("vis").value);
     viewer.setSsao({ samples: Number($("ao-samples").value), radius: Number($("ao-radius").value) });
+    viewer.setShadows($("shadows").value);
   };
-  for (const id of ["renderer", "vis", "ao-samples", "ao-radius"]) $(id).addEventListener("input", apply);
+  for (const id of ["renderer", "vis", "ao-samples", "ao-radius", "shadows"]) $(id).addEventListener("input", apply);
   for (const i of [0, 1])
     $("light" + i).addEventListener("input", (e) => viewer.setLight(i, { color: hexToRgb(e.target.value) }));
   $("scale").addEventListener("change", (e) => {

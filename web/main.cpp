@@ -229,6 +229,12 @@ EMSCRIPTEN_KEEPALIVE int teardrop_set_vis(const char* name) {
   td::web::setVisMode(*web(), vis);
   return 1;
 }
+EMSCRIPTEN_KEEPALIVE int teardrop_set_shadows(const char* mode) {
+  td::ShadowSettings s = web() ? web()->options().shadows : td::ShadowSettings{};
+  if (!web() || !td::parseShadowMode(mode, s.mode)) return 0;
+  td::web::setShadows(*web(), s);
+  return 1;
+}
 EMSCRIPTEN_KEEPALIVE void teardrop_set_ssao(int samples, float radius) {
   if (!web()) return;
   td::SsaoSettings s = web()->options().ssao;
@@ -306,6 +312,15 @@ int main(int argc, char** argv) {
     } else if (flag == "--occlusion") {
       if (!td::parseOcclusionMode(value, o.occlusion))
         state.error = "unknown occlusion mode '" + value + "' (auto, on or off)";
+    } else if (flag == "--shadows") {
+      if (!td::parseShadowMode(value, o.shadows.mode))
+        state.error = "unknown shadow mode '" + value + "' (auto, on or off)";
+    } else if (flag == "--shadow-cascades") {
+      o.shadows.cascades = std::clamp(std::atoi(value.c_str()), 1, td::kMaxShadowCascades);
+    } else if (flag == "--shadow-resolution") {
+      o.shadows.resolution = std::clamp(std::atoi(value.c_str()), 16, td::kMaxShadowResolution);
+    } else if (flag == "--shadow-filter") {
+      o.shadows.filter = std::clamp(std::atoi(value.c_str()), 1, td::kMaxShadowFilter);
     } else if (flag == "--gbuffer") {
       if (!td::parseGBufferLayout(value, o.gbufferLayout))
         state.error = "unknown G-buffer layout '" + value + "'";

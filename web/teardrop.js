@@ -326,6 +326,13 @@ export class Viewer extends EventTarget {
       throw new Error(`unknown visualisation '${name}'`);
     this._options.vis = name;
   }
+  // Sun shadows: "auto" (a sun that asks casts), "on" (the brightest sun casts) or "off".
+  setShadows(mode) {
+    this._check();
+    if (!this._withString(String(mode), (p) => this._core._teardrop_set_shadows(p)))
+      throw new Error(`unknown shadow mode '${mode}' (auto, on or off)`);
+    this._options.shadows = mode;
+  }
   setSsao({ samples = 4, radius = 0.5 } = {}) {  // the engine's defaults (SsaoSettings)
     this._check();
     this._core._teardrop_set_ssao(samples, radius);
@@ -437,7 +444,9 @@ export class Viewer extends EventTarget {
 // blur, default true), aoTarget (r8|r16f: the AO targets' format, default r8; r16f resolves AO
 // below an 8-bit step where half floats render), srgb (fast|exact: the
 // 8-bit output encode, docs/srgb.md), occlusion (auto|on|off: skip chunks hidden behind
-// nearer ones, docs/occlusion.md), scene (a built-in
+// nearer ones, docs/occlusion.md), shadows (auto|on|off: sun shadows, docs/shadows.md;
+// auto casts from a sun that asks for them, as the city's does), shadowCascades (1-4),
+// shadowResolution (texels per cascade side), shadowFilter (PCF taps per side), scene (a built-in
 // scene name), overlay (frame-time text), capture (test mode: fixed 1/60 s steps; frame N
 // is held), dt (fixed seconds per frame), wasmUrl (where teardrop-core.wasm lives, default beside this module),
 // stallTimeout (milliseconds a download may receive nothing before load() fails; default
@@ -466,7 +475,8 @@ export async function create(canvas, options = {}) {
 async function startCore(canvas, options) {
   const args = ["--size", `${options.width}x${options.height}`, "--scene", options.scene ?? "empty"];
   const flags = { renderer: "--renderer", vis: "--vis", gbuffer: "--gbuffer", srgb: "--srgb",
-                  occlusion: "--occlusion",
+                  occlusion: "--occlusion", shadows: "--shadows", shadowCascades: "--shadow-cascades",
+                  shadowResolution: "--shadow-resolution", shadowFilter: "--shadow-filter",
                   aoSamples: "--ao-samples", aoRadius: "--ao-radius", aoIntensity: "--ao-intensity",
                   aoEstimator: "--ao-estimator", aoSlices: "--ao-slices", aoSteps: "--ao-steps",
                   aoResolution: "--ao-resolution", aoBlur: "--ao-blur", aoTarget: "--ao-target",

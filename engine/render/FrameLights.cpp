@@ -1,13 +1,59 @@
 #include "FrameLights.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace td {
 namespace {
 
 bool black(const glm::vec4& c) { return !(c.r > 0.0f || c.g > 0.0f || c.b > 0.0f); }
+float luminance(const glm::vec4& c) {
+  const float y = 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b;
+  return std::isfinite(y) && y > 0.0f ? y : 0.0f;
+}
 
 }  // namespace
+
+int chooseShadowLight(const std::vector<GpuLight>& lights, ShadowMode mode, std::string& reason) {
+  if (mode == ShadowMode::Off) {
+    reason = "off (the setting)";
+    return -1;
+  }
+  int best = -1;
+  bool anyAsks = false;
+  float total = 0.0f;
+  for (size_t i = 0; i < lights.size(); ++i) {
+    const GpuLight& l = lights[i];
+    total += luminance(l.diffuse);
+    if (l.position.w > 0.5f) continue;  // point lights cast no shadows (yet)
+    const bool asks = l.specular.a > 0.5f;
+    anyAsks = anyAsks || asks;
+    if (mode == ShadowMode::Auto && !asks) continue;
+    if (best < 0 || luminance(l.diffuse) > luminance(lights[size_t(best)].diffuse)) best = int(i);
+  }
+  if (best < 0) {
+    reason = mode == ShadowMode::On ? "on, but the frame has no directional light"
+             : anyAsks ? "no directional light that asks for shadows reaches the view"
+                       : "no light casts shadows";
+    return -1;
+  }
+  const float share = total > 0.0f ? luminance(lights[size_t(best)].diffuse) / total : 0.0f;
+  char why[160];
+  if (mode == ShadowMode::On) {
+    std::snprintf(why, sizeof why, "on (the setting): light %d, the brightest directional light (%.2f of the direct light)",
+                  best, double(share));
+  } else if (share < kSunShareForShadows) {
+    std::snprintf(why, sizeof why, "auto: light %d asks for shadows but gives %.2f of the direct light < %.2f",
+                  best, double(share), double(kSunShareForShadows));
+    reason = why;
+    return -1;
+  } else {
+    std::snprintf(why, sizeof why, "auto: light %d asks for shadows and gives %.2f of the direct light >= %.2f",
+                  best, double(share), double(kSunShareForShadows));
+  }
+  reason = why;
+  return best;
+}
 
 bool sphereOutside(const Frustum& f, const glm::vec3& centre, float radius) {
   if (!std::isfinite(centre.x) || !std::isfinite(centre.y) || !std::isfinite(centre.z) || !std::isfinite(radius))

@@ -3,6 +3,7 @@
 // shader variant is chosen: a light that cannot change a visible pixel is left out, so it
 // neither costs a loop iteration nor pushes the frame into a larger (or the general) light
 // variant. GL-free, unit-tested.
+#include <string>
 #include <vector>
 
 #include "FrameUniforms.h"
@@ -25,6 +26,15 @@ struct FrameLightChoice {
 // frame once it has grown).
 void chooseFrameLights(const std::vector<GpuLight>& lights, const Frustum& view, bool rangeCulling,
                        FrameLightChoice& out);
+
+// The frame's sun: the index in `lights` (the kept ones) of the directional light whose
+// shadow is drawn, or -1, and why either way (stats.effects "shadows"). Auto: the brightest
+// directional light that asks for shadows (GpuLight::specular.a), when it gives at least
+// kSunShareForShadows of the lights' diffuse luminance (the scene's one strong light: a fill
+// light's shadow would cost a pass for a faint difference); on: the brightest directional
+// light, asked or not; off: none.
+inline constexpr float kSunShareForShadows = 0.5f;
+int chooseShadowLight(const std::vector<GpuLight>& lights, ShadowMode mode, std::string& reason);
 
 // Whether a sphere lies wholly outside one of the frustum's planes (conservative: false when
 // unsure, e.g. non-finite input).

@@ -62,6 +62,16 @@ std::string RunStats::toJson() const {
     j.key("ssao").beginObject().field("estimator", f.ssaoEstimator).field("samples", f.ssaoSamples)
         .field("radius", double(f.ssaoRadius))
         .field("resolution", f.ssaoHalfResolution ? "half" : "full").endObject();
+  j.key("shadows").beginObject().field("active", f.shadows.light >= 0);
+  if (f.shadows.light >= 0) {
+    j.field("light", f.shadows.light).field("cascades", f.shadows.cascades);
+    j.field("resolution", f.shadows.resolution).field("filter", f.shadows.filter);
+    j.key("splits").beginArray();
+    for (float d : f.shadows.splits) j.value(double(d));
+    j.endArray();
+    j.field("draws", f.shadows.draws).field("triangles", f.shadows.triangles);
+  }
+  j.endObject();
   if (!visMode.empty()) j.field("vis", visMode);
   j.key("programs").beginArray();
   for (const auto& p : f.programs) j.value(p);

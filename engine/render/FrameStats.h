@@ -54,8 +54,18 @@ struct FrameStats {
   float ssaoRadius = 0.0f;
   std::string ssaoEstimator;     // "hemisphere" or "horizon" when AO ran
   bool ssaoHalfResolution = false;  // AO computed at half width and height, then upsampled
+  // Sun shadows (SunShadows): the casting light (its index in the frame's block, always 0;
+  // -1: none), the atlas' cascades and their texels per side, the PCF taps per side, where
+  // each cascade ends, and the caster pass's draws and triangles.
+  struct Shadows {
+    int light = -1;
+    int cascades = 0, resolution = 0, filter = 0;
+    std::vector<float> splits;
+    int draws = 0;
+    int64_t triangles = 0;
+  } shadows;
   // Why each effect ran or did not, from the scene's content and the settings: "ssao",
-  // "lights", "text", "occlusion" (stats JSON "effects": {name: {"ran", "reason"}}).
+  // "lights", "shadows", "text", "occlusion" (stats JSON "effects": {name: {"ran", "reason"}}).
   struct Effect {
     std::string name;
     bool ran = false;

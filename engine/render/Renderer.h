@@ -17,6 +17,10 @@ class Renderer final : public Component {
   const std::vector<std::shared_ptr<Material>>& materials() const { return materials_; }
   // The material for `shape`: its own when there is one per shape, else the first; null when
   // none was set (the renderer then uses its default).
+  // Sun shadows: whether this object's mesh casts them, and whether they fall on it.
+  bool castShadows = true;
+  bool receiveShadows = true;
+
   const Material* materialFor(size_t shape) const {
     if (materials_.empty()) return nullptr;
     return materials_[shape < materials_.size() ? shape : 0].get();

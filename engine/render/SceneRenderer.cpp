@@ -8,6 +8,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "DrawTransforms.h"
 #include "Frustum.h"
 #include "GpuMesh.h"
 #include "Renderer.h"
@@ -26,18 +27,6 @@ namespace {
 float linearToSrgb(float c) {
   c = std::clamp(std::isfinite(c) ? c : 0.0f, 0.0f, 1.0f);
   return c <= 0.0031308f ? c * 12.92f : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-}
-
-// World-space bounds of a local box under `m` (the box of its eight transformed corners).
-Bounds transformBounds(const Bounds& b, const glm::mat4& m) {
-  Bounds out;
-  if (b.empty()) return out;
-  for (int i = 0; i < 8; ++i) {
-    const glm::vec3 corner{i & 1 ? b.max.x : b.min.x, i & 2 ? b.max.y : b.min.y,
-                           i & 4 ? b.max.z : b.min.z};
-    out.expand(glm::vec3(m * glm::vec4(corner, 1.0f)));
-  }
-  return out;
 }
 
 // Whether a point light's sphere of influence touches a box (closest point on the box).
@@ -66,7 +55,7 @@ GpuLight toGpu(const Light& l) {
   }
   const float i = std::isfinite(l.intensity) ? std::max(l.intensity, 0.0f) : 0.0f;
   g.diffuse = glm::vec4(l.diffuse * i, std::max(l.range, 1e-4f));
-  g.specular = glm::vec4(l.specular * i, 0.0f);
+  g.specular = glm::vec4(l.specular * i, l.castShadows ? 1.0f : 0.0f);
   g.ambient = glm::vec4(l.ambient * i, 0.0f);
   return g;
 }
@@ -136,8 +125,10 @@ Shader* SceneRenderer::programFor(const Material& m, bool gbuffer,
   } else {
     if (linearOutput_) defines.push_back("TD_LINEAR_OUTPUT");
     else if (exactSrgb_) defines.push_back("TD_SRGB_EXACT");
-    if (shaders_.fragmentIncludes(m.shader(), "lighting.glsl"))
+    if (shaders_.fragmentIncludes(m.shader(), "lighting.glsl")) {
       defines.insert(defines.end(), lightVariant.begin(), lightVariant.end());
+      if (sunShadows_) for (const auto& d : shadowDefines(false)) defines.push_back(d);
+    }
   }
   return shaders_.get(m.shader(), defines, error);
 }
@@ -163,13 +154,33 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
   RenderGraph graph;
   const RenderGraph::Resource output = graph.importOutput();
   bool ok = true;
-  if (!hasDrawable(scene)) {
+  const bool drawable = hasDrawable(scene);
+  // The frame's camera, lights and sun shadows, decided before any pass is set up: the sun
+  // shadow's pass and atlas exist only when a light casts onto what the view shows.
+  if (drawable) prepareFrame(scene, target, stats);
+  else sunShadows_ = false;
+  RenderGraph::Resource shadowMap = -1;
+  if (sunShadows_) {
+    RenderGraph::TextureDesc atlas{caps_.formats.depth};
+    atlas.width = sun_.atlasWidth(), atlas.height = sun_.atlasHeight(), atlas.compare = true;
+    shadowMap = graph.createTexture("shadow.map", atlas);
+    graph.addPass("shadows", [&](RenderGraph::PassBuilder& b) { b.write(shadowMap); },
+                  [&] {
+                    const unsigned fbo = targets_.framebuffer({}, "shadow.map", error);
+                    ok = ok && fbo && sun_.draw(shaders_, fbo, stats, error);
+                  });
+  }
+  if (!drawable) {
     // Nothing to draw (an empty scene, one still loading its model): the frame is a clear.
     // No G-buffer, no AO, no targets: they exist only while there is something to shade.
     graph.addPass("clear", [&](RenderGraph::PassBuilder& b) { b.write(output); },
                   [&] { clearOutput(scene, target); });
   } else if (path_ == RenderPath::Forward) {
-    graph.addPass("forward", [&](RenderGraph::PassBuilder& b) { b.write(output); },
+    graph.addPass("forward",
+                  [&](RenderGraph::PassBuilder& b) {
+                    if (sunShadows_) b.read(shadowMap);
+                    b.write(output);
+                  },
                   [&] { ok = ok && drawScene(scene, target, stats, error, false); });
   } else {
     // G-buffer formats come from the capabilities (RGBA32F positions, or the fallbacks).
@@ -267,6 +278,7 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
                       b.read(packed);
                       b.read(position);
                       if (readsAo) b.read(aoShown);
+                      if (sunShadows_) b.read(shadowMap);
                       b.write(output);
                     },
                     [&, readsAo] { ok = ok && drawLighting(scene, target, readsAo, error); });
@@ -275,6 +287,7 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
                     [&](RenderGraph::PassBuilder& b) {
                       b.read(packed);
                       b.read(position);
+                      if (sunShadows_) b.read(shadowMap);
                       b.write(output);
                     },
                     [&] { ok = ok && drawLighting(scene, target, false, error); });
@@ -287,8 +300,12 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
     stats.ssaoEstimator = readsAo ? aoEstimatorName(ssao_.estimator) : "";
     stats.ssaoHalfResolution = readsAo && ssao_.halfResolution;
   }
-  // Why AO and text run, or not (the lights and occlusion decide in drawScene).
-  if (!hasDrawable(scene)) stats.decide("ssao", false, "nothing to draw");
+  // Why AO and text run, or not (lights and shadows decide in prepareFrame, occlusion in
+  // drawScene).
+  if (!drawable) {
+    stats.decide("ssao", false, "nothing to draw");
+    stats.decide("shadows", false, "nothing to draw");
+  }
   else if (path_ != RenderPath::DeferredSsao)
     stats.decide("ssao", false, std::string("the ") + renderPathName(path_) + " path has no AO");
   else if (vis_ != VisMode::Lit && vis_ != VisMode::Ao)
@@ -450,10 +467,12 @@ bool SceneRenderer::drawLighting(Scene& scene, const RenderTarget& target, bool 
   for (const auto& d : lightDefines(frameLights_, true, framePointMask_, frameSpecularMask_))
     defines.push_back(d);
   if (lightRangeCulling_) defines.push_back("TD_PER_PIXEL_RANGE");
+  if (sunShadows_) for (const auto& d : shadowDefines(true)) defines.push_back(d);
   Shader* program = shaders_.get("deferred", defines, error);
   if (!program) return false;
   std::vector<std::pair<std::string, std::string>> inputs = {{"td_gbufferPacked", "gbuffer.packed"},
                                                              positionInput()};
+  if (sunShadows_) inputs.push_back({"td_shadowMap", "shadow.map"});
   if (withAo)
     inputs.push_back({"td_ao", ssao_.halfResolution ? "ao.upsampled" : ssao_.blur ? "ao.blurred" : "ao.raw"});
   drawFullScreen(*program, target, inputs, [&] {
@@ -496,9 +515,85 @@ void SceneRenderer::cullOccluded(const Camera& camera, const glm::vec3& eye, Fra
   }
 }
 
+void SceneRenderer::prepareFrame(Scene& scene, const RenderTarget& target, FrameStats& stats) {
+  if (!frameUniforms_) frameUniforms_ = std::make_unique<FrameUniforms>(memory_);
+  Camera* camera = scene.currentCamera();
+  camera->setAspectFromSize(target.width, target.height);
+  GpuFrameBlock& block = frameBlock_;
+  block.view = camera->viewMatrix();
+  block.projection = camera->projectionMatrix();
+  block.viewProjection = block.projection * block.view;
+  block.inverseViewProjection = glm::inverse(block.viewProjection);
+  block.cameraPosition = glm::vec4(camera->owner().transform().worldPosition(), 1.0f);
+  // Only lights that can change a visible pixel are uploaded and shaded (FrameLights).
+  std::vector<GpuLight>& sceneLights = sceneLights_;
+  sceneLights.clear();
+  for (Light* l : scene.lights()) sceneLights.push_back(toGpu(*l));
+  FrameLightChoice& chosen = frameLightChoice_;
+  chooseFrameLights(sceneLights, Frustum(block.viewProjection), lightRangeCulling_, chosen);
+  // The sun whose shadow is drawn goes first: the shaders shadow light 0.
+  std::string shadowReason;
+  int sun = -1;
+  if (path_ != RenderPath::Forward && vis_ != VisMode::Lit)
+    shadowReason = std::string("the view shows ") + visModeName(vis_) + ", which is not lit";
+  else
+    sun = chooseShadowLight(chosen.kept, shadows_.mode, shadowReason);
+  if (sun > 0) std::rotate(chosen.kept.begin(), chosen.kept.begin() + sun, chosen.kept.begin() + sun + 1);
+  int count = 0;
+  for (const GpuLight& l : chosen.kept) block.lights[count++] = l;
+  stats.lights = count;
+  stats.lightsDark = chosen.dark;
+  stats.lightsOutOfView = chosen.outOfView;
+  frameLights_ = count;
+  framePointMask_ = frameSpecularMask_ = 0;
+  for (int i = 0; i < std::min(count, kLightVariants); ++i) {
+    framePointMask_ |= isPoint(block.lights[i]) ? 1u << i : 0u;
+    frameSpecularMask_ |= hasSpecular(block.lights[i]) ? 1u << i : 0u;
+  }
+  {
+    char why[160];
+    if (sceneLights.empty()) std::snprintf(why, sizeof why, "the scene has no lights");
+    else std::snprintf(why, sizeof why, "%d of the scene's %zu lights can change a visible pixel (%d dark, %d out of view left out)",
+                       count + chosen.overCapacity, sceneLights.size(), chosen.dark, chosen.outOfView);
+    stats.decide("lights", count > 0, why);
+  }
+  if (chosen.overCapacity > 0) {
+    stats.lightsDropped = chosen.overCapacity;
+    log::warning() << "the frame has " << count + chosen.overCapacity << " lights that reach the view; the first "
+                   << kMaxLights << " are used";
+  }
+  sunShadows_ = false;
+  if (sun >= 0) {
+    std::string none;
+    sunShadows_ = sun_.prepare(scene, memory_, *camera, shadows_, caps_.limits.maxTextureSize, block, none);
+    if (!sunShadows_) shadowReason = none;
+  }
+  if (sunShadows_) {
+    stats.shadows.light = 0;
+    stats.shadows.cascades = sun_.cascades();
+    stats.shadows.resolution = sun_.resolution();
+    stats.shadows.filter = shadowFilter();
+    for (int c = 0; c < sun_.cascades(); ++c) stats.shadows.splits.push_back(block.shadowSplits[c]);
+  }
+  stats.decide("shadows", sunShadows_, shadowReason);
+  block.lightCount = glm::ivec4(count, 0, 0, 0);
+  frameUniforms_->upload(block);
+  ++stats.frameBlockUploads;
+}
+
+int SceneRenderer::shadowFilter() const { return std::clamp(shadows_.filter, 1, kMaxShadowFilter); }
+
+std::vector<std::string> SceneRenderer::shadowDefines(bool fromGBuffer) const {
+  std::vector<std::string> d{"TD_SHADOWS", "TD_SHADOW_FILTER=" + std::to_string(shadowFilter())};
+  // Half-float G-buffer positions (the fallback where 32-bit float targets do not render):
+  // 11 bits of mantissa, so a relative error of 2^-11 the shadow lookup must step over.
+  if (fromGBuffer && layout_ == GBufferLayout::Thesis && caps_.formats.gbufferPosition == "RGBA16F")
+    d.push_back("TD_SHADOW_POSITION_ERROR=0.00048828125");
+  return d;
+}
+
 bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameStats& stats,
                                 std::string& error, bool gbuffer) {
-  if (!frameUniforms_) frameUniforms_ = std::make_unique<FrameUniforms>(memory_);
   if (validatedGeneration_ != shaders_.generation()) {
     validated_.clear();  // hot-reloaded programs must be checked again
     validatedGeneration_ = shaders_.generation();
@@ -539,46 +634,14 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
 
   Camera* camera = scene.currentCamera();
   if (camera) {
-    camera->setAspectFromSize(target.width, target.height);
-    GpuFrameBlock block{};
-    block.view = camera->viewMatrix();
-    block.projection = camera->projectionMatrix();
-    block.viewProjection = block.projection * block.view;
-    block.inverseViewProjection = glm::inverse(block.viewProjection);
-    block.cameraPosition = glm::vec4(camera->owner().transform().worldPosition(), 1.0f);
-    // Only lights that can change a visible pixel are uploaded and shaded (FrameLights).
-    std::vector<GpuLight>& sceneLights = sceneLights_;
-    sceneLights.clear();
-    for (Light* l : scene.lights()) sceneLights.push_back(toGpu(*l));
-    FrameLightChoice& chosen = frameLightChoice_;
-    chooseFrameLights(sceneLights, Frustum(block.viewProjection), lightRangeCulling_, chosen);
-    int count = 0;
-    for (const GpuLight& l : chosen.kept) block.lights[count++] = l;
-    stats.lights = count;
-    stats.lightsDark = chosen.dark;
-    stats.lightsOutOfView = chosen.outOfView;
-    frameLights_ = count;
-    framePointMask_ = frameSpecularMask_ = 0;
-    for (int i = 0; i < std::min(count, kLightVariants); ++i) {
-      framePointMask_ |= isPoint(block.lights[i]) ? 1u << i : 0u;
-      frameSpecularMask_ |= hasSpecular(block.lights[i]) ? 1u << i : 0u;
+    const GpuFrameBlock& block = frameBlock_;
+    const int count = frameLights_;
+    if (!gbuffer && sunShadows_) {
+      // The sun's atlas on a unit of its own, above the materials' and the passes' inputs.
+      glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
+      glBindTexture(GL_TEXTURE_2D, targets_.texture("shadow.map"));
+      glActiveTexture(GL_TEXTURE0);
     }
-    {
-      char why[160];
-      if (sceneLights.empty()) std::snprintf(why, sizeof why, "the scene has no lights");
-      else std::snprintf(why, sizeof why, "%d of the scene's %zu lights can change a visible pixel (%d dark, %d out of view left out)",
-                         count + chosen.overCapacity, sceneLights.size(), chosen.dark, chosen.outOfView);
-      stats.decide("lights", count > 0, why);
-    }
-    if (chosen.overCapacity > 0) {
-      stats.lightsDropped = chosen.overCapacity;
-      log::warning() << "the frame has " << count + chosen.overCapacity << " lights that reach the view; the first "
-                     << kMaxLights << " are used";
-    }
-    block.lightCount = glm::ivec4(count, 0, 0, 0);
-    frameUniforms_->upload(block);
-    ++stats.frameBlockUploads;
-
     std::vector<bool> lightUsed(size_t(count), false);
     const Frustum frustum(block.viewProjection);
     const glm::vec3 eye(block.cameraPosition);
@@ -612,12 +675,7 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
       // Inverse-transpose keeps normals perpendicular under non-uniform scale.
       const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(o.model)));
       const PackedMesh& packed = *o.packed;
-      // Compact positions are grid steps: the grid's offset and (uniform, power-of-two) step
-      // join the model matrix, so shaders read them as ordinary positions.
-      o.drawModel = packed.encoding == VertexEncoding::Compact
-                        ? o.model * glm::translate(glm::mat4(1.0f), packed.grid.offset) *
-                              glm::scale(glm::mat4(1.0f), glm::vec3(packed.grid.step))
-                        : o.model;
+      o.drawModel = drawModelMatrix(o.model, packed);  // compact positions' grid joins it
       o.drawNormalMatrix =
           packed.encoding == VertexEncoding::Compact ? normalMatrix / packed.grid.step : normalMatrix;
       const Bounds worldBounds = transformBounds(packed.bounds(), o.model);
@@ -698,6 +756,11 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
       glUniform1i(program->uniform("td_objectLightCount"), o.lights);
       glUniform4iv(program->uniform("td_objectLights"), kMaxLights / 4, &o.lightIndex[0].x);
       stats.uniformCalls += 4 + m->apply(*program, 0);
+      if (sunShadows_) {
+        glUniform1i(program->uniform("td_shadowMap"), kShadowTextureUnit);
+        glUniform1f(program->uniform("td_ignoresShadows"), o.renderer->receiveShadows ? 0.0f : 1.0f);
+        stats.uniformCalls += 2;
+      }
       glBindVertexArray(shape.vao);
       // Chunks near to far; a chunk that follows the previous one in the index buffer joins
       // its draw.

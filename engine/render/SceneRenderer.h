@@ -15,6 +15,7 @@
 #include "PassTimer.h"
 #include "RenderSettings.h"
 #include "SsaoKernel.h"
+#include "SunShadows.h"
 #include "TextRenderer.h"
 #include "graph/GraphTargets.h"
 #include "platform/Capabilities.h"
@@ -60,6 +61,9 @@ class SceneRenderer {
   void setOcclusion(OcclusionMode m) { occlusionMode_ = m; }
   OcclusionMode occlusion() const { return occlusionMode_; }
   void setOcclusionAutoChunks(int chunks) { occlusionAutoChunks_ = chunks; }
+  // Sun shadows (--shadows; SunShadows, docs/shadows.md).
+  void setShadows(const ShadowSettings& s) { shadows_ = s; }
+  const ShadowSettings& shadows() const { return shadows_; }
   // false: every light for every pixel (EngineOptions::lightRangeCulling).
   void setLightRangeCulling(bool on) { lightRangeCulling_ = on; }
 
@@ -76,6 +80,13 @@ class SceneRenderer {
   // loop bound; see td_shade in lighting.glsl), up to this many lights.
   static constexpr int kLightVariants = 8;
   static bool hasDrawable(Scene& scene);  // a camera and at least one mesh it could draw
+  // The frame's camera and lights into the frame block, the sun shadow's decision and
+  // cascades with them, uploaded once: before any pass is set up, since the shadow pass
+  // exists only when a light casts.
+  void prepareFrame(Scene& scene, const RenderTarget& target, FrameStats& stats);
+  int shadowFilter() const;
+  // TD_SHADOWS, its filter, and (fromGBuffer) the error of half-float positions.
+  std::vector<std::string> shadowDefines(bool fromGBuffer) const;
   void clearOutput(Scene& scene, const RenderTarget& target);
   static std::vector<std::string> lightDefines(int count, bool inFrameOrder, unsigned pointMask,
                                                unsigned specularMask);
@@ -156,6 +167,12 @@ class SceneRenderer {
   int occlusionAutoChunks_ = kAutoOcclusionChunks;
   std::unique_ptr<OcclusionCuller> occlusionCuller_;
   bool lightRangeCulling_ = true;
+  ShadowSettings shadows_;
+  SunShadows sun_;
+  bool sunShadows_ = false;  // this frame draws and samples the sun's shadow
+  // Above the units materials and full-screen passes bind (from 0 up); GLES 3.0 has 16.
+  static constexpr int kShadowTextureUnit = 15;
+  GpuFrameBlock frameBlock_{};  // this frame's camera, lights and shadow cascades
   // The frame's lights before and after FrameLights' choice: kept between frames (cleared,
   // not freed), as the draw list is.
   std::vector<GpuLight> sceneLights_;

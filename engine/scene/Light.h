@@ -18,6 +18,9 @@ class Light final : public Component {
   glm::vec3 specular{1.0f};
   float intensity = 1.0f;
   float range = 20.0f;  // point lights: no contribution beyond this distance
+  // Directional lights: asks for sun shadows (--shadows auto casts them when this is the
+  // frame's one strong light; chooseShadowLight in render/FrameLights.h).
+  bool castShadows = false;
 };
 
 }  // namespace td

@@ -1,4 +1,5 @@
 #include "BuiltinScenes.h"
+#include "HardCaseScenes.h"
 
 #include <algorithm>
 #include <cmath>
@@ -160,7 +161,7 @@ void buildMaterials(Scene& scene) {
 
 }  // namespace
 
-std::vector<std::string> builtinSceneNames() { return {"primitives", "materials", "empty"}; }
+std::vector<std::string> builtinSceneNames() { return {"primitives", "materials", "shadows", "empty"}; }
 
 bool buildBuiltinScene(const std::string& name, Scene& scene, std::string& error) {
   if (name == "primitives") {
@@ -169,6 +170,15 @@ bool buildBuiltinScene(const std::string& name, Scene& scene, std::string& error
   }
   if (name == "materials") {
     buildMaterials(scene);
+    return true;
+  }
+  if (name == "shadows") {
+    // Sun shadows' hard cases (HardCaseScenes), seen across the sun's direction: the box's
+    // shadow side and the wall's sunlit face both in view.
+    scene.background = srgb(0.55f, 0.68f, 0.85f);
+    addSunShadowCase(scene);
+    addCamera(scene);
+    placeCamera(scene, {2.0f, 5.0f, 12.0f}, {2.0f, 0.5f, 0.0f});
     return true;
   }
   if (name == "empty") {

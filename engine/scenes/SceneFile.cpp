@@ -461,7 +461,7 @@ bool SceneReader::renderer(const JsonValue& v, const std::string& path, bool eng
                            std::optional<RenderPath>& outPath, std::optional<VisMode>& outVis) {
   if (!section(v, path)) return false;
   if (engineLevel)
-    checkKeys(v, path, {"path", "vis", "gbuffer", "occlusion", "ssao"});
+    checkKeys(v, path, {"path", "vis", "gbuffer", "occlusion", "ssao", "shadows"});
   else
     checkKeys(v, path, {"path", "vis"});
   std::string name;
@@ -505,6 +505,37 @@ bool SceneReader::renderer(const JsonValue& v, const std::string& path, bool eng
       return fail(v.get("occlusion"), path + ".occlusion",
                   "unknown occlusion mode " + quotedText(name) + " (expected auto, on or off)");
     settings_.occlusion = m;
+  }
+  if (const JsonValue* sh = v.find("shadows")) {
+    // "auto" | "on" | "off", or {"mode", "cascades", "resolution", "filter", "distance"}.
+    const std::string spath = path + ".shadows";
+    std::string mode;
+    if (sh->isString()) {
+      mode = sh->asString();
+    } else {
+      if (!section(*sh, spath)) return false;
+      checkKeys(*sh, spath, {"mode", "cascades", "resolution", "filter", "distance"});
+      if (!string(*sh, "mode", spath, mode)) return false;
+      int cascades = 0, resolution = 0, filter = 0;
+      float distance = 0.0f;
+      if (!integer(*sh, "cascades", spath, cascades, 1, kMaxShadowCascades) ||
+          !integer(*sh, "resolution", spath, resolution, 16, kMaxShadowResolution) ||
+          !integer(*sh, "filter", spath, filter, 1, kMaxShadowFilter) || !number(*sh, "distance", spath, distance))
+        return false;
+      if (sh->has("distance") && !(distance >= 0.0f))
+        return fail(sh->get("distance"), spath + ".distance", "must not be negative (0: the camera's far plane)");
+      if (sh->has("cascades")) settings_.shadowCascades = cascades;
+      if (sh->has("resolution")) settings_.shadowResolution = resolution;
+      if (sh->has("filter")) settings_.shadowFilter = filter;
+      if (sh->has("distance")) settings_.shadowDistance = distance;
+    }
+    if (!mode.empty()) {
+      ShadowMode m;
+      if (!parseShadowMode(mode, m))
+        return fail(sh->isString() ? *sh : sh->get("mode"), spath,
+                    "unknown shadow mode " + quotedText(mode) + " (expected auto, on or off)");
+      settings_.shadowMode = m;
+    }
   }
   if (const JsonValue* s = v.find("ssao")) {
     const std::string spath = path + ".ssao";
@@ -831,7 +862,7 @@ bool SceneReader::mesh(const JsonValue& v, const std::string& path, ObjectSpec& 
 
 bool SceneReader::light(const JsonValue& v, const std::string& path, ObjectSpec& spec) {
   if (!section(v, path)) return false;
-  checkKeys(v, path, {"type", "color", "diffuse", "specular", "ambient", "intensity", "range"});
+  checkKeys(v, path, {"type", "color", "diffuse", "specular", "ambient", "intensity", "range", "shadows"});
   std::string type;
   if (!string(v, "type", path, type)) return false;
   if (!v.has("type")) return fail(v, path, "a light needs \"type\": directional or point");
@@ -861,6 +892,10 @@ bool SceneReader::light(const JsonValue& v, const std::string& path, ObjectSpec&
     return fail(v.get("intensity"), path + ".intensity", "must not be negative");
   if (t == Light::Type::Directional && v.has("range"))
     warn(v.get("range"), path + ".range", "directional lights have no range; ignored");
+  bool shadows = defaults.castShadows;
+  if (!boolean(v, "shadows", path, shadows)) return false;
+  if (t == Light::Type::Point && shadows)
+    warn(v.get("shadows"), path + ".shadows", "point lights cast no shadows yet; ignored");
   spec.steps.push_back([=](GameObject& o) {
     Light* light = o.addComponent<Light>();
     light->type = t;
@@ -869,6 +904,7 @@ bool SceneReader::light(const JsonValue& v, const std::string& path, ObjectSpec&
     light->specular = specular;
     light->intensity = intensity;
     light->range = range;
+    light->castShadows = shadows && t == Light::Type::Directional;
   });
   return true;
 }
@@ -990,9 +1026,10 @@ bool SceneReader::object(const JsonValue& v, size_t index) {
   if (spec.name.empty()) spec.name = "GameObject";  // the engine's default name
   checkKeys(v, path,
             {"name", "parent", "active", "transform", "mesh", "material", "light", "camera",
-             "gui_text", "scripts"});
-  bool active = true;
-  if (!string(v, "parent", path, spec.parentName) || !boolean(v, "active", path, active))
+             "gui_text", "scripts", "cast_shadows", "receive_shadows"});
+  bool active = true, castShadows = true, receiveShadows = true;
+  if (!string(v, "parent", path, spec.parentName) || !boolean(v, "active", path, active) ||
+      !boolean(v, "cast_shadows", path, castShadows) || !boolean(v, "receive_shadows", path, receiveShadows))
     return false;
   if (v.has("parent")) spec.parentAt = &v.get("parent");
   if (const JsonValue* t = v.find("transform"))
@@ -1024,8 +1061,15 @@ bool SceneReader::object(const JsonValue& v, size_t index) {
         perShape.push_back(s.materialIndex >= 0 ? fromFile[size_t(s.materialIndex)] : grey);
     }
     // No material at all: the renderer's default one.
-    spec.steps.push_back(
-        [perShape](GameObject& o) { o.addComponent<Renderer>()->setMaterials(perShape); });
+    spec.steps.push_back([perShape, castShadows, receiveShadows](GameObject& o) {
+      Renderer* r = o.addComponent<Renderer>();
+      r->setMaterials(perShape);
+      r->castShadows = castShadows;
+      r->receiveShadows = receiveShadows;
+    });
+  } else if (v.has("cast_shadows") || v.has("receive_shadows")) {
+    warn(v.has("cast_shadows") ? v.get("cast_shadows") : v.get("receive_shadows"), path,
+         "cast_shadows/receive_shadows need a mesh; ignored");
   }
   if (const JsonValue* l = v.find("light"))
     if (!light(*l, child(path, "light"), spec)) return false;
@@ -1192,6 +1236,11 @@ void applySceneFileSettings(const SceneFileSettings& s, EngineOptions& options) 
   if (s.ssaoRadius) options.ssao.radius = *s.ssaoRadius;
   if (s.ssaoBias) options.ssao.bias = *s.ssaoBias;
   if (s.ssaoIntensity) options.ssao.intensity = *s.ssaoIntensity;
+  if (s.shadowMode) options.shadows.mode = *s.shadowMode;
+  if (s.shadowCascades) options.shadows.cascades = *s.shadowCascades;
+  if (s.shadowResolution) options.shadows.resolution = *s.shadowResolution;
+  if (s.shadowFilter) options.shadows.filter = *s.shadowFilter;
+  if (s.shadowDistance) options.shadows.distance = *s.shadowDistance;
 }
 
 void applySceneFileSettings(const SceneFileSettings& s, EngineOptions& options,
@@ -1202,6 +1251,7 @@ void applySceneFileSettings(const SceneFileSettings& s, EngineOptions& options,
   renderer.setSsao(options.ssao);
   renderer.setGBufferLayout(options.gbufferLayout);
   renderer.setOcclusion(options.occlusion);
+  renderer.setShadows(options.shadows);
 }
 
 std::vector<std::string> applySceneFileSettings(const SceneFileSettings& s, Scene& scene) {
@@ -1225,6 +1275,8 @@ std::vector<std::string> applySceneFileSettings(const SceneFileSettings& s, Scen
   if (s.ssaoRadius) late.push_back("renderer.ssao.radius");
   if (s.ssaoBias) late.push_back("renderer.ssao.bias");
   if (s.ssaoIntensity) late.push_back("renderer.ssao.intensity");
+  if (s.shadowMode || s.shadowCascades || s.shadowResolution || s.shadowFilter || s.shadowDistance)
+    late.push_back("renderer.shadows");
   return late;
 }
 

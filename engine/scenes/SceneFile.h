@@ -12,6 +12,7 @@
 #include "core/InputLimits.h"
 #include "core/JsonReader.h"
 #include "render/RenderSettings.h"
+#include "render/ShadowCascades.h"
 #include "render/SsaoKernel.h"
 #include "scene/Scene.h"
 
@@ -32,6 +33,9 @@ struct SceneFileSettings {
   std::optional<OcclusionMode> occlusion;
   std::optional<int> ssaoSamples;
   std::optional<float> ssaoRadius, ssaoBias, ssaoIntensity;
+  std::optional<ShadowMode> shadowMode;
+  std::optional<int> shadowCascades, shadowResolution, shadowFilter;
+  std::optional<float> shadowDistance;
   std::optional<AoEstimator> ssaoEstimator;
   std::optional<int> ssaoSlices, ssaoSteps;
   std::optional<bool> ssaoHalfResolution;  // renderer.ssao.resolution: "half" or "full"

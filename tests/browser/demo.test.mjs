@@ -136,14 +136,21 @@ test("switching renderer changes the passes the viewer reports", { timeout: 1200
       await v.capture();  // two frames later
       return v.stats().passes;
     }, name);
-    assert.deepEqual(await passesAfter("deferred"), ["gbuffer", "lighting"]);
-    assert.deepEqual(await passesAfter("ssao"), ["gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample", "lighting"]);
-    assert.deepEqual(await passesAfter("forward"), ["forward"]);
-    // The panel drives the same call.
+    // The city's sun casts (scenes/demo-city.json): every path starts with its shadow pass.
+    assert.deepEqual(await passesAfter("deferred"), ["shadows", "gbuffer", "lighting"]);
+    assert.deepEqual(await passesAfter("ssao"),
+                     ["shadows", "gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample", "lighting"]);
+    assert.deepEqual(await passesAfter("forward"), ["shadows", "forward"]);
+    // The panel drives the same calls: the path, and the shadows off.
     await page.selectOption("#renderer", "deferred");
     await page.waitForFunction(async () => {
       await window.teardropDemo.capture();
       return window.teardropDemo.stats().passes.includes("gbuffer");
+    }, null, { timeout: 30000 });
+    await page.selectOption("#shadows", "off");
+    await page.waitForFunction(async () => {
+      await window.teardropDemo.capture();
+      return !window.teardropDemo.stats().passes.includes("shadows");
     }, null, { timeout: 30000 });
   } finally {
     await page.close();

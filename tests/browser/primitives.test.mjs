@@ -109,6 +109,36 @@ test("the materials scene matches the GLES golden in WebGL2", async () => {
   }
 });
 
+// Sun shadows in WebGL2 (a depth atlas read through sampler2DShadow, PCF) against the native
+// GLES context's goldens, forward and deferred; and off when asked.
+for (const renderer of ["forward", "deferred"]) {
+  test(`sun shadows (${renderer}) match the GLES golden in WebGL2`, async () => {
+    const { page, logs } = await openPage(`?scene=shadows&size=480x270&capture=1&renderer=${renderer}`);
+    try {
+      await page.waitForFunction(() => window.teardropError || window.teardropFrames >= 2, null, { timeout: 60000 });
+      assert.equal(await page.evaluate(() => window.teardropError), undefined, logs.join("\n"));
+      const stats = await page.evaluate(() => window.viewer.stats());
+      assert.equal(stats.passes[0], "shadows");
+      assert.equal(stats.shadows.active, true);
+      assert.equal(stats.effects.shadows.ran, true, stats.effects.shadows.reason);
+      const captured = await readCapture(page);
+      mkdirSync(outDir, { recursive: true });
+      writeFileSync(join(outDir, `shadows_${renderer}_webgl2.png`), writePng(join(outDir, "s"), captured));
+      const cmp = compare(captured, readGolden(`shadows_${renderer}`), kMaxChannel);
+      assert.ok(cmp.sameSize, "capture size differs from the golden");
+      assert.ok(cmp.fraction <= kMaxFraction,
+                `WebGL2 shadows vs GLES golden: ${(cmp.fraction * 100).toFixed(2)}% of pixels differ ` +
+                `by more than ${kMaxChannel} (max ${cmp.max}); see ${outDir}`);
+      // Off: no shadow pass, and the shadowed floor is lit again.
+      await page.evaluate(() => window.viewer.setShadows("off"));
+      await page.waitForFunction(() => !window.viewer.stats().passes.includes("shadows"), null, { timeout: 30000 });
+      assert.equal((await page.evaluate(() => window.viewer.stats())).effects.shadows.reason, "off (the setting)");
+    } finally {
+      await page.close();
+    }
+  });
+}
+
 // Deferred + SSAO in WebGL2 (integer G-buffer, packHalf2x16, texelFetch, the TdSsao block)
 // against the native GLES context's goldens: lit and AO-only.
 for (const vis of ["lit", "ao"]) {

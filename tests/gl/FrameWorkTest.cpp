@@ -184,7 +184,9 @@ TEST(FrameWork, EveryEffectSaysWhyItRanOrNot) {
   EXPECT_EQ(f.at("text"), D(false, "the scene has no GUI text"));
   EXPECT_EQ(f.at("lights"), D(true, "2 of the scene's 2 lights can change a visible pixel (0 dark, 0 out of view left out)"));
   EXPECT_EQ(f.at("occlusion"), D(false, "auto: 2 chunks in view < 64"));
+  EXPECT_EQ(f.at("shadows"), D(false, "no light casts shadows"));
   EXPECT_EQ(decisions(normals.stats.lastFrame).at("ssao"), D(false, "the view shows normals, which does not read AO"));
+  EXPECT_EQ(decisions(normals.stats.lastFrame).at("shadows"), D(false, "the view shows normals, which is not lit"));
   EXPECT_EQ(decisions(lit.stats.lastFrame).at("ssao"), D(true, "the ssao path, and the view reads AO (half resolution)"));
 }
 

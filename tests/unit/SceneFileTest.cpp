@@ -295,6 +295,49 @@ TEST(SceneFile, AnUnknownOcclusionModeIsAnErrorNamingIt) {
   EXPECT_NE(r.error.find("auto, on or off"), std::string::npos) << r.error;
 }
 
+TEST(SceneFile, ShadowsComeFromTheRendererTheLightAndEachObject) {
+  Scene scene;
+  const Loaded r = load(R"({"renderer": {"shadows": {"mode": "on", "cascades": 2, "resolution": 512,
+                                                    "filter": 5, "distance": 80}},
+                            "objects": [
+                              {"name": "sun", "light": {"type": "directional", "shadows": true}},
+                              {"name": "fill", "light": {"type": "directional"}},
+                              {"name": "glass", "mesh": {"primitive": "cube"}, "cast_shadows": false},
+                              {"name": "floor", "mesh": {"primitive": "plane"}, "receive_shadows": false},
+                              {"name": "box", "mesh": {"primitive": "cube"}}]})",
+                        scene);
+  ASSERT_TRUE(r.ok) << r.error;
+  EngineOptions options;
+  applySceneFileSettings(r.settings, options);
+  EXPECT_EQ(options.shadows.mode, ShadowMode::On);
+  EXPECT_EQ(options.shadows.cascades, 2);
+  EXPECT_EQ(options.shadows.resolution, 512);
+  EXPECT_EQ(options.shadows.filter, 5);
+  EXPECT_EQ(options.shadows.distance, 80.0f);
+  EXPECT_TRUE(scene.find("sun")->getComponent<Light>()->castShadows);
+  EXPECT_FALSE(scene.find("fill")->getComponent<Light>()->castShadows);
+  const Renderer* glass = scene.find("glass")->getComponent<Renderer>();
+  const Renderer* floor = scene.find("floor")->getComponent<Renderer>();
+  const Renderer* box = scene.find("box")->getComponent<Renderer>();
+  EXPECT_FALSE(glass->castShadows);
+  EXPECT_TRUE(glass->receiveShadows);
+  EXPECT_TRUE(floor->castShadows);
+  EXPECT_FALSE(floor->receiveShadows);
+  EXPECT_TRUE(box->castShadows && box->receiveShadows);
+  // The short form, and a mode the engine does not have.
+  Scene other;
+  const Loaded shortForm = load(R"({"renderer": {"shadows": "off"}})", other);
+  ASSERT_TRUE(shortForm.ok) << shortForm.error;
+  EXPECT_EQ(shortForm.settings.shadowMode, ShadowMode::Off);
+  const Loaded bad = load(R"({"renderer": {"shadows": "soft"}})", other);
+  ASSERT_FALSE(bad.ok);
+  EXPECT_NE(bad.error.find("renderer.shadows"), std::string::npos) << bad.error;
+  EXPECT_NE(bad.error.find("auto, on or off"), std::string::npos) << bad.error;
+  const Loaded tooMany = load(R"({"renderer": {"shadows": {"cascades": 9}}})", other);
+  EXPECT_FALSE(tooMany.ok);
+  EXPECT_NE(tooMany.error.find("renderer.shadows.cascades"), std::string::npos) << tooMany.error;
+}
+
 TEST(SceneFile, ParseErrorsNameTheFileLineAndColumn) {
   Scene scene;
   const Loaded r =

@@ -59,24 +59,35 @@ bool GraphTargets::realize(const RenderGraph& graph, const RenderGraph::Plan& pl
       error = "render target '" + name + "': unknown format " + d.format;
       return false;
     }
-    // Sizes follow the output: never a hard-coded resolution.
-    const int w = std::max(1, int(std::lround(width * d.scale)));
-    const int h = std::max(1, int(std::lround(height * d.scale)));
+    if (d.compare && !f.depth) {
+      error = "render target '" + name + "': comparison sampling needs a depth format, not " + d.format;
+      return false;
+    }
+    // Sizes follow the output (never a hard-coded resolution), unless the target has its own.
+    const bool ownSize = d.width > 0 && d.height > 0;
+    const int w = ownSize ? d.width : std::max(1, int(std::lround(width * d.scale)));
+    const int h = ownSize ? d.height : std::max(1, int(std::lround(height * d.scale)));
     wanted[name] = true;
     Target& t = targets_[name];
-    if (t.texture && t.format == d.format && t.width == w && t.height == h) continue;
+    if (t.texture && t.format == d.format && t.width == w && t.height == h && t.compare == d.compare) continue;
     release(t);
     changed = true;
     t.format = d.format;
     t.width = w;
     t.height = h;
+    t.compare = d.compare;
     glGenTextures(1, &t.texture);
     glBindTexture(GL_TEXTURE_2D, t.texture);
     glTexImage2D(GL_TEXTURE_2D, 0, GLint(f.internal), w, h, 0, f.format, f.type, nullptr);
     // Read with texelFetch or as exact texels: no filtering (integer and 32-bit float targets
-    // are not filterable on GLES anyway).
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    // are not filterable on GLES anyway). Comparison reads filter the 2x2 results instead.
+    const GLint filter = d.compare ? GL_LINEAR : GL_NEAREST;
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+    if (d.compare) {
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    }
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
     t.bytes = int64_t(w) * h * f.bytes;
@@ -125,7 +136,10 @@ unsigned GraphTargets::framebuffer(const std::vector<std::string>& colors, const
   }
   if (!depth.empty())
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, texture(depth), 0);
+  // Depth only (a shadow map): no colour is drawn or read.
+  if (buffers.empty()) buffers.push_back(GL_NONE);
   glDrawBuffers(GLsizei(buffers.size()), buffers.data());
+  if (colors.empty()) glReadBuffer(GL_NONE);
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
     error = "framebuffer (" + key + ") is incomplete (status " + std::to_string(status) + ")";

@@ -38,6 +38,7 @@ class GraphTargets {
   struct Target {
     std::string format;
     int width = 0, height = 0;
+    bool compare = false;
     unsigned texture = 0;
     int64_t bytes = 0;
   };

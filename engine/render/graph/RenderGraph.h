@@ -21,6 +21,11 @@ class RenderGraph {
   struct TextureDesc {
     std::string format;
     float scale = 1.0f;
+    // A size of its own instead (both > 0): a shadow map's texels do not follow the output.
+    int width = 0, height = 0;
+    // A depth target read with comparison (sampler2DShadow) and bilinear filtering: each
+    // lookup is a 2x2 percentage-closer filter.
+    bool compare = false;
   };
 
   // The frame's destination, owned by the platform: never allocated, always read.

@@ -1,0 +1,133 @@
+#include "ShadowCascades.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace td {
+
+const char* shadowModeName(ShadowMode m) {
+  switch (m) {
+    case ShadowMode::Auto: return "auto";
+    case ShadowMode::On: return "on";
+    case ShadowMode::Off: return "off";
+  }
+  return "auto";
+}
+
+bool parseShadowMode(const std::string& name, ShadowMode& out) {
+  for (ShadowMode m : {ShadowMode::Auto, ShadowMode::On, ShadowMode::Off})
+    if (name == shadowModeName(m)) {
+      out = m;
+      return true;
+    }
+  return false;
+}
+
+float quantizedShadowEnd(float distance) {
+  if (!(distance > 0.0f) || !std::isfinite(distance)) return distance;
+  return std::exp2(std::ceil(std::log2(distance) * 8.0f) / 8.0f);
+}
+
+void shadowSplits(float nearPlane, float end, int count, float lambda, float out[]) {
+  const float n = std::max(nearPlane, 1e-3f);
+  const float f = std::max(end, n * 1.001f);
+  const float l = std::clamp(lambda, 0.0f, 1.0f);
+  for (int i = 1; i <= count; ++i) {
+    const float t = float(i) / float(count);
+    const float logarithmic = n * std::pow(f / n, t);
+    const float uniform = n + (f - n) * t;
+    out[i - 1] = l * logarithmic + (1.0f - l) * uniform;
+  }
+  out[count - 1] = f;  // exactly the end, whatever pow() rounded to
+}
+
+namespace {
+
+bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+
+// The light's axes: z towards the light, x and y across it. They depend on the light alone,
+// never on the camera, so a texel grid snapped in them stays put while the camera moves.
+void lightAxes(const glm::vec3& towardsLight, glm::vec3& x, glm::vec3& y) {
+  const glm::vec3 reference = std::abs(towardsLight.y) < 0.99f ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1);
+  x = glm::normalize(glm::cross(reference, towardsLight));
+  y = glm::cross(towardsLight, x);
+}
+
+}  // namespace
+
+bool fitShadowCascades(const ShadowView& view, const glm::vec3& towardsLight, const Bounds& casters,
+                       const Bounds& receivers, const ShadowSettings& settings, int count,
+                       ShadowCascade out[]) {
+  count = std::clamp(count, 1, kMaxShadowCascades);
+  const glm::vec3 eye(view.cameraWorld[3]);
+  const glm::vec3 forward = -glm::vec3(view.cameraWorld[2]);
+  const float forwardLength = glm::length(forward);
+  const float lightLength = glm::length(towardsLight);
+  if (!finite(eye) || !finite(forward) || !(forwardLength > 0.0f) || !finite(towardsLight) ||
+      !(lightLength > 0.0f) || !std::isfinite(view.fovYRadians) || !std::isfinite(view.aspect) ||
+      !(view.farPlane > view.nearPlane))
+    return false;
+  const glm::vec3 dir = forward / forwardLength;
+  const glm::vec3 L = towardsLight / lightLength;
+  glm::vec3 ax, ay;
+  lightAxes(L, ax, ay);
+
+  float end = settings.distance > 0.0f ? std::min(settings.distance, view.farPlane) : view.farPlane;
+  if (!receivers.empty()) {
+    float farthest = 0.0f;
+    for (int i = 0; i < 8; ++i) {
+      const glm::vec3 c{i & 1 ? receivers.max.x : receivers.min.x, i & 2 ? receivers.max.y : receivers.min.y,
+                        i & 4 ? receivers.max.z : receivers.min.z};
+      farthest = std::max(farthest, glm::dot(c - eye, dir));
+    }
+    // In steps of an eighth of an octave: the cascades' sizes follow the end, and a size that
+    // changed with every step of the camera would make the shadows' edges crawl.
+    if (std::isfinite(farthest) && farthest > 0.0f)
+      end = std::min(end, std::max(quantizedShadowEnd(farthest), view.nearPlane * 2.0f));
+  }
+  float splits[kMaxShadowCascades];
+  shadowSplits(view.nearPlane, end, count, settings.splitLambda, splits);
+  // Half the diagonal of the view's cross-section, per unit of distance along the view.
+  const float tanHalf = std::tan(std::clamp(view.fovYRadians, 1e-4f, 3.1f) * 0.5f);
+  const float k2 = tanHalf * tanHalf * (1.0f + view.aspect * view.aspect);
+
+  // The casters' extent towards the light: its nearest point bounds every cascade's depth.
+  float castersTop = -INFINITY;
+  if (!casters.empty())
+    for (int i = 0; i < 8; ++i) {
+      const glm::vec3 c{i & 1 ? casters.max.x : casters.min.x, i & 2 ? casters.max.y : casters.min.y,
+                        i & 4 ? casters.max.z : casters.min.z};
+      castersTop = std::max(castersTop, glm::dot(c, L));
+    }
+
+  const int resolution = std::clamp(settings.resolution, 16, kMaxShadowResolution);
+  for (int i = 0; i < count; ++i) {
+    const float n = i == 0 ? std::max(view.nearPlane, 0.0f) : splits[i - 1];
+    const float f = splits[i];
+    // The slice's bounding sphere: its centre on the view axis, equally far from the near and
+    // far corners (or at the far face when the slice is wider than it is deep).
+    const float zc = std::min(f, (1.0f + k2) * (f + n) * 0.5f);
+    const float radius = std::sqrt(std::max((f - zc) * (f - zc) + f * f * k2,
+                                            (zc - n) * (zc - n) + n * n * k2));
+    const glm::vec3 centre = eye + dir * zc;
+    const float texel = 2.0f * radius / float(resolution);
+    // Snapped to whole texels in the light's plane: the map moves in texel steps only.
+    const float cx = std::floor(glm::dot(centre, ax) / texel) * texel;
+    const float cy = std::floor(glm::dot(centre, ay) / texel) * texel;
+    const float cz = glm::dot(centre, L);
+    const float zmin = cz - radius;
+    const float zmax = std::max(cz + radius, castersTop) + texel;
+    const float a = -2.0f / (zmax - zmin);
+    glm::mat4 m(0.0f);
+    m[0][0] = ax.x / radius, m[1][0] = ax.y / radius, m[2][0] = ax.z / radius, m[3][0] = -cx / radius;
+    m[0][1] = ay.x / radius, m[1][1] = ay.y / radius, m[2][1] = ay.z / radius, m[3][1] = -cy / radius;
+    m[0][2] = a * L.x, m[1][2] = a * L.y, m[2][2] = a * L.z, m[3][2] = 1.0f - a * zmin;
+    m[3][3] = 1.0f;
+    out[i].viewProjection = m;
+    out[i].splitFar = f;
+    out[i].texelWorld = texel;
+  }
+  return true;
+}
+
+}  // namespace td
