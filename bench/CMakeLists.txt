@@ -17,7 +17,8 @@ set_target_properties(teardrop-occlusion-bench PROPERTIES
 # The ray-traced AO reference (Embree) that SSAO is judged against, docs/ao-reference.md.
 find_package(embree 3 QUIET)
 if(embree_FOUND)
-  add_library(teardrop_ao_reference STATIC reference/AoReference.cpp reference/AoValuesFile.cpp)
+  add_library(teardrop_ao_reference STATIC reference/AoReference.cpp reference/AoValuesFile.cpp
+              reference/EmbreeScene.cpp reference/SunVisibility.cpp)
   target_link_libraries(teardrop_ao_reference PUBLIC teardrop_engine embree)
   target_include_directories(teardrop_ao_reference PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   add_executable(teardrop-ao-reference ao_reference.cpp)

@@ -16,18 +16,20 @@ uniform highp sampler2DShadow td_shadowMap;
 // 1 where the sun reaches `position`, 0 where a caster blocks it, between at filtered edges.
 // Past the last cascade everything is lit, faded over its last tenth so the end does not show.
 float td_sunVisibility(vec3 position, vec3 normal) {
-  float distance = -(td_view * vec4(position, 1.0)).z;
+  float viewDepth = -(td_view * vec4(position, 1.0)).z;
   int cascades = int(td_shadowParams.x);
   float end = td_shadowSplits[cascades - 1];
-  if (!(distance < end)) return 1.0;  // also NaN: unshadowed, never black
-  int c = int(distance > td_shadowSplits.x) + int(distance > td_shadowSplits.y) +
-          int(distance > td_shadowSplits.z);
+  if (!(viewDepth < end)) return 1.0;  // also NaN: unshadowed, never black
+  int c = int(viewDepth > td_shadowSplits.x) + int(viewDepth > td_shadowSplits.y) +
+          int(viewDepth > td_shadowSplits.z);
   c = min(c, cascades - 1);
   vec3 receiver = position + normal * td_shadowNormalOffset[c];
 #ifdef TD_SHADOW_POSITION_ERROR
   // Positions read back from a half-float G-buffer are off by up to this fraction of their
   // largest coordinate. Moved that much more towards the sun (light 0), the surface does not
-  // shadow itself, and its shadow-map texel, hence the shadow's edge, stays where it was.
+  // shadow itself, and its shadow-map texel (the edge as the sun sees it) stays put; the cost
+  // is a depth bias that grows with the distance from the world's origin, which can loosen
+  // contact shadows far from it (camera-relative positions would remove it).
   receiver += td_lights[0].position.xyz *
               (3.0 * TD_SHADOW_POSITION_ERROR * max(max(abs(position.x), abs(position.y)), abs(position.z)));
 #endif
@@ -39,11 +41,15 @@ float td_sunVisibility(vec3 position, vec3 normal) {
   vec2 hi = vec2(float(c + 1) * tile, 1.0) - texel * 0.5;
   float depth = clamp(s.z, 0.0, 1.0);
   float lit = 0.0;
-  const int kFirst = -(TD_SHADOW_FILTER - 1) / 2, kLast = TD_SHADOW_FILTER - 1 + kFirst;
-  for (int y = kFirst; y <= kLast; ++y)
-    for (int x = kFirst; x <= kLast; ++x)
-      lit += texture(td_shadowMap, vec3(clamp(s.xy + vec2(float(x), float(y)) * texel, lo, hi), depth));
+  // Taps centred on the lookup for any count (an even one straddles it). An explicit level:
+  // the lookups run in non-uniform control flow, where implicit derivatives are undefined.
+  const float kCentre = 0.5 * float(TD_SHADOW_FILTER - 1);
+  for (int y = 0; y < TD_SHADOW_FILTER; ++y)
+    for (int x = 0; x < TD_SHADOW_FILTER; ++x) {
+      vec2 at = clamp(s.xy + (vec2(float(x), float(y)) - kCentre) * texel, lo, hi);
+      lit += textureLod(td_shadowMap, vec3(at, depth), 0.0);
+    }
   lit /= float(TD_SHADOW_FILTER * TD_SHADOW_FILTER);
-  float fade = clamp((end - distance) / (0.1 * end), 0.0, 1.0);
+  float fade = clamp((end - viewDepth) / (0.1 * end), 0.0, 1.0);
   return mix(1.0, lit, fade);
 }

@@ -321,6 +321,8 @@ int main(int argc, char** argv) {
       o.shadows.resolution = std::clamp(std::atoi(value.c_str()), 16, td::kMaxShadowResolution);
     } else if (flag == "--shadow-filter") {
       o.shadows.filter = std::clamp(std::atoi(value.c_str()), 1, td::kMaxShadowFilter);
+    } else if (flag == "--shadow-distance") {
+      o.shadows.distance = std::max(float(std::atof(value.c_str())), 0.0f);
     } else if (flag == "--gbuffer") {
       if (!td::parseGBufferLayout(value, o.gbufferLayout))
         state.error = "unknown G-buffer layout '" + value + "'";

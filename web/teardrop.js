@@ -446,7 +446,8 @@ export class Viewer extends EventTarget {
 // 8-bit output encode, docs/srgb.md), occlusion (auto|on|off: skip chunks hidden behind
 // nearer ones, docs/occlusion.md), shadows (auto|on|off: sun shadows, docs/shadows.md;
 // auto casts from a sun that asks for them, as the city's does), shadowCascades (1-4),
-// shadowResolution (texels per cascade side), shadowFilter (PCF taps per side), scene (a built-in
+// shadowResolution (texels per cascade side), shadowFilter (PCF taps per side), shadowDistance
+// (where shadows end; 0: the last receiver or the far plane), scene (a built-in
 // scene name), overlay (frame-time text), capture (test mode: fixed 1/60 s steps; frame N
 // is held), dt (fixed seconds per frame), wasmUrl (where teardrop-core.wasm lives, default beside this module),
 // stallTimeout (milliseconds a download may receive nothing before load() fails; default
@@ -477,6 +478,7 @@ async function startCore(canvas, options) {
   const flags = { renderer: "--renderer", vis: "--vis", gbuffer: "--gbuffer", srgb: "--srgb",
                   occlusion: "--occlusion", shadows: "--shadows", shadowCascades: "--shadow-cascades",
                   shadowResolution: "--shadow-resolution", shadowFilter: "--shadow-filter",
+                  shadowDistance: "--shadow-distance",
                   aoSamples: "--ao-samples", aoRadius: "--ao-radius", aoIntensity: "--ao-intensity",
                   aoEstimator: "--ao-estimator", aoSlices: "--ao-slices", aoSteps: "--ao-steps",
                   aoResolution: "--ao-resolution", aoBlur: "--ao-blur", aoTarget: "--ao-target",

@@ -6,7 +6,7 @@
 #include <cmath>
 #include <thread>
 
-#include <embree3/rtcore.h>
+#include "EmbreeScene.h"
 
 #include "assets/PackedMesh.h"
 #include "render/Renderer.h"
@@ -53,45 +53,14 @@ float unit(uint32_t& state) {
   return float(state >> 8) * (1.0f / 16777216.0f);
 }
 
-struct Embree {
-  RTCDevice device = nullptr;
-  RTCScene scene = nullptr;
-  ~Embree() {
-    if (scene) rtcReleaseScene(scene);
-    if (device) rtcReleaseDevice(device);
-  }
-};
-
 }  // namespace
 
 bool traceAmbientOcclusion(const TriangleSoup& soup, const AoReferenceOptions& o,
                            AoReferenceImage& out, std::string& error) {
   const auto start = std::chrono::steady_clock::now();
   if (o.width <= 0 || o.height <= 0 || o.rays <= 0) return error = "AO reference: empty image or no rays", false;
-  Embree e;
-  e.device = rtcNewDevice(nullptr);
-  if (!e.device) return error = "Embree: cannot create a device", false;
-  e.scene = rtcNewScene(e.device);
-  const size_t triangles = soup.indices.size() / 3;
-  if (triangles > 0) {
-    RTCGeometry g = rtcNewGeometry(e.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                         3 * sizeof(float), soup.positions.size()));
-    auto* ix = static_cast<uint32_t*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                             3 * sizeof(uint32_t), triangles));
-    if (!v || !ix) {
-      rtcReleaseGeometry(g);
-      return error = "Embree: out of memory for " + std::to_string(triangles) + " triangles", false;
-    }
-    for (size_t i = 0; i < soup.positions.size(); ++i)
-      v[3 * i] = soup.positions[i].x, v[3 * i + 1] = soup.positions[i].y, v[3 * i + 2] = soup.positions[i].z;
-    std::copy(soup.indices.begin(), soup.indices.begin() + long(3 * triangles), ix);
-    rtcCommitGeometry(g);
-    rtcAttachGeometry(e.scene, g);
-    rtcReleaseGeometry(g);
-  }
-  rtcCommitScene(e.scene);
-  if (rtcGetDeviceError(e.device) != RTC_ERROR_NONE) return error = "Embree: building the scene failed", false;
+  EmbreeScene scene;
+  if (!scene.build(soup, error)) return false;
 
   out.width = o.width;
   out.height = o.height;
@@ -102,29 +71,11 @@ bool traceAmbientOcclusion(const TriangleSoup& soup, const AoReferenceOptions& o
   const int rows = std::max(1, int(std::sqrt(double(o.rays)))), cols = (o.rays + rows - 1) / rows;
   std::atomic<int> nextRow{0};
   auto work = [&] {
-    RTCIntersectContext context;
     for (int y; (y = nextRow++) < o.height;) {
       for (int x = 0; x < o.width; ++x) {
-        // Pixel centre to a world-space ray (row 0 at the top, NDC y up).
-        const glm::vec2 ndc((float(x) + 0.5f) / float(o.width) * 2.0f - 1.0f,
-                            1.0f - (float(y) + 0.5f) / float(o.height) * 2.0f);
-        glm::vec4 nearPoint = inverse * glm::vec4(ndc, -1.0f, 1.0f);
-        glm::vec4 farPoint = inverse * glm::vec4(ndc, 1.0f, 1.0f);
-        const glm::vec3 a = glm::vec3(nearPoint) / nearPoint.w, b = glm::vec3(farPoint) / farPoint.w;
-        const glm::vec3 dir = glm::normalize(b - a);
-        RTCRayHit rh{};
-        rh.ray.org_x = a.x, rh.ray.org_y = a.y, rh.ray.org_z = a.z;
-        rh.ray.dir_x = dir.x, rh.ray.dir_y = dir.y, rh.ray.dir_z = dir.z;
-        rh.ray.tnear = 0.0f;
-        rh.ray.tfar = glm::length(b - a);
-        rh.ray.mask = ~0u;
-        rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-        rtcInitIntersectContext(&context);
-        rtcIntersect1(e.scene, &context, &rh);
-        if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
-        glm::vec3 n = glm::normalize(glm::vec3(rh.hit.Ng_x, rh.hit.Ng_y, rh.hit.Ng_z));
-        if (glm::dot(n, dir) > 0.0f) n = -n;  // the side facing the camera
-        const glm::vec3 p = a + dir * rh.ray.tfar + n * o.offset;
+        glm::vec3 hit, n;
+        if (!scene.primaryHit(inverse, x, y, o.width, o.height, hit, n)) continue;
+        const glm::vec3 p = hit + n * o.offset;
         const glm::vec3 helper = std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
         const glm::vec3 t = glm::normalize(glm::cross(helper, n)), bt = glm::cross(n, t);
         uint32_t state = hash(uint32_t(y) * 0x10000u + uint32_t(x));
@@ -136,15 +87,7 @@ bool traceAmbientOcclusion(const TriangleSoup& soup, const AoReferenceOptions& o
             const float r = std::sqrt(u), phi = 6.2831853f * w;
             const float dx = r * std::cos(phi), dy = r * std::sin(phi), dz = std::sqrt(std::max(0.0f, 1.0f - u));
             const glm::vec3 d = t * dx + bt * dy + n * dz;
-            RTCRay ray{};
-            ray.org_x = p.x, ray.org_y = p.y, ray.org_z = p.z;
-            ray.dir_x = d.x, ray.dir_y = d.y, ray.dir_z = d.z;
-            ray.tnear = 0.0f;
-            ray.tfar = o.radius;
-            ray.mask = ~0u;
-            rtcInitIntersectContext(&context);
-            rtcOccluded1(e.scene, &context, &ray);
-            occluded += ray.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
+            occluded += scene.occluded(p, d, o.radius);
           }
         const size_t k = size_t(y) * o.width + x;
         out.ao[k] = 1.0f - float(occluded) / float(cast);

@@ -40,16 +40,16 @@ int chooseShadowLight(const std::vector<GpuLight>& lights, ShadowMode mode, std:
   const float share = total > 0.0f ? luminance(lights[size_t(best)].diffuse) / total : 0.0f;
   char why[160];
   if (mode == ShadowMode::On) {
-    std::snprintf(why, sizeof why, "on (the setting): light %d, the brightest directional light (%.2f of the direct light)",
-                  best, double(share));
+    std::snprintf(why, sizeof why, "on (the setting): the brightest directional light casts (%.2f of the direct light)",
+                  double(share));
   } else if (share < kSunShareForShadows) {
-    std::snprintf(why, sizeof why, "auto: light %d asks for shadows but gives %.2f of the direct light < %.2f",
-                  best, double(share), double(kSunShareForShadows));
+    std::snprintf(why, sizeof why, "auto: the sun asks for shadows but gives %.2f of the direct light < %.2f",
+                  double(share), double(kSunShareForShadows));
     reason = why;
     return -1;
   } else {
-    std::snprintf(why, sizeof why, "auto: light %d asks for shadows and gives %.2f of the direct light >= %.2f",
-                  best, double(share), double(kSunShareForShadows));
+    std::snprintf(why, sizeof why, "auto: the sun asks for shadows and gives %.2f of the direct light >= %.2f",
+                  double(share), double(kSunShareForShadows));
   }
   reason = why;
   return best;

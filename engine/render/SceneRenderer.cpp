@@ -157,7 +157,8 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
   const bool drawable = hasDrawable(scene);
   // The frame's camera, lights and sun shadows, decided before any pass is set up: the sun
   // shadow's pass and atlas exist only when a light casts onto what the view shows.
-  if (drawable) prepareFrame(scene, target, stats);
+  const bool sized = target.width > 0 && target.height > 0;
+  if (drawable && sized) prepareFrame(scene, target, stats);
   else sunShadows_ = false;
   RenderGraph::Resource shadowMap = -1;
   if (sunShadows_) {
@@ -305,6 +306,9 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
   if (!drawable) {
     stats.decide("ssao", false, "nothing to draw");
     stats.decide("shadows", false, "nothing to draw");
+  } else if (!sized) {
+    stats.decide("ssao", false, "nothing to draw into (a 0x0 target)");
+    stats.decide("shadows", false, "nothing to draw into (a 0x0 target)");
   }
   else if (path_ != RenderPath::DeferredSsao)
     stats.decide("ssao", false, std::string("the ") + renderPathName(path_) + " path has no AO");

@@ -28,6 +28,27 @@ float quantizedShadowEnd(float distance) {
   return std::exp2(std::ceil(std::log2(distance) * 8.0f) / 8.0f);
 }
 
+float quantizedShadowStart(float distance) {
+  if (!(distance > 0.0f) || !std::isfinite(distance)) return distance;
+  return std::exp2(std::floor(std::log2(distance) * 8.0f) / 8.0f);
+}
+
+void ReceiverDepths::add(const ShadowView& view, const Bounds& box) {
+  if (box.empty()) return;
+  // Distances from the eye, not depths along the view: they do not change as the camera
+  // turns, so neither do the cascades' sizes (only the set of receivers in view does).
+  const glm::vec3 eye(view.cameraWorld[3]);
+  const float closest = glm::length(glm::clamp(eye, box.min, box.max) - eye);
+  float far = 0.0f;
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 c{i & 1 ? box.max.x : box.min.x, i & 2 ? box.max.y : box.min.y, i & 4 ? box.max.z : box.min.z};
+    far = std::max(far, glm::length(c - eye));
+  }
+  if (!std::isfinite(closest) || !std::isfinite(far)) return;
+  nearest = std::min(nearest, closest);
+  farthest = std::max(farthest, far);
+}
+
 void shadowSplits(float nearPlane, float end, int count, float lambda, float out[]) {
   const float n = std::max(nearPlane, 1e-3f);
   const float f = std::max(end, n * 1.001f);
@@ -56,7 +77,7 @@ void lightAxes(const glm::vec3& towardsLight, glm::vec3& x, glm::vec3& y) {
 }  // namespace
 
 bool fitShadowCascades(const ShadowView& view, const glm::vec3& towardsLight, const Bounds& casters,
-                       const Bounds& receivers, const ShadowSettings& settings, int count,
+                       const ReceiverDepths& receivers, const ShadowSettings& settings, int count,
                        ShadowCascade out[]) {
   count = std::clamp(count, 1, kMaxShadowCascades);
   const glm::vec3 eye(view.cameraWorld[3]);
@@ -73,23 +94,23 @@ bool fitShadowCascades(const ShadowView& view, const glm::vec3& towardsLight, co
   lightAxes(L, ax, ay);
 
   float end = settings.distance > 0.0f ? std::min(settings.distance, view.farPlane) : view.farPlane;
-  if (!receivers.empty()) {
-    float farthest = 0.0f;
-    for (int i = 0; i < 8; ++i) {
-      const glm::vec3 c{i & 1 ? receivers.max.x : receivers.min.x, i & 2 ? receivers.max.y : receivers.min.y,
-                        i & 4 ? receivers.max.z : receivers.min.z};
-      farthest = std::max(farthest, glm::dot(c - eye, dir));
-    }
-    // In steps of an eighth of an octave: the cascades' sizes follow the end, and a size that
-    // changed with every step of the camera would make the shadows' edges crawl.
-    if (std::isfinite(farthest) && farthest > 0.0f)
-      end = std::min(end, std::max(quantizedShadowEnd(farthest), view.nearPlane * 2.0f));
-  }
-  float splits[kMaxShadowCascades];
-  shadowSplits(view.nearPlane, end, count, settings.splitLambda, splits);
-  // Half the diagonal of the view's cross-section, per unit of distance along the view.
+  // In steps of an eighth of an octave: the cascades' sizes follow where they begin and end,
+  // and a size that changed with every step of the camera would make the shadows' edges crawl.
+  // A receiver at distance d lies at least d cos(a) along the view, a the angle from the view
+  // axis to the frustum's corner: the first cascade begins there (depth and distance agree at
+  // the far end, where the distance is the larger, so ending at it leaves nothing out).
   const float tanHalf = std::tan(std::clamp(view.fovYRadians, 1e-4f, 3.1f) * 0.5f);
   const float k2 = tanHalf * tanHalf * (1.0f + view.aspect * view.aspect);
+  float begin = std::max(view.nearPlane, 0.0f);
+  if (!receivers.empty()) {
+    if (receivers.farthest > 0.0f) end = std::min(end, quantizedShadowEnd(receivers.farthest));
+    const float nearestDepth = receivers.nearest / std::sqrt(1.0f + k2);
+    if (nearestDepth > begin) begin = std::max(begin, quantizedShadowStart(nearestDepth));
+  }
+  end = std::max(end, std::max(begin, view.nearPlane) * 1.01f + 1e-6f);
+  float splits[kMaxShadowCascades];
+  shadowSplits(std::max(begin, 1e-3f), end, count, settings.splitLambda, splits);
+  // k2: the square of half the diagonal of the view's cross-section per unit along the view.
 
   // The casters' extent towards the light: its nearest point bounds every cascade's depth.
   float castersTop = -INFINITY;
@@ -102,14 +123,18 @@ bool fitShadowCascades(const ShadowView& view, const glm::vec3& towardsLight, co
 
   const int resolution = std::clamp(settings.resolution, 16, kMaxShadowResolution);
   for (int i = 0; i < count; ++i) {
-    const float n = i == 0 ? std::max(view.nearPlane, 0.0f) : splits[i - 1];
+    const float n = i == 0 ? begin : splits[i - 1];
     const float f = splits[i];
     // The slice's bounding sphere: its centre on the view axis, equally far from the near and
     // far corners (or at the far face when the slice is wider than it is deep).
     const float zc = std::min(f, (1.0f + k2) * (f + n) * 0.5f);
-    const float radius = std::sqrt(std::max((f - zc) * (f - zc) + f * f * k2,
+    const float sphere = std::sqrt(std::max((f - zc) * (f - zc) + f * f * k2,
                                             (zc - n) * (zc - n) + n * n * k2));
     const glm::vec3 centre = eye + dir * zc;
+    // Grown by what snapping can shift (a texel) and the filter's reach, so every tap of a
+    // point in the slice lands inside the cascade's tile.
+    const int margin = 1 + std::clamp(settings.filter, 1, kMaxShadowFilter) / 2;
+    const float radius = sphere * float(resolution) / float(std::max(resolution - 2 * margin, 1));
     const float texel = 2.0f * radius / float(resolution);
     // Snapped to whole texels in the light's plane: the map moves in texel steps only.
     const float cx = std::floor(glm::dot(centre, ax) / texel) * texel;

@@ -1,4 +1,5 @@
 #pragma once
+#include <cmath>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -19,13 +20,16 @@ inline constexpr int kMaxShadowCascades = 4;
 inline constexpr int kMaxShadowFilter = 7;       // PCF taps per side
 inline constexpr int kMaxShadowResolution = 4096;
 
+// The defaults are the knee of the report's shadows section (docs/report/index.html#shadows):
+// the cheapest setting within 10% of the best mean error against ray-traced sun visibility.
+// There, texels matter most and a wide filter only blurs edges the sun draws sharp.
 struct ShadowSettings {
   ShadowMode mode = ShadowMode::Auto;
   int cascades = 3;        // 1..kMaxShadowCascades, each a square of `resolution` texels
-  int resolution = 1024;   // texels per cascade side (clamped to the context's texture size)
+  int resolution = 2048;   // texels per cascade side (clamped to the context's texture size)
   // Percentage-closer filtering: taps per side of a square around the pixel's shadow-map
-  // texel, each a hardware 2x2 comparison (1 = one bilinear tap: hard, aliased edges).
-  int filter = 3;
+  // texel, each a hardware 2x2 comparison (1 = one bilinear tap: the narrowest edge).
+  int filter = 1;
   float distance = 0.0f;   // shadows end this far from the eye (0: the camera's far plane)
   // Split placement: 0 = uniform in distance, 1 = logarithmic (equal texel density ratio).
   float splitLambda = 0.75f;
@@ -57,6 +61,8 @@ struct ShadowView {
 // The smallest 2^(k/8) at or above `distance`: where the cascades end when the last receiver
 // decides it (fitShadowCascades), so their sizes change in 9% steps, not with every move.
 float quantizedShadowEnd(float distance);
+// The largest 2^(k/8) at or below `distance` (where they begin).
+float quantizedShadowStart(float distance);
 
 // Split distances along the view (practical scheme: `lambda` between uniform and
 // logarithmic), the last one at `end`. Writes `count` values, increasing.
@@ -68,11 +74,22 @@ void shadowSplits(float nearPlane, float end, int count, float lambda, float out
 // range reaches from the slice's far side to the nearest caster towards the light, so
 // casters outside the view still shadow what is in it. `towardsLight` is a unit vector.
 // False when nothing can be fitted (no finite view or light direction).
-// The cascades end where the view's last receiver does (the farthest corner of `receivers`
-// along the view, rounded up by quantizedShadowEnd) when that comes before the far plane or
-// settings.distance, so a small scene under a far plane of 1000 spends its texels on itself.
+// How far from the eye the receivers in view lie: the nearest point and the farthest corner of
+// their boxes (empty: nothing known, the near and far planes stand).
+struct ReceiverDepths {
+  float nearest = INFINITY, farthest = -INFINITY;
+  bool empty() const { return !(nearest <= farthest); }
+  // Adds a box (world space) seen from `view`.
+  void add(const ShadowView& view, const Bounds& box);
+};
+
+// The cascades cover the receivers' depths only: they begin at the nearest receiver (rounded
+// down by quantizedShadowStart) when that lies past the near plane, and end at the farthest
+// (rounded up by quantizedShadowEnd) when that comes before the far plane or
+// settings.distance, so a town seen from above, or a small scene under a far plane of 1000,
+// spends its texels on itself.
 bool fitShadowCascades(const ShadowView& view, const glm::vec3& towardsLight, const Bounds& casters,
-                       const Bounds& receivers, const ShadowSettings& settings, int count,
+                       const ReceiverDepths& receivers, const ShadowSettings& settings, int count,
                        ShadowCascade out[]);
 
 }  // namespace td

@@ -41,20 +41,16 @@ bool SunShadows::prepare(Scene& scene, GpuMemory& memory, const Camera& camera,
   draws_.clear();
   settings_ = settings;
   cascades_ = std::clamp(settings.cascades, 1, kMaxShadowCascades);
-  const int largest = std::max(16, std::min(kMaxShadowResolution, maxTextureSize > 0 ? maxTextureSize / cascades_ : kMaxShadowResolution));
+  // The atlas is cascades x resolution wide: within the context's texture size, and within
+  // 8192 texels where it states none (a 256 MiB atlas would be too much for a browser tab).
+  const int widest = maxTextureSize > 0 ? maxTextureSize : 8192;
+  const int largest = std::max(16, std::min(kMaxShadowResolution, widest / cascades_));
   resolution_ = std::clamp(settings.resolution, 16, largest);
 
-  Bounds casters, receivers;
+  Bounds casters;
   forEachCaster(scene, [&](Mesh& mesh, const glm::mat4& model) {
     casters.expand(transformBounds(mesh.data()->bounds(), model));
   });
-  for (const auto& object : scene.objects()) {
-    const Mesh* mesh = object->getComponent<Mesh>();
-    const Renderer* renderer = object->getComponent<Renderer>();
-    if (object->active() && mesh && renderer && renderer->enabled() && mesh->enabled() && mesh->data() &&
-        renderer->receiveShadows)
-      receivers.expand(transformBounds(mesh->data()->bounds(), object->transform().worldMatrix()));
-  }
   if (casters.empty()) {
     reason = "no object casts shadows";
     return false;
@@ -65,12 +61,30 @@ bool SunShadows::prepare(Scene& scene, GpuMemory& memory, const Camera& camera,
   view.aspect = camera.aspect();
   view.nearPlane = camera.nearPlane();
   view.farPlane = camera.farPlane();
-  ShadowSettings fitted = settings;
-  fitted.resolution = resolution_;
+  // Where the receivers in view lie along it: their chunks inside the camera's frustum.
+  const Frustum inView(block.viewProjection);
+  ReceiverDepths receivers;
+  bool anyReceiver = false;
+  for (const auto& object : scene.objects()) {
+    const Mesh* mesh = object->getComponent<Mesh>();
+    const Renderer* renderer = object->getComponent<Renderer>();
+    if (!object->active() || !mesh || !renderer || !renderer->enabled() || !mesh->enabled() || !mesh->data() ||
+        !renderer->receiveShadows)
+      continue;
+    anyReceiver = true;
+    const glm::mat4 model = object->transform().worldMatrix();
+    for (const PackedShape& shape : mesh->data()->shapes)
+      for (const MeshChunk& chunk : shape.chunks) {
+        const Bounds box = transformBounds(chunk.bounds, model);
+        if (inView.mayContain(box)) receivers.add(view, box);
+      }
+  }
   if (receivers.empty()) {
-    reason = "no object receives shadows";
+    reason = anyReceiver ? "no object that receives shadows is in view" : "no object receives shadows";
     return false;
   }
+  ShadowSettings fitted = settings;
+  fitted.resolution = resolution_;
   if (!fitShadowCascades(view, glm::vec3(block.lights[0].position), casters, receivers, fitted, cascades_, cascade_)) {
     reason = "the view or the sun's direction is not finite";
     return false;

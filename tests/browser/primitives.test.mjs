@@ -129,7 +129,7 @@ for (const renderer of ["forward", "deferred"]) {
       assert.ok(cmp.fraction <= kMaxFraction,
                 `WebGL2 shadows vs GLES golden: ${(cmp.fraction * 100).toFixed(2)}% of pixels differ ` +
                 `by more than ${kMaxChannel} (max ${cmp.max}); see ${outDir}`);
-      // Off: no shadow pass, and the shadowed floor is lit again.
+      // Off: no shadow pass, and the stats say why.
       await page.evaluate(() => window.viewer.setShadows("off"));
       await page.waitForFunction(() => !window.viewer.stats().passes.includes("shadows"), null, { timeout: 30000 });
       assert.equal((await page.evaluate(() => window.viewer.stats())).effects.shadows.reason, "off (the setting)");

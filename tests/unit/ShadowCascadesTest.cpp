@@ -32,6 +32,12 @@ Bounds box(const glm::vec3& lo, const glm::vec3& hi) {
 const glm::vec3 kSun = glm::normalize(glm::vec3(-1.0f, 1.2f, -0.5f));
 const Bounds kTown = box({-100, 0, -100}, {100, 30, 100});
 
+ReceiverDepths depthsOf(const ShadowView& v, const Bounds& b) {
+  ReceiverDepths d;
+  d.add(v, b);
+  return d;
+}
+
 TEST(ShadowCascades, SplitsRiseToTheEndBetweenUniformAndLogarithmic) {
   float s[4];
   shadowSplits(0.1f, 100.0f, 4, 0.75f, s);
@@ -51,23 +57,46 @@ TEST(ShadowCascades, SplitsRiseToTheEndBetweenUniformAndLogarithmic) {
 TEST(ShadowCascades, EndAtTheLastReceiverBeforeTheFarPlane) {
   ShadowCascade c[3];
   const ShadowView v = viewFrom({0, 5, 20}, {0, 0, 0});
-  ASSERT_TRUE(fitShadowCascades(v, kSun, kTown, box({-5, 0, -5}, {5, 2, 5}), ShadowSettings{}, 3, c));
-  // The receivers' farthest corner is about 25 units along the view, the far plane 200: the
+  ASSERT_TRUE(fitShadowCascades(v, kSun, kTown, depthsOf(v, box({-5, 0, -5}, {5, 2, 5})), ShadowSettings{}, 3, c));
+  // The receivers' farthest corner is about 25 units from the eye, the far plane 200: the
   // cascades end at the next eighth of an octave above it.
-  const glm::vec3 eye(v.cameraWorld[3]), dir = -glm::vec3(v.cameraWorld[2]);
-  const float farthest = glm::dot(glm::vec3(5, 0, -5) - eye, dir);
+  const glm::vec3 eye(v.cameraWorld[3]);
+  const float farthest = glm::length(glm::vec3(5, 0, -5) - eye);  // the farthest corner
   EXPECT_EQ(c[2].splitFar, quantizedShadowEnd(farthest));
   EXPECT_GE(c[2].splitFar, farthest);
   EXPECT_LT(c[2].splitFar, farthest * 1.091f);
   // The town reaches past the far plane: the far plane ends them.
   ShadowView shorter = v;
   shorter.farPlane = 100.0f;
-  ASSERT_TRUE(fitShadowCascades(shorter, kSun, kTown, kTown, ShadowSettings{}, 3, c));
+  ASSERT_TRUE(fitShadowCascades(shorter, kSun, kTown, depthsOf(shorter, kTown), ShadowSettings{}, 3, c));
   EXPECT_EQ(c[2].splitFar, 100.0f);
   ShadowSettings near;
   near.distance = 50.0f;
-  ASSERT_TRUE(fitShadowCascades(v, kSun, kTown, kTown, near, 3, c));
+  ASSERT_TRUE(fitShadowCascades(v, kSun, kTown, depthsOf(v, kTown), near, 3, c));
   EXPECT_EQ(c[2].splitFar, 50.0f);
+}
+
+TEST(ShadowCascades, BeginAtTheNearestReceiverPastTheNearPlane) {
+  // A town 40 units ahead: the first cascade starts there, not at the near plane, so seen
+  // from afar it is not all in the last cascade.
+  ShadowCascade c[3];
+  const ShadowView v = viewFrom({0, 5, 60}, {0, 0, 0});
+  ReceiverDepths d;
+  d.nearest = 40.0f, d.farthest = 80.0f;
+  ASSERT_TRUE(fitShadowCascades(v, kSun, kTown, d, ShadowSettings{}, 3, c));
+  // 40 units away lies at least 40 cos(a) along the view (a: to the frustum's corner).
+  const float k = std::tan(v.fovYRadians * 0.5f), cosA = 1.0f / std::sqrt(1.0f + k * k * (1.0f + v.aspect * v.aspect));
+  EXPECT_GT(c[0].splitFar, 40.0f * cosA);
+  EXPECT_LT(c[0].splitFar, 55.0f);
+  EXPECT_EQ(c[2].splitFar, quantizedShadowEnd(80.0f));
+  EXPECT_FLOAT_EQ(quantizedShadowStart(40.0f), std::exp2(std::floor(std::log2(40.0f) * 8.0f) / 8.0f));
+  EXPECT_LE(quantizedShadowStart(40.0f), 40.0f);
+  // A receiver at the eye (its nearest depth behind the near plane): the near plane stands.
+  ReceiverDepths around;
+  around.nearest = -5.0f, around.farthest = 80.0f;
+  ShadowCascade a[3];
+  ASSERT_TRUE(fitShadowCascades(v, kSun, kTown, around, ShadowSettings{}, 3, a));
+  EXPECT_LT(a[0].splitFar, c[0].splitFar);
 }
 
 TEST(ShadowCascades, TheEndMovesInEighthsOfAnOctave) {
@@ -95,11 +124,11 @@ TEST(ShadowCascades, MovingTheCameraMovesTheMapsInWholeTexelsOnly) {
   const glm::vec3 p(3.3f, 1.7f, -2.1f);  // a fixed point of the world
   ShadowCascade a[3], b[3];
   // The far plane (100) ends the cascades before the town's far side does.
-  ASSERT_TRUE(fitShadowCascades(viewFrom({0, 5, 20}, {0, 0, 0}, 100.0f), kSun, kTown, kTown, s, 3, a));
+  ASSERT_TRUE(fitShadowCascades(viewFrom({0, 5, 20}, {0, 0, 0}, 100.0f), kSun, kTown, ReceiverDepths{}, s, 3, a));
   for (float step : {0.013f, 0.2f, 1.37f}) {
     SCOPED_TRACE(step);
     const glm::vec3 d(step, 0.0f, -0.5f * step);
-    ASSERT_TRUE(fitShadowCascades(viewFrom(glm::vec3(0, 5, 20) + d, d, 100.0f), kSun, kTown, kTown, s, 3, b));
+    ASSERT_TRUE(fitShadowCascades(viewFrom(glm::vec3(0, 5, 20) + d, d, 100.0f), kSun, kTown, ReceiverDepths{}, s, 3, b));
     for (int i = 0; i < 3; ++i) {
       EXPECT_NEAR(a[i].texelWorld, b[i].texelWorld, 1e-6f * a[i].texelWorld);
       const glm::vec2 moved = texelOf(b[i], p, s.resolution) - texelOf(a[i], p, s.resolution);
@@ -111,8 +140,8 @@ TEST(ShadowCascades, MovingTheCameraMovesTheMapsInWholeTexelsOnly) {
 
 TEST(ShadowCascades, TurningTheCameraKeepsEachCascadesSize) {
   ShadowCascade a[3], b[3];
-  ASSERT_TRUE(fitShadowCascades(viewFrom({0, 5, 20}, {0, 0, 0}), kSun, kTown, kTown, ShadowSettings{}, 3, a));
-  ASSERT_TRUE(fitShadowCascades(viewFrom({0, 5, 20}, {30, 8, 15}), kSun, kTown, kTown, ShadowSettings{}, 3, b));
+  ASSERT_TRUE(fitShadowCascades(viewFrom({0, 5, 20}, {0, 0, 0}), kSun, kTown, ReceiverDepths{}, ShadowSettings{}, 3, a));
+  ASSERT_TRUE(fitShadowCascades(viewFrom({0, 5, 20}, {30, 8, 15}), kSun, kTown, ReceiverDepths{}, ShadowSettings{}, 3, b));
   for (int i = 0; i < 3; ++i) {
     EXPECT_FLOAT_EQ(a[i].texelWorld, b[i].texelWorld);
     if (i > 0) EXPECT_GT(a[i].texelWorld, a[i - 1].texelWorld);  // farther cascades are coarser
@@ -122,13 +151,24 @@ TEST(ShadowCascades, TurningTheCameraKeepsEachCascadesSize) {
 TEST(ShadowCascades, EachCascadeHoldsItsSliceAndTheCastersTowardsTheSun) {
   ShadowCascade c[3];
   const ShadowView v = viewFrom({0, 5, 20}, {0, 0, 0});
-  ASSERT_TRUE(fitShadowCascades(v, kSun, kTown, kTown, ShadowSettings{}, 3, c));
+  ASSERT_TRUE(fitShadowCascades(v, kSun, kTown, ReceiverDepths{}, ShadowSettings{}, 3, c));
   const glm::vec3 eye(v.cameraWorld[3]), dir = -glm::vec3(v.cameraWorld[2]);
   for (int i = 0; i < 3; ++i) {
-    // A point on the view axis inside the slice is inside the cascade's volume.
-    const float mid = 0.5f * ((i == 0 ? v.nearPlane : c[i - 1].splitFar) + c[i].splitFar);
-    const glm::vec4 q = c[i].viewProjection * glm::vec4(eye + dir * mid, 1.0f);
-    for (int a = 0; a < 3; ++a) EXPECT_LE(std::abs(q[a]), 1.0f) << i << " axis " << a;
+    // Every corner of the slice lies inside the cascade's square, with room for the filter's
+    // taps (half of 3, plus the texel snapping may shift): inside [-1, 1] by 2 texels.
+    const float n = i == 0 ? v.nearPlane : c[i - 1].splitFar, f = c[i].splitFar;
+    const glm::vec3 right(v.cameraWorld[0]), up(v.cameraWorld[1]);
+    const float k = std::tan(v.fovYRadians * 0.5f);
+    const float inside = 1.0f - 2.0f * 2.0f / float(ShadowSettings{}.resolution);
+    for (float z : {n, f})
+      for (float sx : {-1.0f, 1.0f})
+        for (float sy : {-1.0f, 1.0f}) {
+          const glm::vec3 corner = eye + dir * z + right * (sx * z * k * v.aspect) + up * (sy * z * k);
+          const glm::vec4 q = c[i].viewProjection * glm::vec4(corner, 1.0f);
+          EXPECT_LE(std::abs(q.x), inside) << i;
+          EXPECT_LE(std::abs(q.y), inside) << i;
+          EXPECT_LE(std::abs(q.z), 1.0f) << i;
+        }
     // The casters' corner nearest the sun is inside the depth range, on the near side.
     const glm::vec3 top(-100, 30, -100);
     EXPECT_GE((c[i].viewProjection * glm::vec4(top, 1.0f)).z, -1.0001f) << i;
@@ -138,10 +178,10 @@ TEST(ShadowCascades, EachCascadeHoldsItsSliceAndTheCastersTowardsTheSun) {
 TEST(ShadowCascades, NothingIsFittedToANonFiniteViewOrSun) {
   ShadowCascade c[3];
   ShadowView v = viewFrom({0, 5, 20}, {0, 0, 0});
-  EXPECT_FALSE(fitShadowCascades(v, glm::vec3(NAN), kTown, kTown, ShadowSettings{}, 3, c));
-  EXPECT_FALSE(fitShadowCascades(v, glm::vec3(0.0f), kTown, kTown, ShadowSettings{}, 3, c));
+  EXPECT_FALSE(fitShadowCascades(v, glm::vec3(NAN), kTown, ReceiverDepths{}, ShadowSettings{}, 3, c));
+  EXPECT_FALSE(fitShadowCascades(v, glm::vec3(0.0f), kTown, ReceiverDepths{}, ShadowSettings{}, 3, c));
   v.cameraWorld[3] = glm::vec4(INFINITY, 0, 0, 1);
-  EXPECT_FALSE(fitShadowCascades(v, kSun, kTown, kTown, ShadowSettings{}, 3, c));
+  EXPECT_FALSE(fitShadowCascades(v, kSun, kTown, ReceiverDepths{}, ShadowSettings{}, 3, c));
 }
 
 GpuLight sun(float intensity, bool asks) {
