@@ -37,9 +37,11 @@ bool measureSrgb(const RunSettings& run, Section& s, std::string& error) {
   s.knee.kind = "absolute";
   s.knee.bound = 0.5;
   s.defaultLabel = "fast";
-  s.defaultReason = "this native section cannot see what the fast curve is for: in the browser "
-                    "(SwiftShader) pow() costs an exp2 and a log2 per channel, which llvmpipe "
-                    "vectorises away (the browser measurement is in docs/srgb.md)";
+  s.defaultReason = "the fast curve is for fragment-bound browser frames: in SwiftShader pow() costs an "
+                    "exp2 and a log2 per channel, which llvmpipe vectorises away; the materials scene "
+                    "measured here (natively and in the webgl2 points) spends little of its frame on the "
+                    "encode, the city's street view in the browser more (docs/srgb.md has that "
+                    "measurement and its command)";
 
   const int samples = 2000000;
   double worst = 0;
