@@ -373,6 +373,10 @@ bool measureFiltering(const RunSettings& run, Section& s, std::string& error) {
   s.knee.floor = 0;
   const float shipped = EngineOptions{}.textureAnisotropy;
   s.defaultLabel = anisotropyLabel(shipped);
+  s.defaultReason = "on the CPU rasterisers this report runs on (llvmpipe, and SwiftShader in the browser), "
+                    "turning anisotropic filtering on at all multiplies the textured frame's cost for a small "
+                    "gain (the reading gives both); GPUs filter anisotropically in hardware at little cost, "
+                    "where EngineOptions::textureAnisotropy = 8 is the better setting";
 
   // (1) Bleeding, in one context: the probe runs in setup, before any frame.
   Bleeding bleeding;

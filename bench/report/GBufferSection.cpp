@@ -476,6 +476,10 @@ bool measureGBuffer(const RunSettings& run, Section& s, std::string& error) {
   const EngineOptions defaults;
   for (const LayoutCase& c : layoutCases())
     if (c.layout == defaults.gbufferLayout && c.disabled.empty()) s.defaultLabel = c.label;
+  s.defaultReason = "thesis-bits keeps the same 32-bit positions (the same error) as raw bits in an integer "
+                    "target, the fallback for contexts whose float targets do not render; where they do, "
+                    "float positions are the format every GPU renders natively, and llvmpipe's timings alone "
+                    "do not justify trading it for bit casts in every G-buffer read";
 
   // A fallback this context cannot be forced into (desktop GL lists no
   // EXT_color_buffer_half_float, so disabling float targets there goes straight to RGBA32UI)

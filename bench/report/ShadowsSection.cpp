@@ -174,6 +174,10 @@ bool measureShadows(const RunSettings& run, Section& s, std::string& error) {
   s.knee.kind = "relative";
   s.knee.tolerance = 0.1;
   s.defaultLabel = labelOf(Setting{});
+  s.defaultReason = "the knee's texels are the default's doubled per side: an atlas four times larger (3 x "
+                    "4096 x 4096 depth texels, 192 MiB at 24 bits, beyond what a browser tab should spend on "
+                    "one light) and a caster pass that fills four times the texels (the reading gives the "
+                    "frames' cost ratio)";
   s.checks.push_back({"resolution", "mean", 0.01});
 
   std::vector<Setting> settings;
