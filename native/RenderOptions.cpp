@@ -98,6 +98,13 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
         error = "--occlusion " + value + ": expected auto, on or off";
         return false;
       }
+    } else if (flag == "--occlusion-auto-chunks") {
+      if (!next()) return false;
+      int& n = o.engine.occlusionAutoChunks;
+      if (!parseInt(value, n) || n < 1 || n > kMaxAutoOcclusionChunks) {
+        error = "--occlusion-auto-chunks " + value + ": expected 1 to " + std::to_string(kMaxAutoOcclusionChunks);
+        return false;
+      }
     } else if (flag == "--shadows") {
       if (!next()) return false;
       if (!parseShadowMode(value, o.engine.shadows.mode)) {

@@ -127,6 +127,7 @@ int usage(FILE* to) {
       "         --ao-estimator hemisphere|horizon  --ao-slices N  --ao-steps N (horizon)  --ao-resolution full|half\n"
       "         --gbuffer thesis|compact  --srgb fast|exact (8-bit output encode)\n"
       "         --occlusion auto|on|off (skip chunks hidden behind nearer ones)\n"
+      "         --occlusion-auto-chunks N (auto: on from N chunks in view)\n"
       "         --shadows auto|on|off (sun shadows)  --shadow-cascades N  --shadow-resolution N\n"
       "         --shadow-filter N (PCF taps per side)  --shadow-distance D\n"
       "         --size WxH  --frames N  --out FILE.png  --stats FILE.json  --overlay\n",

@@ -128,6 +128,20 @@ endforeach()
 add_test(NAME repo.standalone COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/standalone_test.sh ${CMAKE_SOURCE_DIR})
 set_tests_properties(repo.standalone PROPERTIES LABELS "cli")
 
+# The generated regions of README.md and docs/ (tables, readings) are what their benchmark data
+# renders: nobody edits a figure by hand (tools/docs/README.md).
+find_program(TEARDROP_PYTHON3 python3)
+if(TEARDROP_PYTHON3)
+  add_test(NAME docs.generated COMMAND ${TEARDROP_PYTHON3} ${CMAKE_SOURCE_DIR}/tools/docs/generated.py
+           --root ${CMAKE_SOURCE_DIR} --check)
+else()
+  add_test(NAME docs.generated COMMAND ${CMAKE_COMMAND} -E echo "docs.generated needs python3, which was not found")
+  set_tests_properties(docs.generated PROPERTIES WILL_FAIL TRUE)
+endif()
+add_test(NAME docs.generated_test COMMAND ${TEARDROP_PYTHON3} -m unittest -q test_generated
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}/tools/docs)
+set_tests_properties(docs.generated docs.generated_test PROPERTIES LABELS "cli")
+
 # The example app runs headless through TEARDROP_MAIN on both APIs.
 foreach(api gl gles)
   add_test(NAME example.hello.${api} COMMAND teardrop-hello --headless --frames 3 --api ${api})

@@ -312,6 +312,8 @@ int main(int argc, char** argv) {
     } else if (flag == "--occlusion") {
       if (!td::parseOcclusionMode(value, o.occlusion))
         state.error = "unknown occlusion mode '" + value + "' (auto, on or off)";
+    } else if (flag == "--occlusion-auto-chunks") {
+      o.occlusionAutoChunks = std::clamp(std::atoi(value.c_str()), 1, td::kMaxAutoOcclusionChunks);
     } else if (flag == "--shadows") {
       if (!td::parseShadowMode(value, o.shadows.mode))
         state.error = "unknown shadow mode '" + value + "' (auto, on or off)";

@@ -444,7 +444,8 @@ export class Viewer extends EventTarget {
 // blur, default true), aoTarget (r8|r16f: the AO targets' format, default r8; r16f resolves AO
 // below an 8-bit step where half floats render), srgb (fast|exact: the
 // 8-bit output encode, docs/srgb.md), occlusion (auto|on|off: skip chunks hidden behind
-// nearer ones, docs/occlusion.md), shadows (auto|on|off: sun shadows, docs/shadows.md;
+// nearer ones, docs/occlusion.md), occlusionAutoChunks (auto's threshold: on from this many
+// chunks in view, default 64), shadows (auto|on|off: sun shadows, docs/shadows.md;
 // auto casts from a sun that asks for them, as the city's does), shadowCascades (1-4),
 // shadowResolution (texels per cascade side), shadowFilter (PCF taps per side), shadowDistance
 // (where shadows end; 0: the last receiver or the far plane), scene (a built-in
@@ -476,7 +477,7 @@ export async function create(canvas, options = {}) {
 async function startCore(canvas, options) {
   const args = ["--size", `${options.width}x${options.height}`, "--scene", options.scene ?? "empty"];
   const flags = { renderer: "--renderer", vis: "--vis", gbuffer: "--gbuffer", srgb: "--srgb",
-                  occlusion: "--occlusion", shadows: "--shadows", shadowCascades: "--shadow-cascades",
+                  occlusion: "--occlusion", occlusionAutoChunks: "--occlusion-auto-chunks", shadows: "--shadows", shadowCascades: "--shadow-cascades",
                   shadowResolution: "--shadow-resolution", shadowFilter: "--shadow-filter",
                   shadowDistance: "--shadow-distance",
                   aoSamples: "--ao-samples", aoRadius: "--ao-radius", aoIntensity: "--ao-intensity",

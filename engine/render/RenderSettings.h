@@ -29,6 +29,7 @@ bool parseVisMode(const std::string& name, VisMode& out);
 // (one frame late) are in docs/occlusion.md; the threshold's sweep in `teardrop report`.
 enum class OcclusionMode { Auto, On, Off };
 inline constexpr int kAutoOcclusionChunks = 64;
+inline constexpr int kMaxAutoOcclusionChunks = 1 << 20;  // a bound for the option's parsers
 const char* occlusionModeName(OcclusionMode m);  // "auto", "on", "off"
 bool parseOcclusionMode(const std::string& name, OcclusionMode& out);
 

@@ -233,6 +233,30 @@ class SceneReader {
   bool section(const JsonValue& v, const std::string& path) {
     return v.isObject() || typeError(v, path, "an object");
   }
+  // A setting written as its mode alone ("auto") or as an object with "mode" and more keys:
+  // reads the mode (empty when the object leaves it out) and checks the object's keys; the
+  // caller reads the other keys.
+  bool modeOrObject(const JsonValue& v, const std::string& path, Keys known, std::string& mode) {
+    if (v.isString()) {
+      mode = v.asString();
+      return true;
+    }
+    if (!section(v, path)) return false;
+    checkKeys(v, path, known);
+    return string(v, "mode", path, mode);
+  }
+  // An auto|on|off mode read by modeOrObject, parsed into out; a failure names the path.
+  template <class Mode>
+  bool autoOnOff(const JsonValue& v, const std::string& path, const std::string& mode, const char* what,
+                 bool (*parse)(const std::string&, Mode&), std::optional<Mode>& out) {
+    if (mode.empty()) return true;
+    Mode m;
+    if (!parse(mode, m))
+      return fail(v.isString() ? v : v.get("mode"), path,
+                  std::string("unknown ") + what + " mode " + quotedText(mode) + " (expected auto, on or off)");
+    out = m;
+    return true;
+  }
   // Counts what the file generates against its budget before it is made, so a file over
   // SceneFileLimits costs nothing.
   bool charge(const JsonValue& at, const std::string& path, const char* what, int64_t amount,
@@ -498,24 +522,24 @@ bool SceneReader::renderer(const JsonValue& v, const std::string& path, bool eng
                   "unknown G-buffer layout " + quotedText(name) + " (expected thesis or compact)");
     settings_.gbufferLayout = l;
   }
-  if (!string(v, "occlusion", path, name)) return false;
-  if (v.has("occlusion")) {
-    OcclusionMode m;
-    if (!parseOcclusionMode(name, m))
-      return fail(v.get("occlusion"), path + ".occlusion",
-                  "unknown occlusion mode " + quotedText(name) + " (expected auto, on or off)");
-    settings_.occlusion = m;
+  if (const JsonValue* oc = v.find("occlusion")) {
+    // "auto" | "on" | "off", or {"mode", "auto_chunks"}: auto's threshold, chunks in view.
+    const std::string opath = path + ".occlusion";
+    std::string mode;
+    if (!modeOrObject(*oc, opath, {"mode", "auto_chunks"}, mode)) return false;
+    int chunks = kAutoOcclusionChunks;
+    if (oc->isObject()) {
+      if (!integer(*oc, "auto_chunks", opath, chunks, 1, kMaxAutoOcclusionChunks)) return false;
+      if (oc->has("auto_chunks")) settings_.occlusionAutoChunks = chunks;
+    }
+    if (!autoOnOff(*oc, opath, mode, "occlusion", parseOcclusionMode, settings_.occlusion)) return false;
   }
   if (const JsonValue* sh = v.find("shadows")) {
     // "auto" | "on" | "off", or {"mode", "cascades", "resolution", "filter", "distance"}.
     const std::string spath = path + ".shadows";
     std::string mode;
-    if (sh->isString()) {
-      mode = sh->asString();
-    } else {
-      if (!section(*sh, spath)) return false;
-      checkKeys(*sh, spath, {"mode", "cascades", "resolution", "filter", "distance"});
-      if (!string(*sh, "mode", spath, mode)) return false;
+    if (!modeOrObject(*sh, spath, {"mode", "cascades", "resolution", "filter", "distance"}, mode)) return false;
+    if (sh->isObject()) {
       int cascades = 0, resolution = 0, filter = 0;
       float distance = 0.0f;
       if (!integer(*sh, "cascades", spath, cascades, 1, kMaxShadowCascades) ||
@@ -529,13 +553,7 @@ bool SceneReader::renderer(const JsonValue& v, const std::string& path, bool eng
       if (sh->has("filter")) settings_.shadowFilter = filter;
       if (sh->has("distance")) settings_.shadowDistance = distance;
     }
-    if (!mode.empty()) {
-      ShadowMode m;
-      if (!parseShadowMode(mode, m))
-        return fail(sh->isString() ? *sh : sh->get("mode"), spath,
-                    "unknown shadow mode " + quotedText(mode) + " (expected auto, on or off)");
-      settings_.shadowMode = m;
-    }
+    if (!autoOnOff(*sh, spath, mode, "shadow", parseShadowMode, settings_.shadowMode)) return false;
   }
   if (const JsonValue* s = v.find("ssao")) {
     const std::string spath = path + ".ssao";
@@ -1228,6 +1246,7 @@ void applySceneFileSettings(const SceneFileSettings& s, EngineOptions& options) 
   if (s.visMode) options.visMode = *s.visMode;
   if (s.gbufferLayout) options.gbufferLayout = *s.gbufferLayout;
   if (s.occlusion) options.occlusion = *s.occlusion;
+  if (s.occlusionAutoChunks) options.occlusionAutoChunks = *s.occlusionAutoChunks;
   if (s.ssaoEstimator) options.ssao.estimator = *s.ssaoEstimator;
   if (s.ssaoSlices) options.ssao.slices = *s.ssaoSlices;
   if (s.ssaoSteps) options.ssao.steps = *s.ssaoSteps;
@@ -1251,6 +1270,7 @@ void applySceneFileSettings(const SceneFileSettings& s, EngineOptions& options,
   renderer.setSsao(options.ssao);
   renderer.setGBufferLayout(options.gbufferLayout);
   renderer.setOcclusion(options.occlusion);
+  renderer.setOcclusionAutoChunks(options.occlusionAutoChunks);
   renderer.setShadows(options.shadows);
 }
 
@@ -1266,7 +1286,7 @@ std::vector<std::string> applySceneFileSettings(const SceneFileSettings& s, Scen
     late.push_back("renderer.path/vis (no camera)");
   }
   if (s.gbufferLayout) late.push_back("renderer.gbuffer");
-  if (s.occlusion) late.push_back("renderer.occlusion");
+  if (s.occlusion || s.occlusionAutoChunks) late.push_back("renderer.occlusion");
   if (s.ssaoEstimator) late.push_back("renderer.ssao.estimator");
   if (s.ssaoSlices) late.push_back("renderer.ssao.slices");
   if (s.ssaoSteps) late.push_back("renderer.ssao.steps");

@@ -31,6 +31,7 @@ struct SceneFileSettings {
   std::optional<VisMode> visMode;
   std::optional<GBufferLayout> gbufferLayout;
   std::optional<OcclusionMode> occlusion;
+  std::optional<int> occlusionAutoChunks;  // renderer.occlusion.auto_chunks
   std::optional<int> ssaoSamples;
   std::optional<float> ssaoRadius, ssaoBias, ssaoIntensity;
   std::optional<ShadowMode> shadowMode;

@@ -208,12 +208,12 @@ test("occlusion culling in WebGL2 hides the chunks behind the street's walls and
     const result = await page.evaluate(async (scale) => {
       const { create } = await import("./teardrop.js");
       const view = await (await fetch(`city/${scale}/city.view.json`)).json();
-      const shoot = async (renderer, occlusion) => {
+      const shoot = async (renderer, occlusion, more = {}) => {
         const c = document.createElement("canvas");
         c.width = 320;
         c.height = 180;
         document.body.append(c);
-        const v = await create(c, { renderer, occlusion });
+        const v = await create(c, { renderer, occlusion, ...more });
         await v.load(`city/${scale}/city.tdmesh`, { files: ["city_atlas.png"] });
         v.setCamera(view.eye, view.target);
         // A frame's query results arrive a frame or more later: let a few go by.
@@ -227,9 +227,17 @@ test("occlusion culling in WebGL2 hides the chunks behind the street's walls and
       const out = {};
       for (const renderer of ["forward", "ssao"])
         out[renderer] = { off: await shoot(renderer, "off"), on: await shoot(renderer, "on") };
-      return out;
+      // auto's threshold through create(): above the chunks in view it stays off, at 1 it runs.
+      const autoOff = await shoot("forward", "auto", { occlusionAutoChunks: 1000000 });
+      const autoOn = await shoot("forward", "auto", { occlusionAutoChunks: 1 });
+      return { out, auto: { off: autoOff.stats, on: autoOn.stats } };
     }, kScale);
-    for (const [renderer, { off, on }] of Object.entries(result)) {
+    const auto = result.auto;
+    assert.equal(auto.off.occlusion.active, false, JSON.stringify(auto.off.effects?.occlusion));
+    assert.equal(auto.on.occlusion.active, true, JSON.stringify(auto.on.effects?.occlusion));
+    assert.match(auto.off.effects.occlusion.reason, /< 1000000/);
+    assert.match(auto.on.effects.occlusion.reason, />= 1\b/);
+    for (const [renderer, { off, on }] of Object.entries(result.out)) {
       assert.equal(off.stats.occlusion.active, false, renderer);
       assert.equal(on.stats.occlusion.active, true, renderer);
       assert.ok(on.stats.occlusion.results > 0, `${renderer}: no query answered: ${JSON.stringify(on.stats.occlusion)}`);

@@ -295,6 +295,26 @@ TEST(SceneFile, AnUnknownOcclusionModeIsAnErrorNamingIt) {
   EXPECT_NE(r.error.find("auto, on or off"), std::string::npos) << r.error;
 }
 
+TEST(SceneFile, OcclusionTakesAModeOrAModeAndAutosThreshold) {
+  Scene scene;
+  const Loaded r = load(R"({"renderer": {"occlusion": {"mode": "auto", "auto_chunks": 12}}})", scene);
+  ASSERT_TRUE(r.ok) << r.error;
+  EngineOptions options;
+  applySceneFileSettings(r.settings, options);
+  EXPECT_EQ(options.occlusion, OcclusionMode::Auto);
+  EXPECT_EQ(options.occlusionAutoChunks, 12);
+  const Loaded shortForm = load(R"({"renderer": {"occlusion": "off"}})", scene);
+  ASSERT_TRUE(shortForm.ok) << shortForm.error;
+  EXPECT_EQ(shortForm.settings.occlusion, OcclusionMode::Off);
+  EXPECT_FALSE(shortForm.settings.occlusionAutoChunks);
+  const Loaded zero = load(R"({"renderer": {"occlusion": {"auto_chunks": 0}}})", scene);
+  ASSERT_FALSE(zero.ok);
+  EXPECT_NE(zero.error.find("renderer.occlusion.auto_chunks"), std::string::npos) << zero.error;
+  const Loaded bad = load(R"({"renderer": {"occlusion": {"mode": "sometimes"}}})", scene);
+  ASSERT_FALSE(bad.ok);
+  EXPECT_NE(bad.error.find("auto, on or off"), std::string::npos) << bad.error;
+}
+
 TEST(SceneFile, ShadowsComeFromTheRendererTheLightAndEachObject) {
   Scene scene;
   const Loaded r = load(R"({"renderer": {"shadows": {"mode": "on", "cascades": 2, "resolution": 512,
