@@ -143,6 +143,21 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
         error = "--ao-samples " + value + ": expected 1 to " + std::to_string(kMaxSsaoSamples);
         return false;
       }
+    } else if (flag == "--ao") {
+      if (!next()) return false;
+      if (!parseEffectMode(value, o.engine.ssao.mode)) {
+        error = "--ao " + value + ": expected auto, on or off";
+        return false;
+      }
+    } else if (flag == "--ao-min-steps") {
+      if (!next()) return false;
+      char* end = nullptr;
+      const float steps = std::strtof(value.c_str(), &end);
+      if (value.empty() || *end || !(steps >= 0.0f) || !std::isfinite(steps)) {
+        error = "--ao-min-steps " + value + ": expected 8-bit steps, 0 or more";
+        return false;
+      }
+      o.engine.ssao.minVisibleSteps = steps;
     } else if (flag == "--ao-estimator") {
       if (!next()) return false;
       if (!parseAoEstimator(value, o.engine.ssao.estimator)) {

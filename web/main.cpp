@@ -332,6 +332,10 @@ int main(int argc, char** argv) {
       o.ssao.samples = std::clamp(std::atoi(value.c_str()), 1, td::kMaxSsaoSamples);
     } else if (flag == "--ao-intensity") {
       o.ssao.intensity = std::max(float(std::atof(value.c_str())), 0.0f);
+    } else if (flag == "--ao") {
+      if (!td::parseEffectMode(value, o.ssao.mode)) state.error = "unknown AO mode '" + value + "' (auto, on or off)";
+    } else if (flag == "--ao-min-steps") {
+      o.ssao.minVisibleSteps = std::max(float(std::atof(value.c_str())), 0.0f);
     } else if (flag == "--ao-estimator") {
       if (!td::parseAoEstimator(value, o.ssao.estimator))
         state.error = "unknown AO estimator '" + value + "' (hemisphere or horizon)";

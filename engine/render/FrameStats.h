@@ -65,7 +65,7 @@ struct FrameStats {
     int64_t triangles = 0;
   } shadows;
   // Why each effect ran or did not, from the scene's content and the settings: "ssao",
-  // "lights", "shadows", "text", "occlusion" (stats JSON "effects": {name: {"ran", "reason"}}).
+  // "lighting", "shadows", "text", "occlusion" (stats JSON "effects": {name: {"ran", "reason"}}).
   struct Effect {
     std::string name;
     bool ran = false;

@@ -51,22 +51,4 @@ bool parseGBufferLayout(const std::string& name, GBufferLayout& out) {
   return true;
 }
 
-const char* occlusionModeName(OcclusionMode m) {
-  switch (m) {
-    case OcclusionMode::Auto: return "auto";
-    case OcclusionMode::On: return "on";
-    case OcclusionMode::Off: return "off";
-  }
-  return "auto";
-}
-
-bool parseOcclusionMode(const std::string& name, OcclusionMode& out) {
-  for (OcclusionMode m : {OcclusionMode::Auto, OcclusionMode::On, OcclusionMode::Off})
-    if (name == occlusionModeName(m)) {
-      out = m;
-      return true;
-    }
-  return false;
-}
-
 }  // namespace td

@@ -1,6 +1,8 @@
 #pragma once
 #include <string>
 
+#include "EffectMode.h"
+
 namespace td {
 
 // How the scene becomes a picture. Forward shades each object as it is drawn; deferred
@@ -27,10 +29,10 @@ bool parseVisMode(const std::string& name, VisMode& out);
 // EngineOptions::occlusionAutoChunks (default kAutoOcclusionChunks) chunks in the frustum (a
 // model big enough to hide much of itself). Its cost and its error while the camera moves
 // (one frame late) are in docs/occlusion.md; the threshold's sweep in `teardrop report`.
-enum class OcclusionMode { Auto, On, Off };
+using OcclusionMode = EffectMode;
 inline constexpr int kAutoOcclusionChunks = 64;
 inline constexpr int kMaxAutoOcclusionChunks = 1 << 20;  // a bound for the option's parsers
-const char* occlusionModeName(OcclusionMode m);  // "auto", "on", "off"
-bool parseOcclusionMode(const std::string& name, OcclusionMode& out);
+inline const char* occlusionModeName(OcclusionMode m) { return effectModeName(m); }
+inline bool parseOcclusionMode(const std::string& name, OcclusionMode& out) { return parseEffectMode(name, out); }
 
 }  // namespace td

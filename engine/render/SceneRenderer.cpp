@@ -104,11 +104,12 @@ void SceneRenderer::clearOutput(Scene& scene, const RenderTarget& target) {
 
 std::vector<std::string> SceneRenderer::lightDefines(int count, bool inFrameOrder,
                                                     unsigned pointMask, unsigned specularMask) {
-  // Constant-count variants for 1..kLightVariants lights; past that one general program
+  // Constant-count variants for 0..kLightVariants lights; past that one general program
   // serves all counts, so a scene with many point lights does not compile a program per
-  // count. No lights also takes the general loop: a constant 0 would let the compiler drop
-  // the material's lighting uniforms, and validation would stop reporting them unset.
-  if (count < 1 || count > kLightVariants) return {};
+  // count. No lights is the variant with no light loop at all: its compiler may drop the
+  // material's lighting uniforms, so a material that leaves one unset is reported when a
+  // light first reaches it (validation is per material and program).
+  if (count < 0 || count > kLightVariants) return {};
   std::vector<std::string> d{"TD_LIGHT_COUNT=" + std::to_string(count),
                              "TD_LIGHT_POINT_MASK=" + std::to_string(pointMask),
                              "TD_LIGHT_SPECULAR_MASK=" + std::to_string(specularMask)};
@@ -161,6 +162,7 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
   if (drawable && sized) prepareFrame(scene, target, stats);
   else sunShadows_ = false;
   RenderGraph::Resource shadowMap = -1;
+  bool aoRuns = false;  // the frame's AO passes are set up (the ssao path, a view that reads AO)
   if (sunShadows_) {
     RenderGraph::TextureDesc atlas{caps_.formats.depth};
     atlas.width = sun_.atlasWidth(), atlas.height = sun_.atlasHeight(), atlas.compare = true;
@@ -198,11 +200,14 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
                     b.write(depth);
                   },
                   [&] { ok = ok && drawGBuffer(scene, target, stats, error); });
-    // AO exists only on the ssao path; its passes run only when the view reads AO (lit or
-    // ao), so the other visualisations cull them and their targets.
+    // AO exists only on the ssao path; its passes run only when the view reads AO (the ao
+    // view, or the lit view where AO can change what is shown: aoDecision), so the other
+    // visualisations cull them and their targets.
     const bool ssaoPath = path_ == RenderPath::DeferredSsao;
-    const bool readsAo = ssaoPath && (vis_ == VisMode::Lit || vis_ == VisMode::Ao);
-    if (ssaoPath) {
+    aoReason_.clear();
+    const bool readsAo = ssaoPath && (vis_ == VisMode::Ao || (vis_ == VisMode::Lit && aoDecision(aoReason_)));
+    aoRuns = readsAo;
+    if (readsAo) {
       const bool halfAo = ssao_.halfFloatTarget &&
                           (caps_.colorBufferHalfFloat.available || caps_.colorBufferFloat.available);
       const std::string aoFormat = halfAo ? "R16F" : "R8";
@@ -314,9 +319,10 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
     stats.decide("ssao", false, std::string("the ") + renderPathName(path_) + " path has no AO");
   else if (vis_ != VisMode::Lit && vis_ != VisMode::Ao)
     stats.decide("ssao", false, std::string("the view shows ") + visModeName(vis_) + ", which does not read AO");
+  else if (vis_ == VisMode::Ao)
+    stats.decide("ssao", true, std::string("the view shows AO (") + (ssao_.halfResolution ? "half" : "full") + " resolution)");
   else
-    stats.decide("ssao", true, std::string("the ssao path, and the view reads AO (") +
-                                   (ssao_.halfResolution ? "half" : "full") + " resolution)");
+    stats.decide("ssao", aoRuns, aoReason_ + (aoRuns ? (ssao_.halfResolution ? " (half resolution)" : " (full resolution)") : ""));
   const bool hasText = text_.hasText(scene);
   stats.decide("text", hasText, hasText ? "the scene has GUI text" : "the scene has no GUI text");
   if (hasText) {
@@ -544,7 +550,13 @@ void SceneRenderer::prepareFrame(Scene& scene, const RenderTarget& target, Frame
     sun = chooseShadowLight(chosen.kept, shadows_.mode, shadowReason);
   if (sun > 0) std::rotate(chosen.kept.begin(), chosen.kept.begin() + sun, chosen.kept.begin() + sun + 1);
   int count = 0;
-  for (const GpuLight& l : chosen.kept) block.lights[count++] = l;
+  glm::vec3 ambient(0.0f);
+  for (const GpuLight& l : chosen.kept) {
+    block.lights[count++] = l;
+    ambient += glm::max(glm::vec3(l.ambient), glm::vec3(0.0f));
+  }
+  // The lit frame's ambient light, largest channel: what AO can darken at most (aoDecision).
+  frameAmbient_ = std::max({ambient.r, ambient.g, ambient.b});
   stats.lights = count;
   stats.lightsDark = chosen.dark;
   stats.lightsOutOfView = chosen.outOfView;
@@ -556,10 +568,12 @@ void SceneRenderer::prepareFrame(Scene& scene, const RenderTarget& target, Frame
   }
   {
     char why[160];
-    if (sceneLights.empty()) std::snprintf(why, sizeof why, "the scene has no lights");
+    if (sceneLights.empty()) std::snprintf(why, sizeof why, "the scene has no lights: no light loop");
+    else if (count == 0) std::snprintf(why, sizeof why, "none of the scene's %zu lights can change a visible pixel (%d dark, %d out of view): no light loop",
+                                       sceneLights.size(), chosen.dark, chosen.outOfView);
     else std::snprintf(why, sizeof why, "%d of the scene's %zu lights can change a visible pixel (%d dark, %d out of view left out)",
                        count + chosen.overCapacity, sceneLights.size(), chosen.dark, chosen.outOfView);
-    stats.decide("lights", count > 0, why);
+    stats.decide("lighting", count > 0, why);
   }
   if (chosen.overCapacity > 0) {
     stats.lightsDropped = chosen.overCapacity;
@@ -583,6 +597,19 @@ void SceneRenderer::prepareFrame(Scene& scene, const RenderTarget& target, Frame
   block.lightCount = glm::ivec4(count, 0, 0, 0);
   frameUniforms_->upload(block);
   ++stats.frameBlockUploads;
+}
+
+bool SceneRenderer::aoDecision(std::string& reason) const {
+  if (ssao_.mode == EffectMode::On) return reason = "on (the setting)", true;
+  if (ssao_.mode == EffectMode::Off) return reason = "off (the setting)", false;
+  // Non-finite ambient light (a NaN or Inf colour) counts as visible: nothing is skipped for it.
+  const float steps = 255.0f * linearToSrgb(std::isfinite(frameAmbient_) ? frameAmbient_ : 1.0f);
+  const bool visible = steps >= ssao_.minVisibleSteps;
+  char why[200];
+  std::snprintf(why, sizeof why, "auto: AO can change an output value by at most %.3g 8-bit steps (ambient light %.3g) %s %.3g",
+                double(steps), double(frameAmbient_), visible ? ">=" : "<", double(ssao_.minVisibleSteps));
+  reason = why;
+  return visible;
 }
 
 int SceneRenderer::shadowFilter() const { return std::clamp(shadows_.filter, 1, kMaxShadowFilter); }

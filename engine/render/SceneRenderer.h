@@ -85,6 +85,8 @@ class SceneRenderer {
   // exists only when a light casts.
   void prepareFrame(Scene& scene, const RenderTarget& target, FrameStats& stats);
   int shadowFilter() const;
+  // Whether the lit ssao view computes AO this frame (SsaoSettings::mode), and why.
+  bool aoDecision(std::string& reason) const;
   // TD_SHADOWS, its filter, and (fromGBuffer) the error of half-float positions.
   std::vector<std::string> shadowDefines(bool fromGBuffer) const;
   void clearOutput(Scene& scene, const RenderTarget& target);
@@ -177,6 +179,8 @@ class SceneRenderer {
   // not freed), as the draw list is.
   std::vector<GpuLight> sceneLights_;
   FrameLightChoice frameLightChoice_;
+  float frameAmbient_ = 0.0f;  // the kept lights' ambient light, largest channel (linear)
+  std::string aoReason_;       // why AO runs in the lit view, or not (aoDecision)
   int frameLights_ = 0;  // lights in this frame's block (the deferred program's variant)
   unsigned framePointMask_ = 0;     // ... bit k: light k is a point light
   unsigned frameSpecularMask_ = 0;  // ... bit k: light k has a specular colour

@@ -5,24 +5,6 @@
 
 namespace td {
 
-const char* shadowModeName(ShadowMode m) {
-  switch (m) {
-    case ShadowMode::Auto: return "auto";
-    case ShadowMode::On: return "on";
-    case ShadowMode::Off: return "off";
-  }
-  return "auto";
-}
-
-bool parseShadowMode(const std::string& name, ShadowMode& out) {
-  for (ShadowMode m : {ShadowMode::Auto, ShadowMode::On, ShadowMode::Off})
-    if (name == shadowModeName(m)) {
-      out = m;
-      return true;
-    }
-  return false;
-}
-
 float quantizedShadowEnd(float distance) {
   if (!(distance > 0.0f) || !std::isfinite(distance)) return distance;
   return std::exp2(std::ceil(std::log2(distance) * 8.0f) / 8.0f);

@@ -4,6 +4,7 @@
 
 #include <glm/glm.hpp>
 
+#include "EffectMode.h"
 #include "assets/MeshData.h"
 
 namespace td {
@@ -12,9 +13,9 @@ namespace td {
 // for shadows (Light::castShadows) casts them when it gives at least half of the frame's
 // direct light (the scene's one strong light); on: the brightest directional light casts,
 // asked or not; off: none.
-enum class ShadowMode { Auto, On, Off };
-const char* shadowModeName(ShadowMode m);  // "auto", "on", "off"
-bool parseShadowMode(const std::string& name, ShadowMode& out);
+using ShadowMode = EffectMode;
+inline const char* shadowModeName(ShadowMode m) { return effectModeName(m); }
+inline bool parseShadowMode(const std::string& name, ShadowMode& out) { return parseEffectMode(name, out); }
 
 inline constexpr int kMaxShadowCascades = 4;
 inline constexpr int kMaxShadowFilter = 7;       // PCF taps per side

@@ -4,6 +4,7 @@
 
 #include <glm/glm.hpp>
 
+#include "EffectMode.h"
 #include "GpuMemory.h"
 
 namespace td {
@@ -23,6 +24,16 @@ inline constexpr int kMaxAoSlices = 8, kMaxAoSteps = 16;
 // The knobs of screen-space ambient occlusion: more samples cost time linearly and lower the
 // noise; the radius is in world units (how far occluders count).
 struct SsaoSettings {
+  // Whether the ssao path's lit view computes AO (--ao auto|on|off). AO darkens only the
+  // ambient term (deferred.frag: ambient * ao + direct), and in the G-buffer a surface reflects
+  // at most all of the ambient light (albedo <= 1, ambient factor 1), so AO can change an
+  // output channel by at most encode(A) - encode(0), A the frame's ambient light (the kept
+  // lights' ambient colours summed, largest channel; the sRGB encode is concave). Auto skips
+  // the AO passes when that bound is below minVisibleSteps 8-bit steps: at the default 1,
+  // skipping changes no output value by more than the one step where rounding falls. The
+  // report's aoskip section measures what skipping changes against the bound, and the time.
+  EffectMode mode = EffectMode::Auto;
+  float minVisibleSteps = 1.0f;
   AoEstimator estimator = AoEstimator::Hemisphere;
   // Hemisphere: kernel points. 4 is the knee of the report's ao section: within 10% of the
   // best mean error against ray-traced AO among settings that do not flicker more than the

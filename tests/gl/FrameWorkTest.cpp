@@ -69,7 +69,7 @@ TEST(FrameWork, EmptySceneIsOneClearOnEveryPath) {
 // general loop (more lights than variants) gets the same lights plus eight faint ones (too
 // faint to change a pixel, yet not dark: a dark light is left out of the frame, FrameLights).
 // The lamp has no specular colour: the variants skip its specular term, the general loop not.
-void twoSpheres(Scene& s, bool lampFirst, int faintLights, float faintIntensity = 1e-20f) {
+void twoSpheres(Scene& s, bool lampFirst, int faintLights, float faintIntensity = 1e-20f, bool lit = true) {
   auto addLamp = [&] {
     GameObject& lamp = s.createObject("lamp");
     Light* l = lamp.addComponent<Light>();
@@ -84,9 +84,9 @@ void twoSpheres(Scene& s, bool lampFirst, int faintLights, float faintIntensity 
     sun.addComponent<Light>()->ambient = glm::vec3(0.05f);
     sun.transform().lookAt({-0.5f, -0.6f, -1.0f});
   };
-  if (lampFirst) addLamp();
-  addSun();
-  if (!lampFirst) addLamp();
+  if (lit && lampFirst) addLamp();
+  if (lit) addSun();
+  if (lit && !lampFirst) addLamp();
   for (int i = 0; i < faintLights; ++i) {
     GameObject& o = s.createObject("faint" + std::to_string(i));
     Light* l = o.addComponent<Light>();
@@ -158,7 +158,7 @@ TEST(FrameWork, DarkLightsAreLeftOutOfTheFrame) {
     EXPECT_TRUE(cmp.passes(ImageTolerance{0, 0.0})) << cmp.describe();
     bool explained = false;
     for (const auto& e : dark.stats.lastFrame.effects)
-      explained = explained || (e.name == "lights" && e.ran &&
+      explained = explained || (e.name == "lighting" && e.ran &&
                                 e.reason == "2 of the scene's 10 lights can change a visible pixel (8 dark, 0 out of view left out)");
     EXPECT_TRUE(explained);
   }
@@ -182,12 +182,13 @@ TEST(FrameWork, EveryEffectSaysWhyItRanOrNot) {
   const auto f = decisions(forward.stats.lastFrame);
   EXPECT_EQ(f.at("ssao"), D(false, "the forward path has no AO"));
   EXPECT_EQ(f.at("text"), D(false, "the scene has no GUI text"));
-  EXPECT_EQ(f.at("lights"), D(true, "2 of the scene's 2 lights can change a visible pixel (0 dark, 0 out of view left out)"));
+  EXPECT_EQ(f.at("lighting"), D(true, "2 of the scene's 2 lights can change a visible pixel (0 dark, 0 out of view left out)"));
   EXPECT_EQ(f.at("occlusion"), D(false, "auto: 2 chunks in view < 64"));
   EXPECT_EQ(f.at("shadows"), D(false, "no light casts shadows"));
   EXPECT_EQ(decisions(normals.stats.lastFrame).at("ssao"), D(false, "the view shows normals, which does not read AO"));
   EXPECT_EQ(decisions(normals.stats.lastFrame).at("shadows"), D(false, "the view shows normals, which is not lit"));
-  EXPECT_EQ(decisions(lit.stats.lastFrame).at("ssao"), D(true, "the ssao path, and the view reads AO (half resolution)"));
+  EXPECT_EQ(decisions(lit.stats.lastFrame).at("ssao"),
+            D(true, "auto: AO can change an output value by at most 124 8-bit steps (ambient light 0.2) >= 1 (half resolution)"));
 }
 
 TEST(FrameWork, DeferredLightingHasAVariantPerFrameLightCount) {
@@ -209,6 +210,40 @@ TEST(FrameWork, DeferredLightingHasAVariantPerFrameLightCount) {
   const ImageTolerance t{1, 0.0};
   const ImageComparison cmp = compareImages(c.image, many.image, t);
   EXPECT_TRUE(cmp.passes(t)) << cmp.describe();
+}
+
+// A scene without lights (or whose lights are all dark) runs no light loop: forward's and
+// deferred's programs are the zero-light variants, the statistics say why, and every lit pixel
+// is the background or black (no light, no ambient, no emission).
+TEST(FrameWork, NoLightsRunNoLightLoop) {
+  for (RenderPath path : {RenderPath::Forward, RenderPath::Deferred}) {
+    for (int dark : {-1, 3}) {  // -1: no light at all; 3: three lights of intensity 0
+      const test::Capture c = test::runHeadless(onPath(path, VisMode::Lit, 64, 32, 1), [&](Scene& s) {
+        twoSpheres(s, false, std::max(dark, 0), 0.0f, dark >= 0);
+        for (Light* l : s.lights()) l->intensity = 0.0f;
+        s.background = glm::vec3(0.0f);
+      });
+      ASSERT_EQ(c.exitCode, 0) << c.error;
+      const std::string shader = path == RenderPath::Forward ? "phong" : "deferred";
+      bool zeroVariant = false;
+      for (const auto& p : c.stats.lastFrame.programs) {
+        if (p.rfind(shader, 0) != 0) continue;
+        EXPECT_NE(p.find("TD_LIGHT_COUNT=0"), std::string::npos) << p << ": a light loop";
+        zeroVariant = zeroVariant || p.find("TD_LIGHT_COUNT=0") != std::string::npos;
+      }
+      EXPECT_TRUE(zeroVariant) << renderPathName(path);
+      const std::string why = dark < 0 ? "the scene has no lights: no light loop"
+                                       : "none of the scene's 5 lights can change a visible pixel (5 dark, 0 out of view): no light loop";
+      bool explained = false;
+      for (const auto& e : c.stats.lastFrame.effects)
+        explained = explained || (e.name == "lighting" && !e.ran && e.reason == why);
+      EXPECT_TRUE(explained) << renderPathName(path) << " " << dark;
+      int brightest = 0;
+      for (size_t i = 0; i < c.image.pixels.size(); i += 4)
+        brightest = std::max({brightest, int(c.image.pixels[i]), int(c.image.pixels[i + 1]), int(c.image.pixels[i + 2])});
+      EXPECT_EQ(brightest, 0);
+    }
+  }
 }
 
 // A GL error raised between frames (standing in for a failure inside one) is reported by

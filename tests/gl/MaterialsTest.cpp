@@ -116,10 +116,13 @@ TEST(MaterialsScene, MatchesItsGolden) {
 
 // ---- reflection: a material that does not fit its shader is an error naming both ----
 
+// A lit ball: validation is of the program that draws, and without a light that program has
+// no light loop, so the lighting uniforms it would leave unset are not in it.
 test::Capture renderWith(std::shared_ptr<Material> m) {
   return test::renderHeadless(
       [&](Scene& s) {
         addObject(s, "ball", primitives::uvSphere(1, 16, 8), m);
+        s.createObject("sun").addComponent<Light>();
         addCameraAt(s, {0, 0, 4});
       },
       16, 16);
@@ -131,7 +134,7 @@ TEST(MaterialReflection, UnknownUniformIsAnErrorWithItsName) {
   const test::Capture c = renderWith(m);
   EXPECT_EQ(c.exitCode, 1);
   EXPECT_EQ(errorIdOf(c.error), ErrorId::MaterialMismatch) << c.error;
-  EXPECT_NE(c.error.find("material 'phong' (shader 'phong')"), std::string::npos) << c.error;
+  EXPECT_NE(c.error.find("material 'phong' (shader 'phong+TD_LIGHT_COUNT=1"), std::string::npos) << c.error;
   EXPECT_NE(c.error.find("'shinyness'"), std::string::npos) << c.error;
 }
 

@@ -60,13 +60,62 @@ TEST(Ssao, DeferredWithoutAoRunsNoAoPassAndAllocatesNoAoTarget) {
   ASSERT_EQ(deferred.exitCode, 0) << deferred.error;
   EXPECT_FALSE(hasTarget(deferred.stats.lastFrame, "ao.raw"));
   EXPECT_FALSE(hasTarget(deferred.stats.lastFrame, "ao.blurred"));
-  // The ssao renderer showing normals: the AO passes are set up but nothing reads them.
+  // The ssao renderer showing normals: nothing reads AO, so its passes are not set up.
   const test::Capture normals = test::runHeadless(ssao(VisMode::Normals, 32, 32), buildPrimitives);
   ASSERT_EQ(normals.exitCode, 0) << normals.error;
   EXPECT_EQ(normals.stats.lastFrame.passes, (std::vector<std::string>{"gbuffer", "lighting"}));
-  EXPECT_EQ(normals.stats.lastFrame.culledPasses,
-            (std::vector<std::string>{"ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample"}));
+  EXPECT_TRUE(normals.stats.lastFrame.culledPasses.empty());
   EXPECT_FALSE(hasTarget(normals.stats.lastFrame, "ao.raw"));
+}
+
+std::string aoDecision(const FrameStats& f) {
+  for (const auto& e : f.effects)
+    if (e.name == "ssao") return (e.ran ? "ran: " : "skipped: ") + e.reason;
+  return "no decision";
+}
+
+// The primitives scene with every light's ambient scaled so the frame's ambient light is
+// `ambient` (largest channel): what AO can darken at most.
+void primitivesWithAmbient(Scene& s, float ambient) {
+  buildPrimitives(s);
+  glm::vec3 sum(0.0f);
+  for (Light* l : s.lights()) sum += l->ambient * l->intensity;
+  const float scale = ambient / std::max({sum.r, sum.g, sum.b});
+  for (Light* l : s.lights()) l->ambient *= scale;
+}
+
+// Auto computes AO only where it can change the lit picture: with the ambient light so low
+// that AO could move no output value by a whole 8-bit step (0.9 steps), the AO passes and
+// targets are gone, and the picture is the one with AO forced on within that one step where
+// rounding falls. With the scene's own ambient, auto runs AO; on and off force it.
+TEST(Ssao, AutoSkipsAoWhereItCannotChangeThePicture) {
+  const float faint = 0.9f / 255.0f / 12.92f;  // encodes to 0.9 steps (the linear segment)
+  auto run = [&](EffectMode mode, float ambient) {
+    EngineOptions o = ssao(VisMode::Lit, 160, 90);
+    o.ssao.mode = mode;
+    return test::runHeadless(o, [&](Scene& s) { primitivesWithAmbient(s, ambient); });
+  };
+  const test::Capture skipped = run(EffectMode::Auto, faint), forced = run(EffectMode::On, faint);
+  ASSERT_EQ(skipped.exitCode, 0) << skipped.error;
+  ASSERT_EQ(forced.exitCode, 0) << forced.error;
+  EXPECT_EQ(skipped.stats.lastFrame.passes, (std::vector<std::string>{"gbuffer", "lighting"})) << aoDecision(skipped.stats.lastFrame);
+  EXPECT_FALSE(hasTarget(skipped.stats.lastFrame, "ao.raw"));
+  EXPECT_EQ(aoDecision(skipped.stats.lastFrame).rfind("skipped: auto: AO can change an output value by at most 0.9 8-bit steps", 0), 0u)
+      << aoDecision(skipped.stats.lastFrame);
+  EXPECT_EQ(aoDecision(forced.stats.lastFrame), "ran: on (the setting) (half resolution)");
+  EXPECT_TRUE(hasTarget(forced.stats.lastFrame, "ao.raw"));
+  const ImageComparison oneStep = compareImages(skipped.image, forced.image, ImageTolerance{1, 0.0});
+  EXPECT_TRUE(oneStep.passes(ImageTolerance{1, 0.0})) << oneStep.describe();
+  // Visible ambient: auto runs AO, and off still skips it.
+  const test::Capture visible = run(EffectMode::Auto, 0.05f), off = run(EffectMode::Off, 0.05f);
+  ASSERT_EQ(visible.exitCode, 0) << visible.error;
+  ASSERT_EQ(off.exitCode, 0) << off.error;
+  EXPECT_TRUE(hasTarget(visible.stats.lastFrame, "ao.raw")) << aoDecision(visible.stats.lastFrame);
+  EXPECT_EQ(aoDecision(off.stats.lastFrame), "skipped: off (the setting)");
+  EXPECT_FALSE(hasTarget(off.stats.lastFrame, "ao.raw"));
+  // There AO is visible: the picture with it differs from the one without by more than a step.
+  const ImageComparison differs = compareImages(visible.image, off.image, ImageTolerance{1, 0.0});
+  EXPECT_FALSE(differs.passes(ImageTolerance{1, 0.0}));
 }
 
 GameObject& addPlane(Scene& s, float size) {
