@@ -19,8 +19,6 @@ struct EngineOptions {
   int maxFrames = 0;             // stop after this many frames; 0 = until the window closes
   double fixedDeltaTime = 0.0;   // > 0: every frame advances this many seconds (reproducible)
   bool finishEachFrame = false;  // wait for the GPU each frame, so frame times include it
-  // Shader hot reload: poll the sources' modification times (every 250 ms) and rebuild what
-  // changed; a failing edit keeps the last good program and is reported.
   RenderPath renderPath = RenderPath::Forward;
   VisMode visMode = VisMode::Lit;  // deferred only
   SsaoSettings ssao;               // ssao only
@@ -41,6 +39,8 @@ struct EngineOptions {
   // deferred). false: every light for every pixel, the reference `teardrop report` measures
   // the culling against (a point light's ambient term is not attenuated by its range).
   bool lightRangeCulling = true;
+  // Shader hot reload: poll the sources' modification times (every shaderPollSeconds) and
+  // rebuild what changed; a failing edit keeps the last good program and is reported.
   bool hotReloadShaders = true;
   double shaderPollSeconds = 0.25;
   std::string shaderDirectory;   // empty = the platform's (source tree natively, embedded on web)

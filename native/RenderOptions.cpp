@@ -149,15 +149,15 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
         error = "--ao " + value + ": expected auto, on or off";
         return false;
       }
-    } else if (flag == "--ao-min-steps") {
+    } else if (flag == "--ao-skip-steps") {
       if (!next()) return false;
       char* end = nullptr;
       const float steps = std::strtof(value.c_str(), &end);
       if (value.empty() || *end || !(steps >= 0.0f) || !std::isfinite(steps)) {
-        error = "--ao-min-steps " + value + ": expected 8-bit steps, 0 or more";
+        error = "--ao-skip-steps " + value + ": expected 8-bit steps, 0 or more";
         return false;
       }
-      o.engine.ssao.minVisibleSteps = steps;
+      o.engine.ssao.skipSteps = steps;
     } else if (flag == "--ao-estimator") {
       if (!next()) return false;
       if (!parseAoEstimator(value, o.engine.ssao.estimator)) {

@@ -124,7 +124,7 @@ int usage(FILE* to) {
       "         --input-limit NAME=VALUE (raise a bound on input files: docs/limits.md)\n"
       "         --api gl|gles  --disable-extensions A,B  --renderer forward|deferred|ssao\n"
       "         --vis lit|normals|positions|albedo|material|ao  --ao-samples N  --ao-radius R  --ao-intensity I\n"
-      "         --ao auto|on|off (auto: where AO can change the picture)  --ao-min-steps S\n"
+      "         --ao auto|on|off (auto: where AO can change the picture by more than S steps)  --ao-skip-steps S\n"
       "         --ao-estimator hemisphere|horizon  --ao-slices N  --ao-steps N (horizon)  --ao-resolution full|half\n"
       "         --gbuffer thesis|compact  --srgb fast|exact (8-bit output encode)\n"
       "         --occlusion auto|on|off (skip chunks hidden behind nearer ones)\n"

@@ -334,8 +334,8 @@ int main(int argc, char** argv) {
       o.ssao.intensity = std::max(float(std::atof(value.c_str())), 0.0f);
     } else if (flag == "--ao") {
       if (!td::parseEffectMode(value, o.ssao.mode)) state.error = "unknown AO mode '" + value + "' (auto, on or off)";
-    } else if (flag == "--ao-min-steps") {
-      o.ssao.minVisibleSteps = std::max(float(std::atof(value.c_str())), 0.0f);
+    } else if (flag == "--ao-skip-steps") {
+      o.ssao.skipSteps = std::max(float(std::atof(value.c_str())), 0.0f);
     } else if (flag == "--ao-estimator") {
       if (!td::parseAoEstimator(value, o.ssao.estimator))
         state.error = "unknown AO estimator '" + value + "' (hemisphere or horizon)";

@@ -439,7 +439,7 @@ export class Viewer extends EventTarget {
 
 // Starts an engine on `canvas`. Options: width, height (pixels; default the canvas's size),
 // renderer (forward|deferred|ssao), vis, gbuffer, ao (auto|on|off: auto computes AO where it
-// can change the picture by aoMinSteps 8-bit steps, default 1; docs/ao-reference.md), aoSamples, aoRadius, aoIntensity,
+// can change the picture by more than aoSkipSteps 8-bit steps, default 1; docs/ao-reference.md), aoSamples, aoRadius, aoIntensity,
 // aoEstimator (hemisphere|horizon), aoSlices, aoSteps (horizon), aoResolution (full|half:
 // AO computed at half width and height, then upsampled), aoBlur (true|false: the depth-aware
 // blur, default true), aoTarget (r8|r16f: the AO targets' format, default r8; r16f resolves AO
@@ -481,7 +481,7 @@ async function startCore(canvas, options) {
                   occlusion: "--occlusion", occlusionAutoChunks: "--occlusion-auto-chunks", shadows: "--shadows", shadowCascades: "--shadow-cascades",
                   shadowResolution: "--shadow-resolution", shadowFilter: "--shadow-filter",
                   shadowDistance: "--shadow-distance",
-                  ao: "--ao", aoMinSteps: "--ao-min-steps", aoSamples: "--ao-samples", aoRadius: "--ao-radius", aoIntensity: "--ao-intensity",
+                  ao: "--ao", aoSkipSteps: "--ao-skip-steps", aoSamples: "--ao-samples", aoRadius: "--ao-radius", aoIntensity: "--ao-intensity",
                   aoEstimator: "--ao-estimator", aoSlices: "--ao-slices", aoSteps: "--ao-steps",
                   aoResolution: "--ao-resolution", aoBlur: "--ao-blur", aoTarget: "--ao-target",
                   capture: "--capture",

@@ -79,8 +79,8 @@ using SectionFunction = std::function<bool(const RunSettings&, Section&, std::st
 //   static const bool registered = registerSection("srgb", measureSrgb);
 // The report's order is kSectionOrder; a registered name missing from it is an error.
 bool registerSection(const char* name, SectionFunction measure);
-inline constexpr const char* kSectionOrder[] = {"ao",        "gbuffer", "depth",  "mesh",     "srgb",
-                                                "occlusion", "lights",  "filtering", "shadows"};
+inline constexpr const char* kSectionOrder[] = {"ao",     "aoskip",    "gbuffer", "depth",     "mesh",
+                                                "srgb",   "occlusion", "lights",  "filtering", "shadows"};
 
 std::string sectionToJson(const Section& s, const RunSettings& run);
 

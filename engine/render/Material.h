@@ -43,9 +43,9 @@ class Material {
   // Checks every parameter against `program` and that every material uniform of the program
   // (all but the engine's td_* ones) is set. False with `error` explaining the first problem.
   bool validate(const Shader& program, std::string& error) const;
-  // Uploads the material's textures to the GPU (once). False with `error` naming the texture.
   // Drops the textures' GL objects; uploadTextures() makes them again.
   void releaseTextures() const;
+  // Uploads the material's textures to the GPU (once). False with `error` naming the texture.
   bool uploadTextures(const platform::Capabilities& caps, const std::shared_ptr<GpuMemory>& memory,
                       std::string& error, float maxAnisotropy = 1.0f) const;
   // Sets the parameters (textures on units from `firstUnit` on). Returns the number of

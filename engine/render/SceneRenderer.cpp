@@ -604,10 +604,10 @@ bool SceneRenderer::aoDecision(std::string& reason) const {
   if (ssao_.mode == EffectMode::Off) return reason = "off (the setting)", false;
   // Non-finite ambient light (a NaN or Inf colour) counts as visible: nothing is skipped for it.
   const float steps = 255.0f * linearToSrgb(std::isfinite(frameAmbient_) ? frameAmbient_ : 1.0f);
-  const bool visible = steps >= ssao_.minVisibleSteps;
+  const bool visible = steps > ssao_.skipSteps;
   char why[200];
   std::snprintf(why, sizeof why, "auto: AO can change an output value by at most %.3g 8-bit steps (ambient light %.3g) %s %.3g",
-                double(steps), double(frameAmbient_), visible ? ">=" : "<", double(ssao_.minVisibleSteps));
+                double(steps), double(frameAmbient_), visible ? ">" : "<=", double(ssao_.skipSteps));
   reason = why;
   return visible;
 }

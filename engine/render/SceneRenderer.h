@@ -35,10 +35,12 @@ struct RenderTarget {
   int width = 0, height = 0;
 };
 
-// The thesis' MainRenderer: one pass that draws every enabled Renderer with its material's
-// program. Camera matrices and lights live in one uniform block uploaded once per frame; each
-// draw sends only its model matrices and the indices of the lights that reach its bounds.
-// A "gui" pass follows when the scene has GuiText.
+// The thesis' MainRenderer, grown into a frame graph (RenderGraph): per frame it decides the
+// effects the scene's content needs (lights, sun shadows, AO, occlusion culling, text: the
+// statistics' `effects` say why), then sets up the render path's passes (forward; or G-buffer,
+// the AO passes and lighting) with the shadow pass before and a "gui" pass after when those run.
+// Camera matrices and lights live in one uniform block uploaded once per frame; each draw sends
+// only its model matrices and the indices of the lights that reach its bounds.
 class SceneRenderer {
  public:
   SceneRenderer(const platform::Capabilities& caps, std::string shaderDirectory);

@@ -29,11 +29,11 @@ struct SsaoSettings {
   // at most all of the ambient light (albedo <= 1, ambient factor 1), so AO can change an
   // output channel by at most encode(A) - encode(0), A the frame's ambient light (the kept
   // lights' ambient colours summed, largest channel; the sRGB encode is concave). Auto skips
-  // the AO passes when that bound is below minVisibleSteps 8-bit steps: at the default 1,
+  // the AO passes when that bound is at most skipSteps 8-bit steps: at the default 1,
   // skipping changes no output value by more than the one step where rounding falls. The
   // report's aoskip section measures what skipping changes against the bound, and the time.
   EffectMode mode = EffectMode::Auto;
-  float minVisibleSteps = 1.0f;
+  float skipSteps = 1.0f;
   AoEstimator estimator = AoEstimator::Hemisphere;
   // Hemisphere: kernel points. 4 is the knee of the report's ao section: within 10% of the
   // best mean error against ray-traced AO among settings that do not flicker more than the

@@ -558,17 +558,17 @@ bool SceneReader::renderer(const JsonValue& v, const std::string& path, bool eng
   if (const JsonValue* s = v.find("ssao")) {
     const std::string spath = path + ".ssao";
     if (!section(*s, spath)) return false;
-    checkKeys(*s, spath, {"mode", "min_steps", "estimator", "samples", "slices", "steps", "radius", "bias",
+    checkKeys(*s, spath, {"mode", "skip_steps", "estimator", "samples", "slices", "steps", "radius", "bias",
                           "intensity", "resolution"});
     std::string mode;
     if (!string(*s, "mode", spath, mode) || !autoOnOff(*s, spath, mode, "AO", parseEffectMode, settings_.ssaoMode))
       return false;
-    float minSteps = 1.0f;
-    if (!number(*s, "min_steps", spath, minSteps)) return false;
-    if (s->has("min_steps")) {
-      if (!(minSteps >= 0.0f) || !std::isfinite(minSteps))
-        return fail(s->get("min_steps"), spath + ".min_steps", "8-bit steps: a finite number, 0 or more");
-      settings_.ssaoMinVisibleSteps = minSteps;
+    float skipSteps = 1.0f;
+    if (!number(*s, "skip_steps", spath, skipSteps)) return false;
+    if (s->has("skip_steps")) {
+      if (!(skipSteps >= 0.0f) || !std::isfinite(skipSteps))
+        return fail(s->get("skip_steps"), spath + ".skip_steps", "8-bit steps: a finite number, 0 or more");
+      settings_.ssaoSkipSteps = skipSteps;
     }
     std::string estimatorName;
     AoEstimator estimator = AoEstimator::Hemisphere;
@@ -1259,7 +1259,7 @@ void applySceneFileSettings(const SceneFileSettings& s, EngineOptions& options) 
   if (s.occlusion) options.occlusion = *s.occlusion;
   if (s.occlusionAutoChunks) options.occlusionAutoChunks = *s.occlusionAutoChunks;
   if (s.ssaoMode) options.ssao.mode = *s.ssaoMode;
-  if (s.ssaoMinVisibleSteps) options.ssao.minVisibleSteps = *s.ssaoMinVisibleSteps;
+  if (s.ssaoSkipSteps) options.ssao.skipSteps = *s.ssaoSkipSteps;
   if (s.ssaoEstimator) options.ssao.estimator = *s.ssaoEstimator;
   if (s.ssaoSlices) options.ssao.slices = *s.ssaoSlices;
   if (s.ssaoSteps) options.ssao.steps = *s.ssaoSteps;
@@ -1301,7 +1301,7 @@ std::vector<std::string> applySceneFileSettings(const SceneFileSettings& s, Scen
   if (s.gbufferLayout) late.push_back("renderer.gbuffer");
   if (s.occlusion || s.occlusionAutoChunks) late.push_back("renderer.occlusion");
   if (s.ssaoMode) late.push_back("renderer.ssao.mode");
-  if (s.ssaoMinVisibleSteps) late.push_back("renderer.ssao.min_steps");
+  if (s.ssaoSkipSteps) late.push_back("renderer.ssao.skip_steps");
   if (s.ssaoEstimator) late.push_back("renderer.ssao.estimator");
   if (s.ssaoSlices) late.push_back("renderer.ssao.slices");
   if (s.ssaoSteps) late.push_back("renderer.ssao.steps");

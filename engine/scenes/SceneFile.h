@@ -38,7 +38,7 @@ struct SceneFileSettings {
   std::optional<int> shadowCascades, shadowResolution, shadowFilter;
   std::optional<float> shadowDistance;
   std::optional<EffectMode> ssaoMode;          // renderer.ssao.mode: auto|on|off
-  std::optional<float> ssaoMinVisibleSteps;    // renderer.ssao.min_steps
+  std::optional<float> ssaoSkipSteps;    // renderer.ssao.skip_steps
   std::optional<AoEstimator> ssaoEstimator;
   std::optional<int> ssaoSlices, ssaoSteps;
   std::optional<bool> ssaoHalfResolution;  // renderer.ssao.resolution: "half" or "full"

@@ -230,9 +230,15 @@ test("occlusion culling in WebGL2 hides the chunks behind the street's walls and
       // auto's threshold through create(): above the chunks in view it stays off, at 1 it runs.
       const autoOff = await shoot("forward", "auto", { occlusionAutoChunks: 1000000 });
       const autoOn = await shoot("forward", "auto", { occlusionAutoChunks: 1 });
-      return { out, auto: { off: autoOff.stats, on: autoOn.stats } };
+      // AO through create(): forced off on the ssao path, and auto (the city's ambient is visible).
+      const aoOff = await shoot("ssao", "auto", { ao: "off" });
+      return { out, auto: { off: autoOff.stats, on: autoOn.stats }, aoOff: aoOff.stats };
     }, kScale);
     const auto = result.auto;
+    assert.deepEqual(result.aoOff.effects.ssao, { ran: false, reason: "off (the setting)" });
+    assert.ok(!result.aoOff.passes.includes("ssao"), JSON.stringify(result.aoOff.passes));
+    assert.equal(result.out.ssao.on.stats.effects.ssao.ran, true, result.out.ssao.on.stats.effects.ssao.reason);
+    assert.match(result.out.ssao.on.stats.effects.ssao.reason, /^auto: AO can change an output value by at most/);
     assert.equal(auto.off.occlusion.active, false, JSON.stringify(auto.off.effects?.occlusion));
     assert.equal(auto.on.occlusion.active, true, JSON.stringify(auto.on.effects?.occlusion));
     assert.match(auto.off.effects.occlusion.reason, /< 1000000/);

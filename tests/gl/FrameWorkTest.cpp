@@ -188,7 +188,7 @@ TEST(FrameWork, EveryEffectSaysWhyItRanOrNot) {
   EXPECT_EQ(decisions(normals.stats.lastFrame).at("ssao"), D(false, "the view shows normals, which does not read AO"));
   EXPECT_EQ(decisions(normals.stats.lastFrame).at("shadows"), D(false, "the view shows normals, which is not lit"));
   EXPECT_EQ(decisions(lit.stats.lastFrame).at("ssao"),
-            D(true, "auto: AO can change an output value by at most 124 8-bit steps (ambient light 0.2) >= 1 (half resolution)"));
+            D(true, "auto: AO can change an output value by at most 124 8-bit steps (ambient light 0.2) > 1 (half resolution)"));
 }
 
 TEST(FrameWork, DeferredLightingHasAVariantPerFrameLightCount) {
