@@ -52,6 +52,7 @@ add_library(teardrop_engine STATIC
   assets/Tangents.cpp
   assets/TinyObjImplementation.cpp
   render/PassTimer.cpp
+  render/CapabilitiesJson.cpp
   render/EffectMode.cpp
   render/RenderSettings.cpp
   render/SceneRenderer.cpp

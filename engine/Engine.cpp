@@ -1,5 +1,6 @@
 #include "Engine.h"
 
+#include "render/CapabilitiesJson.h"
 #include "render/Renderer.h"
 #include "scene/Mesh.h"
 
@@ -74,7 +75,7 @@ int Engine::run() {
   stats_.api = platform::apiName(caps.api);
   stats_.renderer = renderPathName(options_.renderPath);
   if (options_.renderPath != RenderPath::Forward) stats_.visMode = visModeName(options_.visMode);
-  stats_.capabilitiesJson = caps.toJson();
+  stats_.capabilitiesJson = capabilitiesJson(caps);
 
   setup();
   auto exitCode = std::make_shared<int>(0);

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "render/CapabilitiesJson.h"
 #include "ConvertCommand.h"
 #include "GenCityCommand.h"
 #include "RenderOptions.h"
@@ -145,7 +146,7 @@ class InfoApp final : public Engine {
   }
 
  protected:
-  void clean() override { std::printf("%s\n", context()->capabilities().toJson().c_str()); }
+  void clean() override { std::printf("%s\n", capabilitiesJson(context()->capabilities()).c_str()); }
 };
 
 }  // namespace

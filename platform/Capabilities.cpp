@@ -174,14 +174,48 @@ Capabilities queryCapabilities(Api api, const std::vector<std::string>& disabled
   return caps;
 }
 
-static std::string escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (static_cast<unsigned char>(c) < 0x20) continue;
-    out += c;
-  }
-  return out;
+const std::vector<LimitEntry>& limitTable() {
+  using L = Capabilities::Limits;
+  static const std::vector<LimitEntry> table = {
+      {"max_texture_size", "texture", &L::maxTextureSize},
+      {"max_renderbuffer_size", "renderbuffer", &L::maxRenderbufferSize},
+      {"max_viewport_width", "viewport width", &L::maxViewportWidth},
+      {"max_viewport_height", "viewport height", &L::maxViewportHeight},
+      {"max_draw_buffers", "draw buffers", &L::maxDrawBuffers},
+      {"max_color_attachments", "colour attachments", &L::maxColorAttachments},
+      {"max_vertex_attribs", "vertex attributes", &L::maxVertexAttribs},
+      {"max_combined_texture_units", "texture units", &L::maxCombinedTextureUnits},
+      {"max_uniform_block_size", "uniform block bytes", &L::maxUniformBlockSize},
+      {"max_uniform_buffer_bindings", "uniform buffer bindings", &L::maxUniformBufferBindings},
+      {"max_samples", "samples", &L::maxSamples},
+  };
+  return table;
+}
+
+const std::vector<FeatureEntry>& featureTable() {
+  using C = Capabilities;
+  static const std::vector<FeatureEntry> table = {
+      {"color_buffer_float", "float colour targets", &C::colorBufferFloat, "yes", "no"},
+      {"color_buffer_half_float", "half-float colour targets", &C::colorBufferHalfFloat, "yes", "no"},
+      {"gpu_timer_query", "gpu timer", &C::gpuTimerQuery, "yes", "no"},
+      {"occlusion_query_conservative", "occlusion queries", &C::occlusionQueryConservative, "conservative", "exact"},
+      {"texture_filter_anisotropic", "anisotropic filtering", &C::textureFilterAnisotropic, "yes", "no"},
+      {"texture_s3tc", "BC1-3 textures", &C::textureS3tc, "yes", "no"},
+      {"texture_s3tc_srgb", "sRGB BC1-3 textures", &C::textureS3tcSrgb, "yes", "no"},
+      {"frame_error_checks", "gl errors checked every frame", &C::frameErrorChecks, "yes", "no"},
+  };
+  return table;
+}
+
+const std::vector<FormatEntry>& formatTable() {
+  using F = Capabilities::Formats;
+  static const std::vector<FormatEntry> table = {
+      {"output_color", "output", &F::outputColor},
+      {"depth", "depth", &F::depth},
+      {"gbuffer_packed", "gbuffer packed", &F::gbufferPacked},
+      {"gbuffer_position", "gbuffer position", &F::gbufferPosition},
+  };
+  return table;
 }
 
 std::string Capabilities::describe() const {
@@ -189,79 +223,23 @@ std::string Capabilities::describe() const {
   o << "teardrop: context " << apiName(api) << " " << versionMajor << "." << versionMinor
     << " | " << version << "\n"
     << "  renderer: " << renderer << " (" << vendor << ")\n"
-    << "  glsl: " << shadingLanguage << "\n"
-    << "  limits: texture " << limits.maxTextureSize << ", renderbuffer "
-    << limits.maxRenderbufferSize << ", draw buffers " << limits.maxDrawBuffers
-    << ", colour attachments " << limits.maxColorAttachments << ", uniform block "
-    << limits.maxUniformBlockSize << " B, samples " << limits.maxSamples << "\n"
-    << "  float colour targets: " << (colorBufferFloat.available ? "yes" : "no") << " ("
-    << colorBufferFloat.reason << ")\n"
-    << "  gpu timer: " << (gpuTimerQuery.available ? "yes" : "no") << " (" << gpuTimerQuery.reason
-    << ")\n"
-    << "  occlusion queries: "
-    << (occlusionQueryConservative.available ? "conservative" : "exact") << " ("
-    << occlusionQueryConservative.reason << ")\n"
-    << "  gl errors checked every frame: " << (frameErrorChecks.available ? "yes" : "no") << " ("
-    << frameErrorChecks.reason << ")\n"
-    << "  formats: output " << formats.outputColor << ", depth " << formats.depth
-    << ", gbuffer packed " << formats.gbufferPacked << ", gbuffer position "
-    << formats.gbufferPosition << "\n"
-    << "  extensions: " << extensions.size();
+    << "  glsl: " << shadingLanguage << "\n  limits:";
+  const char* sep = " ";
+  for (const LimitEntry& l : limitTable()) o << sep << l.label << " " << limits.*l.value, sep = ", ";
+  o << ", anisotropy " << limits.maxTextureAnisotropy << "\n";
+  for (const FeatureEntry& f : featureTable()) {
+    const Feature& v = this->*f.feature;
+    o << "  " << f.label << ": " << (v.available ? f.on : f.off) << " (" << v.reason << ")\n";
+  }
+  o << "  formats:";
+  sep = " ";
+  for (const FormatEntry& f : formatTable()) o << sep << f.label << " " << formats.*f.format, sep = ", ";
+  o << "\n  extensions: " << extensions.size();
   if (!disabledExtensions.empty()) {
     o << " (disabled:";
     for (const auto& d : disabledExtensions) o << " " << d;
     o << ")";
   }
-  return o.str();
-}
-
-std::string Capabilities::toJson() const {
-  std::ostringstream o;
-  auto feature = [&](const char* name, const Feature& f) {
-    o << "\"" << name << "\":{\"available\":" << (f.available ? "true" : "false")
-      << ",\"reason\":\"" << escape(f.reason) << "\"}";
-  };
-  o << "{\"api\":\"" << apiName(api) << "\",\"version\":\"" << escape(version)
-    << "\",\"renderer\":\"" << escape(renderer) << "\",\"vendor\":\"" << escape(vendor)
-    << "\",\"glsl\":\"" << escape(shadingLanguage) << "\",\"limits\":{"
-    << "\"max_texture_size\":" << limits.maxTextureSize
-    << ",\"max_renderbuffer_size\":" << limits.maxRenderbufferSize
-    << ",\"max_draw_buffers\":" << limits.maxDrawBuffers
-    << ",\"max_color_attachments\":" << limits.maxColorAttachments
-    << ",\"max_vertex_attribs\":" << limits.maxVertexAttribs
-    << ",\"max_combined_texture_units\":" << limits.maxCombinedTextureUnits
-    << ",\"max_uniform_block_size\":" << limits.maxUniformBlockSize
-    << ",\"max_samples\":" << limits.maxSamples << "},\"features\":{";
-  feature("color_buffer_float", colorBufferFloat);
-  o << ",";
-  feature("color_buffer_half_float", colorBufferHalfFloat);
-  o << ",";
-  feature("gpu_timer_query", gpuTimerQuery);
-  o << ",";
-  feature("occlusion_query_conservative", occlusionQueryConservative);
-  o << ",";
-  feature("texture_filter_anisotropic", textureFilterAnisotropic);
-  o << ",";
-  feature("texture_s3tc", textureS3tc);
-  o << ",";
-  feature("texture_s3tc_srgb", textureS3tcSrgb);
-  o << ",";
-  feature("frame_error_checks", frameErrorChecks);
-  o << "},\"formats\":{\"output_color\":\"" << formats.outputColor << "\",\"depth\":\""
-    << formats.depth << "\",\"gbuffer_packed\":\"" << formats.gbufferPacked
-    << "\",\"gbuffer_position\":\"" << formats.gbufferPosition << "\"},\"extensions\":[";
-  bool first = true;
-  for (const auto& e : extensions) {
-    o << (first ? "" : ",") << "\"" << escape(e) << "\"";
-    first = false;
-  }
-  o << "],\"disabled_extensions\":[";
-  first = true;
-  for (const auto& e : disabledExtensions) {
-    o << (first ? "" : ",") << "\"" << escape(e) << "\"";
-    first = false;
-  }
-  o << "]}";
   return o.str();
 }
 

@@ -64,9 +64,33 @@ struct Capabilities {
   bool has(const std::string& extension) const;
   bool isEs() const { return platform::isEs(api); }
 
-  std::string describe() const;  // multi-line, for start-up logs
-  std::string toJson() const;    // one JSON object, embedded in frame statistics
+  // Multi-line, for start-up logs: every limit, feature and format of the tables below.
+  // (The JSON form is the engine's: capabilitiesJson() in engine/render/CapabilitiesJson.h.)
+  std::string describe() const;
 };
+
+// The one list of what Capabilities holds, read by describe() and by the JSON writer, so that
+// a limit or feature added here is printed and serialised everywhere.
+struct LimitEntry {
+  const char* key;    // JSON name
+  const char* label;  // start-up log name
+  int Capabilities::Limits::*value;
+};
+struct FeatureEntry {
+  const char* key;
+  const char* label;
+  Capabilities::Feature Capabilities::*feature;
+  const char* on;   // what the log says when available ("yes", "conservative")
+  const char* off;  // ... and when not
+};
+struct FormatEntry {
+  const char* key;
+  const char* label;
+  std::string Capabilities::Formats::*format;
+};
+const std::vector<LimitEntry>& limitTable();
+const std::vector<FeatureEntry>& featureTable();
+const std::vector<FormatEntry>& formatTable();
 
 // Normalises "GL_EXT_foo" and "EXT_foo" to "EXT_foo".
 std::string canonicalExtensionName(std::string name);

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include "render/CapabilitiesJson.h"
 #include "core/ErrorId.h"
 #include "GlTestSupport.h"
 #include "assets/Primitives.h"
@@ -33,12 +34,12 @@ TEST(Context, ReportsTheRequestedApiAndHonoursDisabledExtensions) {
     // Listed as disabled, absent from the extension set.
     EXPECT_NE(std::find(caps.disabledExtensions.begin(), caps.disabledExtensions.end(), name),
               caps.disabledExtensions.end())
-        << name << " in " << caps.toJson();
+        << name << " in " << capabilitiesJson(caps);
     EXPECT_EQ(caps.extensions.count(name), 0u) << name;
   }
   if (std::find(o.disabledExtensions.begin(), o.disabledExtensions.end(),
                 "EXT_color_buffer_float") != o.disabledExtensions.end()) {
-    EXPECT_FALSE(caps.colorBufferFloat.available) << caps.toJson();
+    EXPECT_FALSE(caps.colorBufferFloat.available) << capabilitiesJson(caps);
     EXPECT_NE(caps.formats.gbufferPosition, "RGBA32F");
   }
 }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "render/CapabilitiesJson.h"
 #include "core/JsonReader.h"
 #include "platform/Capabilities.h"
 #include "platform/ContextOptions.h"
@@ -152,7 +153,7 @@ TEST(Capabilities, JsonNamesFormatsAndFeatures) {
   c.renderer = "llvmpipe \"quoted\"";
   c.extensions = {"EXT_color_buffer_float"};
   deriveFeatures(c);
-  const std::string j = c.toJson();
+  const std::string j = capabilitiesJson(c);
   // Read back as JSON, so the test checks fields and values, not substrings of the text.
   JsonValue v;
   std::string error;
@@ -164,6 +165,32 @@ TEST(Capabilities, JsonNamesFormatsAndFeatures) {
   for (const JsonValue& e : v.get("extensions").items()) listed |= e.asString() == "EXT_color_buffer_float";
   EXPECT_TRUE(listed) << j;
   EXPECT_TRUE(v.get("features").get("color_buffer_float").get("available").asBool()) << j;
+}
+
+// One table serves the log and the JSON: every limit, feature and format in it is in both.
+TEST(Capabilities, TheLogAndTheJsonListEveryEntryOfTheTables) {
+  Capabilities c;
+  c.api = Api::GL;
+  c.limits.maxSamples = 4;
+  deriveFeatures(c);
+  const std::string log = c.describe();
+  JsonValue v;
+  std::string error;
+  ASSERT_TRUE(parseJson(capabilitiesJson(c), v, error)) << error;
+  for (const LimitEntry& l : limitTable()) {
+    EXPECT_TRUE(v.get("limits").has(l.key)) << l.key;
+    EXPECT_NE(log.find(std::string(l.label) + " "), std::string::npos) << l.label << "\n" << log;
+  }
+  EXPECT_EQ(v.get("limits").get("max_samples").asNumber(), 4.0);
+  for (const FeatureEntry& f : featureTable()) {
+    EXPECT_TRUE(v.get("features").has(f.key)) << f.key;
+    EXPECT_NE(log.find(std::string("  ") + f.label + ": "), std::string::npos) << f.label << "\n" << log;
+  }
+  for (const FormatEntry& f : formatTable()) {
+    EXPECT_EQ(v.get("formats").get(f.key).asString(), c.formats.*f.format) << f.key;
+    EXPECT_NE(log.find(std::string(f.label) + " " + c.formats.*f.format), std::string::npos) << f.label;
+  }
+  EXPECT_EQ(featureTable().size(), 8u);  // a Feature member added to Capabilities must be added to the table
 }
 
 }  // namespace
