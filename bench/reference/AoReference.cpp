@@ -1,14 +1,13 @@
 #include "AoReference.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <thread>
 
 #include "EmbreeScene.h"
 
 #include "assets/PackedMesh.h"
+#include "render/Drawables.h"
 #include "render/Renderer.h"
 #include "scene/Mesh.h"
 #include "scene/Scene.h"
@@ -17,13 +16,9 @@ namespace td {
 
 TriangleSoup soupFromScene(Scene& scene) {
   TriangleSoup soup;
-  for (const auto& object : scene.objects()) {
-    if (!object->active()) continue;
-    const Mesh* mesh = object->getComponent<Mesh>();
-    const Renderer* renderer = object->getComponent<Renderer>();
-    if (!mesh || !renderer || !mesh->enabled() || !renderer->enabled() || !mesh->data()) continue;
-    const PackedMesh& packed = *mesh->data();
-    const glm::mat4 model = object->transform().worldMatrix();
+  forEachDrawable(scene, [&](GameObject& object, Mesh& mesh, Renderer&) {
+    const PackedMesh& packed = *mesh.data();
+    const glm::mat4 model = object.transform().worldMatrix();
     for (const PackedShape& s : packed.shapes) {
       const uint32_t base = uint32_t(soup.positions.size());
       for (uint32_t v = 0; v < s.vertexCount; ++v) {
@@ -33,7 +28,7 @@ TriangleSoup soupFromScene(Scene& scene) {
       }
       for (uint32_t i = 0; i < s.indexCount; ++i) soup.indices.push_back(base + s.index(i));
     }
-  }
+  });
   return soup;
 }
 
@@ -69,37 +64,29 @@ bool traceAmbientOcclusion(const TriangleSoup& soup, const AoReferenceOptions& o
   const glm::mat4 inverse = glm::inverse(o.viewProjection);
   // Stratified cosine-weighted directions: an n x m grid of cells, one jittered point each.
   const int rows = std::max(1, int(std::sqrt(double(o.rays)))), cols = (o.rays + rows - 1) / rows;
-  std::atomic<int> nextRow{0};
-  auto work = [&] {
-    for (int y; (y = nextRow++) < o.height;) {
-      for (int x = 0; x < o.width; ++x) {
-        glm::vec3 hit, n;
-        if (!scene.primaryHit(inverse, x, y, o.width, o.height, hit, n)) continue;
-        const glm::vec3 p = hit + n * o.offset;
-        const glm::vec3 helper = std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
-        const glm::vec3 t = glm::normalize(glm::cross(helper, n)), bt = glm::cross(n, t);
-        uint32_t state = hash(uint32_t(y) * 0x10000u + uint32_t(x));
-        int occluded = 0, cast = 0;
-        for (int i = 0; i < rows && cast < o.rays; ++i)
-          for (int j = 0; j < cols && cast < o.rays; ++j, ++cast) {
-            // Malley: a uniform point on the disc, lifted to the hemisphere (cosine density).
-            const float u = (float(i) + unit(state)) / float(rows), w = (float(j) + unit(state)) / float(cols);
-            const float r = std::sqrt(u), phi = 6.2831853f * w;
-            const float dx = r * std::cos(phi), dy = r * std::sin(phi), dz = std::sqrt(std::max(0.0f, 1.0f - u));
-            const glm::vec3 d = t * dx + bt * dy + n * dz;
-            occluded += scene.occluded(p, d, o.radius);
-          }
-        const size_t k = size_t(y) * o.width + x;
-        out.ao[k] = 1.0f - float(occluded) / float(cast);
-        out.hit[k] = 1;
-      }
+  forEachRow(o.height, o.threads, [&](int y) {
+    for (int x = 0; x < o.width; ++x) {
+      glm::vec3 hit, n;
+      if (!scene.primaryHit(inverse, x, y, o.width, o.height, hit, n)) continue;
+      const glm::vec3 p = hit + n * o.offset;
+      const glm::vec3 helper = std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+      const glm::vec3 t = glm::normalize(glm::cross(helper, n)), bt = glm::cross(n, t);
+      uint32_t state = hash(uint32_t(y) * 0x10000u + uint32_t(x));
+      int occluded = 0, cast = 0;
+      for (int i = 0; i < rows && cast < o.rays; ++i)
+        for (int j = 0; j < cols && cast < o.rays; ++j, ++cast) {
+          // Malley: a uniform point on the disc, lifted to the hemisphere (cosine density).
+          const float u = (float(i) + unit(state)) / float(rows), w = (float(j) + unit(state)) / float(cols);
+          const float r = std::sqrt(u), phi = 6.2831853f * w;
+          const float dx = r * std::cos(phi), dy = r * std::sin(phi), dz = std::sqrt(std::max(0.0f, 1.0f - u));
+          const glm::vec3 d = t * dx + bt * dy + n * dz;
+          occluded += scene.occluded(p, d, o.radius);
+        }
+      const size_t k = size_t(y) * o.width + x;
+      out.ao[k] = 1.0f - float(occluded) / float(cast);
+      out.hit[k] = 1;
     }
-  };
-  const int threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+  });
   out.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return true;
 }

@@ -1,6 +1,9 @@
 #include "EmbreeScene.h"
 
 #include <algorithm>
+#include <atomic>
+#include <thread>
+#include <vector>
 
 namespace td {
 
@@ -73,6 +76,18 @@ bool EmbreeScene::occluded(const glm::vec3& origin, const glm::vec3& dir, float 
   rtcInitIntersectContext(&context);
   rtcOccluded1(scene_, &context, &ray);
   return ray.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
+}
+
+void forEachRow(int height, int threads, const std::function<void(int y)>& row) {
+  std::atomic<int> next{0};
+  auto work = [&] {
+    for (int y; (y = next++) < height;) row(y);
+  };
+  const int n = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (int i = 1; i < n; ++i) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
 }
 
 }  // namespace td

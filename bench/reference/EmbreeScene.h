@@ -1,6 +1,7 @@
 #pragma once
 // A triangle soup as an Embree scene, for the report's ray-traced references (ambient
 // occlusion, sun visibility): the primary ray through a pixel centre, and occlusion rays.
+#include <functional>
 #include <string>
 
 #include <embree3/rtcore.h>
@@ -30,5 +31,9 @@ class EmbreeScene {
   RTCDevice device_ = nullptr;
   RTCScene scene_ = nullptr;
 };
+
+// Calls row(y) for every y in [0, height) on `threads` threads (0: one per core), each taking
+// the next row from a shared counter: what both references do per pixel row.
+void forEachRow(int height, int threads, const std::function<void(int y)>& row);
 
 }  // namespace td

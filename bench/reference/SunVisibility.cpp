@@ -1,10 +1,8 @@
 #include "SunVisibility.h"
 
 #include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <cmath>
-#include <thread>
 
 #include "EmbreeScene.h"
 
@@ -26,31 +24,24 @@ bool traceSunVisibility(const EmbreeScene& scene, const SunVisibilityOptions& o,
   const float tanRadius = std::tan(std::max(o.angularRadius, 0.0f));
   const glm::vec3 helper = std::abs(sun.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
   const glm::vec3 tx = glm::normalize(glm::cross(helper, sun)), ty = glm::cross(sun, tx);
-  std::atomic<int> nextRow{0};
-  auto work = [&] {
-    for (int y; (y = nextRow++) < o.height;)
-      for (int x = 0; x < o.width; ++x) {
-        glm::vec3 p, n;
-        if (!scene.primaryHit(inverse, x, y, o.width, o.height, p, n)) continue;
-        const size_t k = size_t(y) * o.width + x;
-        out.hit[k] = 1;
-        if (glm::dot(n, sun) <= 0.0f) continue;  // turned away: the surface shadows itself
-        int open = 0;
-        for (int i = 0; i < rays; ++i) {
-          // Vogel's spiral over the disc: even coverage for any count, the same on every run.
-          const float r = rays > 1 ? std::sqrt((float(i) + 0.5f) / float(rays)) * tanRadius : 0.0f;
-          const float phi = 2.39996323f * float(i);
-          const glm::vec3 d = glm::normalize(sun + (tx * std::cos(phi) + ty * std::sin(phi)) * r);
-          open += !scene.occluded(p + n * o.offset, d, 1e30f);
-        }
-        out.visible[k] = float(open) / float(rays);
+  forEachRow(o.height, o.threads, [&](int y) {
+    for (int x = 0; x < o.width; ++x) {
+      glm::vec3 p, n;
+      if (!scene.primaryHit(inverse, x, y, o.width, o.height, p, n)) continue;
+      const size_t k = size_t(y) * o.width + x;
+      out.hit[k] = 1;
+      if (glm::dot(n, sun) <= 0.0f) continue;  // turned away: the surface shadows itself
+      int open = 0;
+      for (int i = 0; i < rays; ++i) {
+        // Vogel's spiral over the disc: even coverage for any count, the same on every run.
+        const float r = rays > 1 ? std::sqrt((float(i) + 0.5f) / float(rays)) * tanRadius : 0.0f;
+        const float phi = 2.39996323f * float(i);
+        const glm::vec3 d = glm::normalize(sun + (tx * std::cos(phi) + ty * std::sin(phi)) * r);
+        open += !scene.occluded(p + n * o.offset, d, 1e30f);
       }
-  };
-  const int threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
-  std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
+      out.visible[k] = float(open) / float(rays);
+    }
+  });
   out.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return true;
 }

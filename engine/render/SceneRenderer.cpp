@@ -9,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "DrawTransforms.h"
+#include "Drawables.h"
 #include "Frustum.h"
 #include "GpuMesh.h"
 #include "Renderer.h"
@@ -79,13 +80,9 @@ SceneRenderer::~SceneRenderer() {
 
 bool SceneRenderer::hasDrawable(Scene& scene) {
   if (!scene.currentCamera()) return false;
-  for (const auto& object : scene.objects()) {
-    if (!object->active()) continue;
-    const Mesh* mesh = object->getComponent<Mesh>();
-    const Renderer* renderer = object->getComponent<Renderer>();
-    if (mesh && renderer && renderer->enabled() && mesh->enabled() && mesh->data()) return true;
-  }
-  return false;
+  bool any = false;
+  forEachDrawable(scene, [&](GameObject&, Mesh&, Renderer&) { any = true; });
+  return any;
 }
 
 void SceneRenderer::clearOutput(Scene& scene, const RenderTarget& target) {
@@ -692,17 +689,14 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
     objects.clear();
     shapes.clear();
     visible.clear();
-    for (const auto& object : scene.objects()) {
-      if (!object->active()) continue;
-      Mesh* mesh = object->getComponent<Mesh>();
-      Renderer* renderer = object->getComponent<Renderer>();
-      if (!mesh || !renderer || !renderer->enabled() || !mesh->enabled() || !mesh->data())
-        continue;
+    forEachDrawable(scene, [&](GameObject& object, Mesh& drawn, Renderer& drawer) {
+      Mesh* mesh = &drawn;
+      Renderer* renderer = &drawer;
       DrawList::Object o{};
       o.gpu = &mesh->gpu(memory_);
       o.packed = mesh->data();
       o.renderer = renderer;
-      o.model = object->transform().worldMatrix();
+      o.model = object.transform().worldMatrix();
       // Inverse-transpose keeps normals perpendicular under non-uniform scale.
       const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(o.model)));
       const PackedMesh& packed = *o.packed;
@@ -749,7 +743,7 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
           shapes.push_back({objects.size(), sh, nearest, first, visible.size() - first});
       }
       objects.push_back(std::move(o));
-    }
+    });
     std::stable_sort(shapes.begin(), shapes.end(),
                      [](const DrawList::Shape& a, const DrawList::Shape& b) { return a.distance2 < b.distance2; });
     cullOccluded(*camera, eye, stats);

@@ -1,11 +1,13 @@
 #include "SunShadows.h"
 
 #include <algorithm>
+#include <array>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
 #include "DrawTransforms.h"
+#include "Drawables.h"
 #include "Frustum.h"
 #include "GpuMesh.h"
 #include "Renderer.h"
@@ -19,18 +21,12 @@ namespace td {
 
 namespace {
 
-// The meshes that cast: active, drawn, and not opted out (Renderer::castShadows).
+// The meshes that cast: drawn, and not opted out (Renderer::castShadows).
 template <typename F>
 void forEachCaster(Scene& scene, F&& f) {
-  for (const auto& object : scene.objects()) {
-    if (!object->active()) continue;
-    Mesh* mesh = object->getComponent<Mesh>();
-    const Renderer* renderer = object->getComponent<Renderer>();
-    if (!mesh || !renderer || !renderer->enabled() || !mesh->enabled() || !mesh->data() ||
-        !renderer->castShadows)
-      continue;
-    f(*mesh, object->transform().worldMatrix());
-  }
+  forEachDrawable(scene, [&](GameObject& object, Mesh& mesh, Renderer& renderer) {
+    if (renderer.castShadows) f(mesh, object.transform().worldMatrix());
+  });
 }
 
 }  // namespace
@@ -47,37 +43,33 @@ bool SunShadows::prepare(Scene& scene, GpuMemory& memory, const Camera& camera,
   const int largest = std::max(16, std::min(kMaxShadowResolution, widest / cascades_));
   resolution_ = std::clamp(settings.resolution, 16, largest);
 
-  Bounds casters;
-  forEachCaster(scene, [&](Mesh& mesh, const glm::mat4& model) {
-    casters.expand(transformBounds(mesh.data()->bounds(), model));
-  });
-  if (casters.empty()) {
-    reason = "no object casts shadows";
-    return false;
-  }
+  // One walk for the casters' bounds and where the receivers in view lie along the view: their
+  // chunks inside the camera's frustum.
   ShadowView view;
   view.cameraWorld = glm::inverse(camera.viewMatrix());
   view.fovYRadians = glm::radians(camera.fieldOfView());
   view.aspect = camera.aspect();
   view.nearPlane = camera.nearPlane();
   view.farPlane = camera.farPlane();
-  // Where the receivers in view lie along it: their chunks inside the camera's frustum.
   const Frustum inView(block.viewProjection);
+  Bounds casters;
   ReceiverDepths receivers;
   bool anyReceiver = false;
-  for (const auto& object : scene.objects()) {
-    const Mesh* mesh = object->getComponent<Mesh>();
-    const Renderer* renderer = object->getComponent<Renderer>();
-    if (!object->active() || !mesh || !renderer || !renderer->enabled() || !mesh->enabled() || !mesh->data() ||
-        !renderer->receiveShadows)
-      continue;
+  forEachDrawable(scene, [&](GameObject& object, Mesh& mesh, Renderer& renderer) {
+    if (!renderer.castShadows && !renderer.receiveShadows) return;
+    const glm::mat4 model = object.transform().worldMatrix();
+    if (renderer.castShadows) casters.expand(transformBounds(mesh.data()->bounds(), model));
+    if (!renderer.receiveShadows) return;
     anyReceiver = true;
-    const glm::mat4 model = object->transform().worldMatrix();
-    for (const PackedShape& shape : mesh->data()->shapes)
+    for (const PackedShape& shape : mesh.data()->shapes)
       for (const MeshChunk& chunk : shape.chunks) {
         const Bounds box = transformBounds(chunk.bounds, model);
         if (inView.mayContain(box)) receivers.add(view, box);
       }
+  });
+  if (casters.empty()) {
+    reason = "no object casts shadows";
+    return false;
   }
   if (receivers.empty()) {
     reason = anyReceiver ? "no object that receives shadows is in view" : "no object receives shadows";
@@ -92,8 +84,12 @@ bool SunShadows::prepare(Scene& scene, GpuMemory& memory, const Camera& camera,
 
   // Per cascade, the casters' chunks its volume may contain; consecutive chunks of a shape
   // join one draw, as in the main pass.
-  std::vector<Frustum> volumes;
-  for (int c = 0; c < cascades_; ++c) volumes.emplace_back(cascade_[c].viewProjection);
+  // A fixed array, no allocation per frame: unused cascades repeat the last one's volume.
+  static_assert(kMaxShadowCascades == 4, "the cascade volumes below are written out for 4");
+  const std::array<Frustum, kMaxShadowCascades> volumes = {
+      Frustum(cascade_[0].viewProjection), Frustum(cascade_[std::min(1, cascades_ - 1)].viewProjection),
+      Frustum(cascade_[std::min(2, cascades_ - 1)].viewProjection),
+      Frustum(cascade_[std::min(3, cascades_ - 1)].viewProjection)};
   forEachCaster(scene, [&](Mesh& mesh, const glm::mat4& model) {
     const PackedMesh& packed = *mesh.data();
     const GpuMesh& gpu = mesh.gpu(memory);
