@@ -240,14 +240,17 @@ struct Pictures {
   test::Capture on, off, ambient;
 };
 
-Pictures render(RenderPath path, const ShadowSettings& settings) {
+Pictures render(RenderPath path, const ShadowSettings& settings, GBufferLayout layout = GBufferLayout::Thesis) {
   Pictures p;
   EngineOptions o = options(path);
   o.shadows = settings;
+  o.gbufferLayout = layout;
+  EngineOptions off = options(path, ShadowMode::Off);
+  off.gbufferLayout = layout;
   p.on = test::runHeadless(o, shadowScene);
-  p.off = test::runHeadless(options(path, ShadowMode::Off), shadowScene);
+  p.off = test::runHeadless(off, shadowScene);
   // The sun's direct light gone, its ambient kept: what a fully shadowed pixel shows.
-  p.ambient = test::runHeadless(options(path, ShadowMode::Off), [](Scene& s) {
+  p.ambient = test::runHeadless(off, [](Scene& s) {
     shadowScene(s);
     for (Light* l : s.lights()) l->diffuse = l->specular = glm::vec3(0.0f);
   });
@@ -255,12 +258,18 @@ Pictures render(RenderPath path, const ShadowSettings& settings) {
   return p;
 }
 
+// Forward, deferred, and deferred with the compact G-buffer, whose positions are rebuilt from
+// 24-bit depth (an error that grows with distance, which the shadow lookup must step over).
 TEST(Shadows, NoAcneOnLitSurfacesAndNoGapAtTheBase) {
   const View view;
   const Samples samples(true, true);
-  for (RenderPath path : {RenderPath::Forward, RenderPath::Deferred}) {
-    SCOPED_TRACE(renderPathName(path));
-    const Pictures p = render(path, ShadowSettings{});
+  const std::pair<RenderPath, GBufferLayout> cases[] = {{RenderPath::Forward, GBufferLayout::Thesis},
+                                                        {RenderPath::Deferred, GBufferLayout::Thesis},
+                                                        {RenderPath::Deferred, GBufferLayout::Compact}};
+  for (const auto& [path, layout] : cases) {
+    SCOPED_TRACE(std::string(renderPathName(path)) + " " + gbufferLayoutName(layout));
+    const Pictures p = render(path, ShadowSettings{}, layout);
+    if (layout == GBufferLayout::Compact) EXPECT_FALSE(hasTarget(p.on.stats.lastFrame, "gbuffer.position"));
     const Check acne = sameAt(samples.lit, p.on.image, p.off.image, view);
     EXPECT_GT(acne.seen, 300);
     EXPECT_EQ(acne.failed, 0) << "acne at " << acne.first;
