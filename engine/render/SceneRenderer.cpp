@@ -349,8 +349,13 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
     if (t.name.rfind("gbuffer.", 0) == 0) stats.gbufferBytesPerPixel += GraphTargets::bytesPerPixel(t.format);
   timer_.beginFrame();
   graph.execute(plan, [&](const std::string& pass, bool begin) {
-    if (begin) timer_.begin(pass);
-    else timer_.end();
+    if (begin) {
+      timer_.begin(pass);
+      targets_.beginPass(graph, pass);
+    } else {
+      targets_.endPass();
+      timer_.end();
+    }
   });
   stats.passTimes = timer_.latest();
   stats.memory = memory_;
@@ -437,13 +442,19 @@ bool SceneRenderer::drawToTarget(const std::string& shader, const std::string& o
   // The output's own size: a scaled target (half-resolution AO) is smaller than the frame.
   int width = target.width, height = target.height;
   targets_.size(output, width, height);
-  drawFullScreen(*program, {fbo, width, height}, inputs);
-  return true;
+  return drawFullScreen(*program, {fbo, width, height}, inputs, error);
 }
 
-void SceneRenderer::drawFullScreen(const Shader& program, const RenderTarget& target,
+bool SceneRenderer::drawFullScreen(const Shader& program, const RenderTarget& target,
                                    const std::vector<std::pair<std::string, std::string>>& inputs,
-                                   const std::function<void()>& setUniforms) {
+                                   std::string& error, const std::function<void()>& setUniforms) {
+  // Every input first: a name the pass did not declare, or the frame does not have, fails
+  // before any state changes.
+  std::vector<unsigned> textures;
+  for (const auto& input : inputs) {
+    textures.push_back(targets_.texture(input.second, error));
+    if (!textures.back()) return false;
+  }
   if (!emptyVao_) glGenVertexArrays(1, &emptyVao_);
   glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
   glViewport(0, 0, target.width, target.height);
@@ -453,7 +464,7 @@ void SceneRenderer::drawFullScreen(const Shader& program, const RenderTarget& ta
   glUseProgram(program.program());
   for (size_t i = 0; i < inputs.size(); ++i) {
     glActiveTexture(GLenum(GL_TEXTURE0 + i));
-    glBindTexture(GL_TEXTURE_2D, targets_.texture(inputs[i].second));
+    glBindTexture(GL_TEXTURE_2D, textures[i]);
     glUniform1i(program.uniform(inputs[i].first), int(i));
   }
   if (setUniforms) setUniforms();
@@ -462,6 +473,7 @@ void SceneRenderer::drawFullScreen(const Shader& program, const RenderTarget& ta
   glBindVertexArray(0);
   glEnable(GL_DEPTH_TEST);
   glUseProgram(0);
+  return true;
 }
 
 bool SceneRenderer::drawLighting(Scene& scene, const RenderTarget& target, bool withAo,
@@ -482,11 +494,10 @@ bool SceneRenderer::drawLighting(Scene& scene, const RenderTarget& target, bool 
   if (sunShadows_) inputs.push_back({"td_shadowMap", "shadow.map"});
   if (withAo)
     inputs.push_back({"td_ao", ssao_.halfResolution ? "ao.upsampled" : ssao_.blur ? "ao.blurred" : "ao.raw"});
-  drawFullScreen(*program, target, inputs, [&] {
+  return drawFullScreen(*program, target, inputs, error, [&] {
     glUniform1i(program->uniform("td_visMode"), int(vis_));
     glUniform3fv(program->uniform("td_background"), 1, glm::value_ptr(scene.background));
   });
-  return true;
 }
 
 void SceneRenderer::cullOccluded(const Camera& camera, const glm::vec3& eye, FrameStats& stats) {
@@ -666,8 +677,10 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
     const int count = frameLights_;
     if (!gbuffer && sunShadows_) {
       // The sun's atlas on a unit of its own, above the materials' and the passes' inputs.
+      const unsigned atlas = targets_.texture("shadow.map", error);
+      if (!atlas) return false;
       glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
-      glBindTexture(GL_TEXTURE_2D, targets_.texture("shadow.map"));
+      glBindTexture(GL_TEXTURE_2D, atlas);
       glActiveTexture(GL_TEXTURE0);
     }
     std::vector<bool> lightUsed(size_t(count), false);

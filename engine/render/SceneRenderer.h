@@ -74,7 +74,7 @@ class SceneRenderer {
   // For tools that decode the G-buffer themselves (the report's gbuffer section): a render
   // graph target's texture as the last frame left it (0 when it has none), and the defines
   // under which a shader reads the G-buffer as it was written (gbuffer_read.glsl).
-  unsigned graphTexture(const std::string& name) const { return targets_.texture(name); }
+  unsigned graphTexture(const std::string& name) const { return targets_.allocated(name); }
   std::vector<std::string> gbufferReadDefines() const { return gbufferDefines(); }
 
  private:
@@ -107,8 +107,9 @@ class SceneRenderer {
                     const std::vector<std::string>& extraDefines = {});
   std::vector<std::string> ssaoDefines() const;  // the SSAO program's sample-count variant
   // One full-screen triangle with `program` into `target`; inputs are (sampler, graph target).
-  void drawFullScreen(const Shader& program, const RenderTarget& target,
-                      const std::vector<std::pair<std::string, std::string>>& inputs,
+  // False with `error` for an input the running pass did not declare or the frame lacks.
+  bool drawFullScreen(const Shader& program, const RenderTarget& target,
+                      const std::vector<std::pair<std::string, std::string>>& inputs, std::string& error,
                       const std::function<void()>& setUniforms = {});
   std::vector<std::string> gbufferDefines() const;
   // The sampler and target that give positions: the position target, or depth when compact.

@@ -8,7 +8,9 @@
 #include "core/ErrorId.h"
 #include "GlTestSupport.h"
 #include "assets/Primitives.h"
+#include "platform/Context.h"
 #include "platform/gl.h"
+#include "render/graph/GraphTargets.h"
 #include "render/Renderer.h"
 #include "scene/Camera.h"
 #include "scene/Light.h"
@@ -314,6 +316,46 @@ TEST(Output, FastSrgbIsWithinOneStepOfExact) {
     for (size_t i = 0; i < a.image.pixels.size(); ++i) differ += a.image.pixels[i] != b.image.pixels[i];
     EXPECT_LE(differ, int(a.image.pixels.size() / 10)) << differ;  // 1.6% of values expected
   }
+}
+
+// The frame graph's targets refuse, while a pass runs, every name that pass did not declare,
+// and every name the frame has not allocated: a misspelled resource is an error naming the pass
+// and the name, never texture 0 bound in silence.
+TEST(FrameWork, APassGetsOnlyTheTargetsItDeclared) {
+  std::string error;
+  const auto context = platform::createContext(test::contextUnderTest(16, 16), error);
+  ASSERT_TRUE(context) << error;
+  GpuMemory memory;
+  GraphTargets targets(memory);
+  RenderGraph g;
+  const auto out = g.importOutput();
+  const auto ao = g.createTexture("ao.raw", {"R8"});
+  const auto blurred = g.createTexture("ao.blurred", {"R8"});
+  g.addPass("ssao", [&](RenderGraph::PassBuilder& b) { b.write(ao); });
+  g.addPass("blur", [&](RenderGraph::PassBuilder& b) {
+    b.read(ao);
+    b.write(blurred);
+  });
+  g.addPass("lighting", [&](RenderGraph::PassBuilder& b) {
+    b.read(blurred);
+    b.write(out);
+  });
+  const auto plan = g.compile();
+  ASSERT_TRUE(plan.ok) << plan.error;
+  ASSERT_TRUE(targets.realize(g, plan, 16, 16, error)) << error;
+  targets.beginPass(g, "blur");
+  EXPECT_NE(targets.texture("ao.raw", error), 0u) << error;
+  EXPECT_NE(targets.framebuffer({"ao.blurred"}, "", error), 0u) << error;
+  EXPECT_EQ(targets.texture("ao.blured", error), 0u);
+  EXPECT_EQ(error, "render graph: pass 'blur' uses 'ao.blured', which it did not declare");
+  targets.endPass();
+  targets.beginPass(g, "lighting");
+  EXPECT_EQ(targets.framebuffer({"ao.raw"}, "", error), 0u);  // allocated, but not lighting's
+  EXPECT_EQ(error, "render graph: pass 'lighting' uses 'ao.raw', which it did not declare");
+  targets.endPass();
+  EXPECT_EQ(targets.texture("shadow.map", error), 0u);
+  EXPECT_EQ(error, "render graph: the frame has no target 'shadow.map'");
+  EXPECT_NE(targets.allocated("ao.raw"), 0u);  // tools reading after the frame
 }
 
 }  // namespace

@@ -91,6 +91,41 @@ TEST(RenderGraph, ReadingWhatNoPassWritesIsAnError) {
   EXPECT_EQ(plan.error, "pass 'lighting' reads 'ao', which no earlier pass writes");
 }
 
+// A handle the graph never made (another graph's, a stale one) and two resources of one name
+// (the passes' work finds targets by name) are refused when the graph is built.
+TEST(RenderGraph, RefusesAnUnknownResourceAndTwoOfOneName) {
+  RenderGraph other;
+  other.importOutput();
+  const auto foreign = other.createTexture("ao", {"R8"});
+  RenderGraph g;
+  const auto out = g.importOutput();
+  g.addPass("lighting", [&](auto& b) {
+    b.read(foreign);
+    b.write(out);
+  });
+  const auto plan = g.compile();
+  EXPECT_FALSE(plan.ok);
+  EXPECT_EQ(plan.error, "pass 'lighting' names resource #1, which this graph does not have");
+  RenderGraph twice;
+  const auto o2 = twice.importOutput();
+  const auto a = twice.createTexture("ao", {"R8"});
+  twice.createTexture("ao", {"R16F"});
+  twice.addPass("ssao", [&](auto& b) { b.write(a); });
+  twice.addPass("lighting", [&](auto& b) {
+    b.read(a);
+    b.write(o2);
+  });
+  const auto p2 = twice.compile();
+  EXPECT_FALSE(p2.ok);
+  EXPECT_EQ(p2.error, "two resources are named 'ao'");
+}
+
+TEST(RenderGraph, APassDeclaresWhatItsWorkMayTouch) {
+  Deferred d(true);
+  EXPECT_EQ(d.g.declaredNames("lighting"), (Names{"gbuffer.packed", "gbuffer.position", "ao.blurred", "output"}));
+  EXPECT_TRUE(d.g.declaredNames("no-such-pass").empty());
+}
+
 TEST(RenderGraph, ExecuteRunsOnlyPlannedPassesInOrder) {
   Deferred d(false);
   std::vector<std::string> ran;

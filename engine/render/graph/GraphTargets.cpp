@@ -1,5 +1,7 @@
 #include "GraphTargets.h"
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "platform/gl.h"
@@ -108,7 +110,27 @@ bool GraphTargets::realize(const RenderGraph& graph, const RenderGraph::Plan& pl
   return glGetError() == GL_NO_ERROR || (error = "allocating render targets failed", false);
 }
 
-unsigned GraphTargets::texture(const std::string& name) const {
+void GraphTargets::beginPass(const RenderGraph& graph, const std::string& pass) {
+  pass_ = pass;
+  declared_ = graph.declaredNames(pass);
+}
+
+void GraphTargets::endPass() {
+  pass_.clear();
+  declared_.clear();
+}
+
+unsigned GraphTargets::texture(const std::string& name, std::string& error) const {
+  if (!pass_.empty() && std::find(declared_.begin(), declared_.end(), name) == declared_.end()) {
+    error = "render graph: pass '" + pass_ + "' uses '" + name + "', which it did not declare";
+    return 0;
+  }
+  const unsigned t = allocated(name);
+  if (!t) error = "render graph: the frame has no target '" + name + "'";
+  return t;
+}
+
+unsigned GraphTargets::allocated(const std::string& name) const {
   auto it = targets_.find(name);
   return it == targets_.end() ? 0 : it->second.texture;
 }
@@ -122,6 +144,14 @@ bool GraphTargets::size(const std::string& name, int& width, int& height) const 
 
 unsigned GraphTargets::framebuffer(const std::vector<std::string>& colors, const std::string& depth,
                                    std::string& error) {
+  // Every name is checked, cached or not: a pass must have declared what it draws into.
+  std::vector<unsigned> colorTextures;
+  for (const auto& c : colors) {
+    colorTextures.push_back(texture(c, error));
+    if (!colorTextures.back()) return 0;
+  }
+  const unsigned depthTexture = depth.empty() ? 0 : texture(depth, error);
+  if (!depth.empty() && !depthTexture) return 0;
   std::string key = depth;
   for (const auto& c : colors) key += "|" + c;
   if (auto it = framebuffers_.find(key); it != framebuffers_.end()) return it->second;
@@ -131,11 +161,11 @@ unsigned GraphTargets::framebuffer(const std::vector<std::string>& colors, const
   std::vector<GLenum> buffers;
   for (size_t i = 0; i < colors.size(); ++i) {
     glFramebufferTexture2D(GL_FRAMEBUFFER, GLenum(GL_COLOR_ATTACHMENT0 + i), GL_TEXTURE_2D,
-                           texture(colors[i]), 0);
+                           colorTextures[i], 0);
     buffers.push_back(GLenum(GL_COLOR_ATTACHMENT0 + i));
   }
   if (!depth.empty())
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, texture(depth), 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depthTexture, 0);
   // Depth only (a shadow map): no colour is drawn or read.
   if (buffers.empty()) buffers.push_back(GL_NONE);
   glDrawBuffers(GLsizei(buffers.size()), buffers.data());

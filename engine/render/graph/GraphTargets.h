@@ -23,7 +23,16 @@ class GraphTargets {
   // format the engine does not know.
   bool realize(const RenderGraph& graph, const RenderGraph::Plan& plan, int width, int height,
                std::string& error);
-  unsigned texture(const std::string& name) const;  // 0 when not allocated
+  // The pass now running, and what it declared: from beginPass until endPass, texture() and
+  // framebuffer() refuse any other name, so a misspelled or undeclared resource is an error
+  // naming the pass and the resource, never a silent texture 0.
+  void beginPass(const RenderGraph& graph, const std::string& pass);
+  void endPass();
+  // The texture of `name`: 0 with `error` when the frame has no such target, or when the
+  // running pass did not declare it.
+  unsigned texture(const std::string& name, std::string& error) const;
+  // For tools that read a target after the frame (no pass running): 0 when not allocated.
+  unsigned allocated(const std::string& name) const;
   // The allocated size of `name` (a scaled target is smaller than the output); false when
   // it is not allocated.
   bool size(const std::string& name, int& width, int& height) const;
@@ -45,6 +54,8 @@ class GraphTargets {
   void release(Target& t);
   void dropFramebuffers();
   GpuMemory& memory_;
+  std::string pass_;                   // the pass running, empty between passes
+  std::vector<std::string> declared_;  // what it declared
   std::map<std::string, Target> targets_;
   std::map<std::string, unsigned> framebuffers_;
 };

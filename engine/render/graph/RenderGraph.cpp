@@ -23,6 +23,23 @@ void RenderGraph::addPass(const std::string& name, const std::function<void(Pass
 
 RenderGraph::Plan RenderGraph::compile() const {
   Plan plan;
+  // What no plan can run with: a handle this graph never made (from another graph, or a
+  // stale one), and two resources of one name (the passes' work finds targets by name).
+  for (const Pass& p : passes_)
+    for (const std::vector<Resource>* list : {&p.reads, &p.writes})
+      for (Resource r : *list)
+        if (r < 0 || size_t(r) >= resources_.size()) {
+          plan.ok = false;
+          plan.error = "pass '" + p.name + "' names resource #" + std::to_string(r) + ", which this graph does not have";
+          return plan;
+        }
+  for (size_t a = 0; a < resources_.size(); ++a)
+    for (size_t b = a + 1; b < resources_.size(); ++b)
+      if (resources_[a].name == resources_[b].name) {
+        plan.ok = false;
+        plan.error = "two resources are named '" + resources_[a].name + "'";
+        return plan;
+      }
   // Walk backwards from the imported outputs: a pass is needed when it writes something a
   // needed pass (or the output) reads. A pass that reads and writes the same resource (a
   // blend onto the output) keeps the earlier writers of that resource needed too.
@@ -61,6 +78,16 @@ RenderGraph::Plan RenderGraph::compile() const {
   for (size_t r = 0; r < resources_.size(); ++r)
     if (touched[r] && !resources_[r].imported) plan.textures.push_back(Resource(r));
   return plan;
+}
+
+std::vector<std::string> RenderGraph::declaredNames(const std::string& pass) const {
+  std::vector<std::string> names;
+  for (const Pass& p : passes_)
+    if (p.name == pass) {
+      for (Resource r : p.reads) names.push_back(resources_[size_t(r)].name);
+      for (Resource r : p.writes) names.push_back(resources_[size_t(r)].name);
+    }
+  return names;
 }
 
 void RenderGraph::execute(const Plan& plan,

@@ -48,13 +48,19 @@ class RenderGraph {
     std::vector<std::string> culledNames; // passes declared but not needed
     std::vector<Resource> textures;       // created textures that must be allocated
     bool ok = true;
-    std::string error;                    // e.g. a pass reading what no pass writes
+    // e.g. a pass reading what no pass writes, a handle the graph never made, two resources
+    // of one name
+    std::string error;
   };
   Plan compile() const;
   // Runs the `run` callbacks of the planned passes, in order; `around` (optional) is told each
   // pass's name before (begin = true) and after it runs, for timing.
   void execute(const Plan& plan,
                const std::function<void(const std::string&, bool begin)>& around = {}) const;
+
+  // The names of the resources pass `pass` declared (reads, then writes); empty for a pass the
+  // graph does not have. What the pass's work may touch (GraphTargets::beginPass).
+  std::vector<std::string> declaredNames(const std::string& pass) const;
 
   const std::string& name(Resource r) const { return resources_[size_t(r)].name; }
   const TextureDesc& desc(Resource r) const { return resources_[size_t(r)].desc; }
