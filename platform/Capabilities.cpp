@@ -106,10 +106,9 @@ void deriveFeatures(Capabilities& caps) {
 
   // RGBA32UI is colour-renderable in every GLES 3.0 context, so packed G-buffer data always
   // has a home; positions need float targets, else the 16-bit fallback.
-  caps.formats.gbufferPosition = caps.colorBufferFloat.available ? "RGBA32F" : "RGBA16F";
-  if (!caps.colorBufferFloat.available && !caps.colorBufferHalfFloat.available) {
-    caps.formats.gbufferPosition = "RGBA32UI";  // floats stored as bits (floatBitsToUint)
-  }
+  // Without even half floats, floats are stored as bits (floatBitsToUint).
+  caps.formats.gbufferPosition =
+      firstRenderable({TextureFormat::RGBA32F, TextureFormat::RGBA16F, TextureFormat::RGBA32UI}, caps);
 }
 
 static int getInt(GLenum e) {
@@ -233,7 +232,7 @@ std::string Capabilities::describe() const {
   }
   o << "  formats:";
   sep = " ";
-  for (const FormatEntry& f : formatTable()) o << sep << f.label << " " << formats.*f.format, sep = ", ";
+  for (const FormatEntry& f : formatTable()) o << sep << f.label << " " << formatName(formats.*f.format), sep = ", ";
   o << "\n  extensions: " << extensions.size();
   if (!disabledExtensions.empty()) {
     o << " (disabled:";

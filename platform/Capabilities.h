@@ -5,6 +5,7 @@
 
 #include "Api.h"
 #include "ContextOptions.h"
+#include "TextureFormat.h"
 
 namespace td::platform {
 
@@ -53,12 +54,13 @@ struct Capabilities {
   // every kErrorCheckInterval frames. TEARDROP_GL_ERROR_CHECKS forces either way.
   Feature frameErrorChecks;
 
-  // Formats chosen for render targets, by spec name (see chooseFormats()).
+  // Formats chosen for render targets (deriveFeatures(), TextureFormat.h's table).
   struct Formats {
-    std::string outputColor = "RGBA8";
-    std::string depth = "DEPTH_COMPONENT24";
-    std::string gbufferPacked = "RGBA32UI";      // renderable in every GLES 3.0 context
-    std::string gbufferPosition = "RGBA32F";     // RGBA16F when float targets are missing
+    TextureFormat outputColor = TextureFormat::RGBA8;
+    TextureFormat depth = TextureFormat::Depth24;
+    TextureFormat gbufferPacked = TextureFormat::RGBA32UI;  // renderable in every GLES 3.0 context
+    // RGBA32F; RGBA16F without float targets; RGBA32UI (float bits) without half floats either.
+    TextureFormat gbufferPosition = TextureFormat::RGBA32F;
   } formats;
 
   bool has(const std::string& extension) const;
@@ -86,7 +88,7 @@ struct FeatureEntry {
 struct FormatEntry {
   const char* key;
   const char* label;
-  std::string Capabilities::Formats::*format;
+  TextureFormat Capabilities::Formats::*format;
 };
 const std::vector<LimitEntry>& limitTable();
 const std::vector<FeatureEntry>& featureTable();

@@ -78,13 +78,10 @@ class EglContext final : public Context {
       return fail("eglMakeCurrent(EGL_NO_SURFACE)");
 
     caps_ = queryCapabilities(o.api, o.disabledExtensions, o.errorChecks);
-    caps_.formats.outputColor = "RGBA8";
+    caps_.formats.outputColor = TextureFormat::RGBA8;
     if (o.floatOutput) {
-      if (caps_.colorBufferFloat.available) {
-        caps_.formats.outputColor = "RGBA32F";
-      } else if (caps_.colorBufferHalfFloat.available) {
-        caps_.formats.outputColor = "RGBA16F";
-      } else {
+      caps_.formats.outputColor = firstRenderable({TextureFormat::RGBA32F, TextureFormat::RGBA16F}, caps_);
+      if (!renderable(caps_.formats.outputColor, caps_)) {
         error = "a float output needs EXT_color_buffer_float or EXT_color_buffer_half_float (" +
                 caps_.colorBufferFloat.reason + "; " + caps_.colorBufferHalfFloat.reason + ")";
         return false;
@@ -94,7 +91,7 @@ class EglContext final : public Context {
     return output_->allocate(o.width, o.height, caps_.formats.outputColor, error);
   }
 
-  bool hasFloatOutput() const override { return output_->colorFormat() != "RGBA8"; }
+  bool hasFloatOutput() const override { return output_->colorFormat() != TextureFormat::RGBA8; }
 
   int width() const override { return output_->width(); }
   int height() const override { return output_->height(); }

@@ -13,17 +13,7 @@ void OffscreenOutput::release() {
   fbo_ = color_ = depth_ = 0;
 }
 
-static GLenum internalFormat(const std::string& f) {
-  if (f == "RGBA32F") return GL_RGBA32F;
-  if (f == "RGBA16F") return GL_RGBA16F;
-  return GL_RGBA8;
-}
-
-static uint64_t bytesPerPixel(const std::string& f) {
-  return f == "RGBA32F" ? 16 : f == "RGBA16F" ? 8 : 4;
-}
-
-bool OffscreenOutput::allocate(int width, int height, const std::string& colorFormat,
+bool OffscreenOutput::allocate(int width, int height, TextureFormat colorFormat,
                                std::string& error) {
   format_ = colorFormat;
   if (width < 0 || height < 0) {
@@ -46,16 +36,16 @@ bool OffscreenOutput::allocate(int width, int height, const std::string& colorFo
   if (width > 0 && height > 0) {
     glGenRenderbuffers(1, &color_);
     glBindRenderbuffer(GL_RENDERBUFFER, color_);
-    glRenderbufferStorage(GL_RENDERBUFFER, internalFormat(format_), width, height);
+    glRenderbufferStorage(GL_RENDERBUFFER, GLenum(formatInfo(format_).internalFormat), width, height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
     glGenRenderbuffers(1, &depth_);
     glBindRenderbuffer(GL_RENDERBUFFER, depth_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glRenderbufferStorage(GL_RENDERBUFFER, GLenum(formatInfo(TextureFormat::Depth24).internalFormat), width, height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
       error = "offscreen output " + std::to_string(width) + "x" + std::to_string(height) + " " +
-              format_ + " is incomplete (status " + std::to_string(status) + ")";
+              formatName(format_) + " is incomplete (status " + std::to_string(status) + ")";
       return false;
     }
   }
@@ -65,8 +55,9 @@ bool OffscreenOutput::allocate(int width, int height, const std::string& colorFo
 
 std::vector<OwnedTarget> OffscreenOutput::targets() const {
   const uint64_t pixels = static_cast<uint64_t>(width_) * static_cast<uint64_t>(height_);
-  return {{"output_color", format_, width_, height_, pixels * bytesPerPixel(format_)},
-          {"output_depth", "DEPTH_COMPONENT24", width_, height_, pixels * 4}};
+  const TextureFormatInfo& depth = formatInfo(TextureFormat::Depth24);
+  return {{"output_color", formatName(format_), width_, height_, pixels * uint64_t(formatInfo(format_).bytes)},
+          {"output_depth", depth.name, width_, height_, pixels * uint64_t(depth.bytes)}};
 }
 
 }  // namespace td::platform

@@ -2,6 +2,7 @@
 #include <string>
 
 #include "Context.h"
+#include "TextureFormat.h"
 
 namespace td::platform {
 
@@ -10,12 +11,12 @@ namespace td::platform {
 class OffscreenOutput {
  public:
   ~OffscreenOutput();
-  // `colorFormat`: "RGBA8", "RGBA16F" or "RGBA32F" (the caller checked it is renderable).
-  bool allocate(int width, int height, const std::string& colorFormat, std::string& error);
+  // `colorFormat`: RGBA8, RGBA16F or RGBA32F (the caller checked it is renderable).
+  bool allocate(int width, int height, TextureFormat colorFormat, std::string& error);
   bool allocate(int width, int height, std::string& error) {
     return allocate(width, height, format_, error);
   }
-  const std::string& colorFormat() const { return format_; }
+  TextureFormat colorFormat() const { return format_; }
   unsigned framebuffer() const { return fbo_; }
   int width() const { return width_; }
   int height() const { return height_; }
@@ -25,7 +26,7 @@ class OffscreenOutput {
   void release();
   unsigned fbo_ = 0, color_ = 0, depth_ = 0;
   int width_ = 0, height_ = 0;
-  std::string format_ = "RGBA8";
+  TextureFormat format_ = TextureFormat::RGBA8;
 };
 
 }  // namespace td::platform

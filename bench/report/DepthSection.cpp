@@ -242,7 +242,7 @@ bool measurePairs(const RunSettings& run, const DepthMode& mode, const Setup& se
   View view;
   job.build = [&](Engine& e, std::string&) {
     strips = buildStrips(e, setup, view);
-    depthFormat = e.context()->capabilities().formats.depth;
+    depthFormat = platform::formatName(e.context()->capabilities().formats.depth);
     return true;
   };
   if (!renderJob(run, job, frames, res, error)) return false;

@@ -17,7 +17,7 @@ std::string capabilitiesJson(const platform::Capabilities& caps) {
     j.key(f.key).beginObject().field("available", v.available).field("reason", v.reason).endObject();
   }
   j.endObject().key("formats").beginObject();
-  for (const platform::FormatEntry& f : platform::formatTable()) j.field(f.key, caps.formats.*f.format);
+  for (const platform::FormatEntry& f : platform::formatTable()) j.field(f.key, platform::formatName(caps.formats.*f.format));
   j.endObject().key("extensions").beginArray();
   for (const std::string& e : caps.extensions) j.value(e);
   j.endArray().key("disabled_extensions").beginArray();

@@ -205,9 +205,10 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
     const bool readsAo = ssaoPath && (vis_ == VisMode::Ao || (vis_ == VisMode::Lit && aoDecision(aoReason_)));
     aoRuns = readsAo;
     if (readsAo) {
-      const bool halfAo = ssao_.halfFloatTarget &&
-                          (caps_.colorBufferHalfFloat.available || caps_.colorBufferFloat.available);
-      const std::string aoFormat = halfAo ? "R16F" : "R8";
+      // R16F where asked for and renderable (TextureFormat's table), else R8.
+      const platform::TextureFormat aoFormat =
+          ssao_.halfFloatTarget ? platform::firstRenderable({platform::TextureFormat::R16F, platform::TextureFormat::R8}, caps_)
+                                : platform::TextureFormat::R8;
       const bool halfSize = ssao_.halfResolution;
       const float aoScale = halfSize ? 0.5f : 1.0f;
       const auto aoRaw = graph.createTexture("ao.raw", {aoFormat, aoScale});
@@ -345,8 +346,8 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
   stats.culledPasses = plan.culledNames;
   if (!targets_.realize(graph, plan, target.width, target.height, error)) return false;
   stats.renderTargets = targets_.stats();
-  for (const auto& t : stats.renderTargets)
-    if (t.name.rfind("gbuffer.", 0) == 0) stats.gbufferBytesPerPixel += GraphTargets::bytesPerPixel(t.format);
+  for (RenderGraph::Resource r : plan.textures)
+    if (graph.name(r).rfind("gbuffer.", 0) == 0) stats.gbufferBytesPerPixel += GraphTargets::bytesPerPixel(graph.desc(r).format);
   timer_.beginFrame();
   graph.execute(plan, [&](const std::string& pass, bool begin) {
     if (begin) {
@@ -408,7 +409,7 @@ bool SceneRenderer::drawGBuffer(Scene& scene, const RenderTarget& target, FrameS
 
 std::vector<std::string> SceneRenderer::gbufferDefines() const {
   if (layout_ == GBufferLayout::Compact) return {"TD_GBUFFER_COMPACT"};
-  if (caps_.formats.gbufferPosition == "RGBA32UI") return {"TD_GBUFFER_POSITION_BITS"};
+  if (caps_.formats.gbufferPosition == platform::TextureFormat::RGBA32UI) return {"TD_GBUFFER_POSITION_BITS"};
   return {};
 }
 
@@ -626,7 +627,7 @@ std::vector<std::string> SceneRenderer::shadowDefines(bool fromGBuffer) const {
   std::vector<std::string> d{"TD_SHADOWS", "TD_SHADOW_FILTER=" + std::to_string(shadowFilter())};
   // Half-float G-buffer positions (the fallback where 32-bit float targets do not render):
   // 11 bits of mantissa, so a relative error of 2^-11 the shadow lookup must step over.
-  if (fromGBuffer && layout_ == GBufferLayout::Thesis && caps_.formats.gbufferPosition == "RGBA16F")
+  if (fromGBuffer && layout_ == GBufferLayout::Thesis && caps_.formats.gbufferPosition == platform::TextureFormat::RGBA16F)
     d.push_back("TD_SHADOW_POSITION_ERROR=0.00048828125");
   return d;
 }
@@ -658,7 +659,7 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
     const GLuint noPositionBits[4] = {0, 0, 0, 0xbf800000u};  // -1.0f as bits
     glClearBufferuiv(GL_COLOR, 0, zeros);
     if (layout_ == GBufferLayout::Compact) {
-    } else if (caps_.formats.gbufferPosition == "RGBA32UI") {
+    } else if (caps_.formats.gbufferPosition == platform::TextureFormat::RGBA32UI) {
       glClearBufferuiv(GL_COLOR, 1, noPositionBits);
     } else {
       glClearBufferfv(GL_COLOR, 1, noPosition);

@@ -329,8 +329,8 @@ TEST(FrameWork, APassGetsOnlyTheTargetsItDeclared) {
   GraphTargets targets(memory);
   RenderGraph g;
   const auto out = g.importOutput();
-  const auto ao = g.createTexture("ao.raw", {"R8"});
-  const auto blurred = g.createTexture("ao.blurred", {"R8"});
+  const auto ao = g.createTexture("ao.raw", {platform::TextureFormat::R8});
+  const auto blurred = g.createTexture("ao.blurred", {platform::TextureFormat::R8});
   g.addPass("ssao", [&](RenderGraph::PassBuilder& b) { b.write(ao); });
   g.addPass("blur", [&](RenderGraph::PassBuilder& b) {
     b.read(ao);

@@ -40,7 +40,7 @@ TEST(Context, ReportsTheRequestedApiAndHonoursDisabledExtensions) {
   if (std::find(o.disabledExtensions.begin(), o.disabledExtensions.end(),
                 "EXT_color_buffer_float") != o.disabledExtensions.end()) {
     EXPECT_FALSE(caps.colorBufferFloat.available) << capabilitiesJson(caps);
-    EXPECT_NE(caps.formats.gbufferPosition, "RGBA32F");
+    EXPECT_NE(caps.formats.gbufferPosition, platform::TextureFormat::RGBA32F);
   }
 }
 

@@ -1,5 +1,7 @@
 #include <cstdlib>
 
+#include <set>
+
 #include <gtest/gtest.h>
 
 #include "render/CapabilitiesJson.h"
@@ -112,27 +114,27 @@ TEST(Capabilities, FloatTargetsAreCoreOnDesktopAndAnExtensionOnEs) {
   gl.api = Api::GL;
   deriveFeatures(gl);
   EXPECT_TRUE(gl.colorBufferFloat.available);
-  EXPECT_EQ(gl.formats.gbufferPosition, "RGBA32F");
+  EXPECT_EQ(gl.formats.gbufferPosition, TextureFormat::RGBA32F);
   EXPECT_TRUE(gl.gpuTimerQuery.available);
 
   Capabilities es;
   es.api = Api::GLES;
   deriveFeatures(es);
   EXPECT_FALSE(es.colorBufferFloat.available);
-  EXPECT_EQ(es.formats.gbufferPosition, "RGBA32UI");  // not even half floats
-  EXPECT_EQ(es.formats.gbufferPacked, "RGBA32UI");
+  EXPECT_EQ(es.formats.gbufferPosition, TextureFormat::RGBA32UI);  // not even half floats
+  EXPECT_EQ(es.formats.gbufferPacked, TextureFormat::RGBA32UI);
   EXPECT_FALSE(es.gpuTimerQuery.available);
 
   es.extensions = {"EXT_color_buffer_half_float"};
   deriveFeatures(es);
-  EXPECT_EQ(es.formats.gbufferPosition, "RGBA16F");
+  EXPECT_EQ(es.formats.gbufferPosition, TextureFormat::RGBA16F);
 
   Capabilities web;
   web.api = Api::WebGL2;
   web.extensions = {"EXT_color_buffer_float", "EXT_disjoint_timer_query_webgl2"};
   deriveFeatures(web);
   EXPECT_TRUE(web.colorBufferFloat.available);
-  EXPECT_EQ(web.formats.gbufferPosition, "RGBA32F");
+  EXPECT_EQ(web.formats.gbufferPosition, TextureFormat::RGBA32F);
   EXPECT_TRUE(web.gpuTimerQuery.available);
 }
 
@@ -144,7 +146,7 @@ TEST(Capabilities, DisablingColorBufferFloatForcesTheFallbackEverywhere) {
   deriveFeatures(gl);
   EXPECT_FALSE(gl.colorBufferFloat.available);
   EXPECT_NE(gl.colorBufferFloat.reason.find("disabled"), std::string::npos);
-  EXPECT_NE(gl.formats.gbufferPosition, "RGBA32F");
+  EXPECT_NE(gl.formats.gbufferPosition, TextureFormat::RGBA32F);
 }
 
 TEST(Capabilities, JsonNamesFormatsAndFeatures) {
@@ -187,10 +189,39 @@ TEST(Capabilities, TheLogAndTheJsonListEveryEntryOfTheTables) {
     EXPECT_NE(log.find(std::string("  ") + f.label + ": "), std::string::npos) << f.label << "\n" << log;
   }
   for (const FormatEntry& f : formatTable()) {
-    EXPECT_EQ(v.get("formats").get(f.key).asString(), c.formats.*f.format) << f.key;
-    EXPECT_NE(log.find(std::string(f.label) + " " + c.formats.*f.format), std::string::npos) << f.label;
+    EXPECT_EQ(v.get("formats").get(f.key).asString(), formatName(c.formats.*f.format)) << f.key;
+    EXPECT_NE(log.find(std::string(f.label) + " " + formatName(c.formats.*f.format)), std::string::npos) << f.label;
   }
   EXPECT_EQ(featureTable().size(), 8u);  // a Feature member added to Capabilities must be added to the table
+}
+
+// One table of render-target formats: every format has its own row and name, and the fallback
+// chains pick by what the context renders.
+TEST(TextureFormats, EveryFormatHasItsRowAndTheFallbacksFollowTheContext) {
+  std::set<std::string> names;
+  for (TextureFormat f : {TextureFormat::RGBA8, TextureFormat::R8, TextureFormat::R16F, TextureFormat::RGBA16F,
+                          TextureFormat::RGBA32F, TextureFormat::RGBA32UI, TextureFormat::Depth24}) {
+    EXPECT_EQ(formatInfo(f).format, f) << formatName(f);
+    EXPECT_GT(formatInfo(f).bytes, 0) << formatName(f);
+    names.insert(formatName(f));
+  }
+  EXPECT_EQ(names.size(), 7u);
+  EXPECT_STREQ(formatName(TextureFormat::Depth24), "DEPTH_COMPONENT24");
+  EXPECT_TRUE(formatInfo(TextureFormat::Depth24).depth);
+  Capabilities none;  // GLES without float or half-float targets
+  none.api = Api::GLES;
+  deriveFeatures(none);
+  EXPECT_FALSE(renderable(TextureFormat::R16F, none));
+  EXPECT_TRUE(renderable(TextureFormat::RGBA32UI, none));
+  EXPECT_EQ(firstRenderable({TextureFormat::R16F, TextureFormat::R8}, none), TextureFormat::R8);
+  Capabilities half = none;
+  half.colorBufferHalfFloat = {true, "test"};
+  EXPECT_EQ(firstRenderable({TextureFormat::RGBA32F, TextureFormat::RGBA16F, TextureFormat::RGBA32UI}, half),
+            TextureFormat::RGBA16F);
+  Capabilities gl;
+  gl.api = Api::GL;
+  deriveFeatures(gl);
+  EXPECT_EQ(firstRenderable({TextureFormat::R16F, TextureFormat::R8}, gl), TextureFormat::R16F);
 }
 
 }  // namespace

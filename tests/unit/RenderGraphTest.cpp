@@ -25,11 +25,11 @@ struct Deferred {
   RenderGraph::Resource out, packed, position, depth, ao, aoBlurred;
   explicit Deferred(bool lightingReadsAo) {
     out = g.importOutput();
-    packed = g.createTexture("gbuffer.packed", {"RGBA32UI"});
-    position = g.createTexture("gbuffer.position", {"RGBA32F"});
-    depth = g.createTexture("gbuffer.depth", {"DEPTH_COMPONENT24"});
-    ao = g.createTexture("ao", {"R8", 1.0f});
-    aoBlurred = g.createTexture("ao.blurred", {"R8"});
+    packed = g.createTexture("gbuffer.packed", {platform::TextureFormat::RGBA32UI});
+    position = g.createTexture("gbuffer.position", {platform::TextureFormat::RGBA32F});
+    depth = g.createTexture("gbuffer.depth", {platform::TextureFormat::Depth24});
+    ao = g.createTexture("ao", {platform::TextureFormat::R8, 1.0f});
+    aoBlurred = g.createTexture("ao.blurred", {platform::TextureFormat::R8});
     g.addPass("gbuffer", [&](auto& b) {
       b.write(packed);
       b.write(position);
@@ -81,7 +81,7 @@ TEST(RenderGraph, UnreadPassesAndTheirTargetsAreCulled) {
 TEST(RenderGraph, ReadingWhatNoPassWritesIsAnError) {
   RenderGraph g;
   const auto out = g.importOutput();
-  const auto ao = g.createTexture("ao", {"R8"});
+  const auto ao = g.createTexture("ao", {platform::TextureFormat::R8});
   g.addPass("lighting", [&](auto& b) {
     b.read(ao);
     b.write(out);
@@ -96,7 +96,7 @@ TEST(RenderGraph, ReadingWhatNoPassWritesIsAnError) {
 TEST(RenderGraph, RefusesAnUnknownResourceAndTwoOfOneName) {
   RenderGraph other;
   other.importOutput();
-  const auto foreign = other.createTexture("ao", {"R8"});
+  const auto foreign = other.createTexture("ao", {platform::TextureFormat::R8});
   RenderGraph g;
   const auto out = g.importOutput();
   g.addPass("lighting", [&](auto& b) {
@@ -108,8 +108,8 @@ TEST(RenderGraph, RefusesAnUnknownResourceAndTwoOfOneName) {
   EXPECT_EQ(plan.error, "pass 'lighting' names resource #1, which this graph does not have");
   RenderGraph twice;
   const auto o2 = twice.importOutput();
-  const auto a = twice.createTexture("ao", {"R8"});
-  twice.createTexture("ao", {"R16F"});
+  const auto a = twice.createTexture("ao", {platform::TextureFormat::R8});
+  twice.createTexture("ao", {platform::TextureFormat::R16F});
   twice.addPass("ssao", [&](auto& b) { b.write(a); });
   twice.addPass("lighting", [&](auto& b) {
     b.read(a);
@@ -131,7 +131,7 @@ TEST(RenderGraph, ExecuteRunsOnlyPlannedPassesInOrder) {
   std::vector<std::string> ran;
   RenderGraph g;
   const auto out = g.importOutput();
-  const auto tmp = g.createTexture("tmp", {"RGBA8"});
+  const auto tmp = g.createTexture("tmp", {platform::TextureFormat::RGBA8});
   g.addPass("unused", [&](auto& b) { b.write(tmp); }, [&] { ran.push_back("unused"); });
   g.addPass("a", [&](auto& b) { b.write(out); }, [&] { ran.push_back("a"); });
   g.addPass("b", [&](auto& b) {

@@ -8,30 +8,7 @@
 
 namespace td {
 
-namespace {
-struct FormatInfo {
-  GLenum internal, format, type;
-  int bytes;
-  bool depth;
-};
-
-bool formatInfo(const std::string& f, FormatInfo& out) {
-  if (f == "RGBA8") out = {GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, 4, false};
-  else if (f == "RGBA32UI") out = {GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT, 16, false};
-  else if (f == "RGBA32F") out = {GL_RGBA32F, GL_RGBA, GL_FLOAT, 16, false};
-  else if (f == "RGBA16F") out = {GL_RGBA16F, GL_RGBA, GL_HALF_FLOAT, 8, false};
-  else if (f == "R8") out = {GL_R8, GL_RED, GL_UNSIGNED_BYTE, 1, false};
-  else if (f == "R16F") out = {GL_R16F, GL_RED, GL_HALF_FLOAT, 2, false};
-  else if (f == "DEPTH_COMPONENT24") out = {GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, 4, true};
-  else return false;
-  return true;
-}
-}  // namespace
-
-int GraphTargets::bytesPerPixel(const std::string& format) {
-  FormatInfo f{};
-  return formatInfo(format, f) ? f.bytes : 0;
-}
+int GraphTargets::bytesPerPixel(platform::TextureFormat format) { return platform::formatInfo(format).bytes; }
 
 GraphTargets::~GraphTargets() {
   dropFramebuffers();
@@ -56,13 +33,9 @@ bool GraphTargets::realize(const RenderGraph& graph, const RenderGraph::Plan& pl
   for (RenderGraph::Resource r : plan.textures) {
     const std::string& name = graph.name(r);
     const RenderGraph::TextureDesc& d = graph.desc(r);
-    FormatInfo f{};
-    if (!formatInfo(d.format, f)) {
-      error = "render target '" + name + "': unknown format " + d.format;
-      return false;
-    }
+    const platform::TextureFormatInfo& f = platform::formatInfo(d.format);
     if (d.compare && !f.depth) {
-      error = "render target '" + name + "': comparison sampling needs a depth format, not " + d.format;
+      error = std::string("render target '") + name + "': comparison sampling needs a depth format, not " + f.name;
       return false;
     }
     // Sizes follow the output (never a hard-coded resolution), unless the target has its own.
@@ -80,7 +53,7 @@ bool GraphTargets::realize(const RenderGraph& graph, const RenderGraph::Plan& pl
     t.compare = d.compare;
     glGenTextures(1, &t.texture);
     glBindTexture(GL_TEXTURE_2D, t.texture);
-    glTexImage2D(GL_TEXTURE_2D, 0, GLint(f.internal), w, h, 0, f.format, f.type, nullptr);
+    glTexImage2D(GL_TEXTURE_2D, 0, GLint(f.internalFormat), w, h, 0, f.pixelFormat, f.type, nullptr);
     // Read with texelFetch or as exact texels: no filtering (integer and 32-bit float targets
     // are not filterable on GLES anyway). Comparison reads filter the 2x2 results instead.
     const GLint filter = d.compare ? GL_LINEAR : GL_NEAREST;
@@ -182,7 +155,8 @@ unsigned GraphTargets::framebuffer(const std::vector<std::string>& colors, const
 
 std::vector<RenderTargetStat> GraphTargets::stats() const {
   std::vector<RenderTargetStat> out;
-  for (const auto& [name, t] : targets_) out.push_back({name, t.format, t.width, t.height, t.bytes});
+  for (const auto& [name, t] : targets_)
+    out.push_back({name, platform::formatName(t.format), t.width, t.height, t.bytes});
   return out;
 }
 

@@ -41,11 +41,11 @@ class GraphTargets {
                        std::string& error);
   std::vector<RenderTargetStat> stats() const;
 
-  static int bytesPerPixel(const std::string& format);
+  static int bytesPerPixel(platform::TextureFormat format);
 
  private:
   struct Target {
-    std::string format;
+    platform::TextureFormat format = platform::TextureFormat::RGBA8;
     int width = 0, height = 0;
     bool compare = false;
     unsigned texture = 0;

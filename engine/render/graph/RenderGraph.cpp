@@ -5,7 +5,7 @@
 namespace td {
 
 RenderGraph::Resource RenderGraph::importOutput(const std::string& name) {
-  resources_.push_back({name, {"output", 1.0f}, true});
+  resources_.push_back({name, {platform::TextureFormat::RGBA8, 1.0f}, true});
   return Resource(resources_.size() - 1);
 }
 

@@ -3,6 +3,8 @@
 #include <string>
 #include <vector>
 
+#include "platform/TextureFormat.h"
+
 namespace td {
 
 // A frame as a graph of passes over named resources (STYLE: "a render graph"). Passes declare
@@ -16,10 +18,10 @@ class RenderGraph {
  public:
   using Resource = int;
 
-  // A target the graph may allocate: its format by spec name ("RGBA8", "RGBA32UI", ...),
-  // and its size relative to the output (1 = full resolution, 0.5 = half).
+  // A target the graph may allocate: its format, and its size relative to the output (1 = full
+  // resolution, 0.5 = half). The graph only records it (no GL here); GraphTargets allocates.
   struct TextureDesc {
-    std::string format;
+    platform::TextureFormat format = platform::TextureFormat::RGBA8;
     float scale = 1.0f;
     // A size of its own instead (both > 0): a shadow map's texels do not follow the output.
     int width = 0, height = 0;
