@@ -22,7 +22,7 @@ struct EngineOptions {
   RenderPath renderPath = RenderPath::Forward;
   VisMode visMode = VisMode::Lit;  // deferred only
   SsaoSettings ssao;               // ssao only
-  GBufferLayout gbufferLayout = GBufferLayout::Thesis;
+  GBufferLayout gbufferLayout = GBufferLayout::Wide;
   // The sRGB encode of 8-bit outputs: a fit within 0.25/255 of the curve (default), or the
   // exact pow() (--srgb exact). docs/srgb.md has the error and the cost.
   bool exactSrgb = false;
@@ -51,7 +51,7 @@ struct EngineOptions {
 };
 
 // The application: subclass it, build the scene in setup(), animate in update(), release in
-// clean(). run() is the Template Method that calls them (thesis 3.1.1):
+// clean(). run() is the Template Method that calls them:
 //   create context -> setup() -> every frame { scripts, update(), render, present } -> clean()
 class Engine {
  public:
@@ -150,7 +150,7 @@ int runApp(std::unique_ptr<Engine> app, int argc, char** argv);
 
 }  // namespace td
 
-// Declares main() for an Engine subclass (the thesis' DECLARE_MAIN).
+// Declares main() for an Engine subclass.
 #define TEARDROP_MAIN(AppType)                                        \
   int main(int argc, char** argv) {                                   \
     return ::td::runApp(std::make_unique<AppType>(), argc, argv);     \

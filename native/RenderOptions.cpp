@@ -133,7 +133,7 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
     } else if (flag == "--gbuffer") {
       if (!next()) return false;
       if (!parseGBufferLayout(value, o.engine.gbufferLayout)) {
-        error = "--gbuffer " + value + ": expected thesis or compact";
+        error = "--gbuffer " + value + ": expected wide or compact";
         return false;
       }
     } else if (flag == "--ao-samples") {

@@ -127,7 +127,7 @@ int usage(FILE* to) {
       "         --vis lit|normals|positions|albedo|material|ao  --ao-samples N  --ao-radius R  --ao-intensity I\n"
       "         --ao auto|on|off (auto: where AO can change the picture by more than S steps)  --ao-skip-steps S\n"
       "         --ao-estimator hemisphere|horizon  --ao-slices N  --ao-steps N (horizon)  --ao-resolution full|half\n"
-      "         --gbuffer thesis|compact  --srgb fast|exact (8-bit output encode)\n"
+      "         --gbuffer wide|compact  --srgb fast|exact (8-bit output encode)\n"
       "         --occlusion auto|on|off (skip chunks hidden behind nearer ones)\n"
       "         --occlusion-auto-chunks N (auto: on from N chunks in view)\n"
       "         --shadows auto|on|off (sun shadows)  --shadow-cascades N  --shadow-resolution N\n"

@@ -1,4 +1,4 @@
-// Basic shader (thesis 4.2, codes 2 and 3): a flat colour, or a texture modulated by it.
+// Basic shader: a flat colour, or a texture modulated by it.
 #include "common.glsl"
 #include "gbuffer.glsl"
 

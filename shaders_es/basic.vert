@@ -1,4 +1,4 @@
-// Basic shader (thesis 4.2, code 1): position to clip space, UV passed through.
+// Basic shader: position to clip space, UV passed through.
 #include "frame.glsl"
 
 layout(location = 0) in vec3 a_position;

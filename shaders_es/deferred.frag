@@ -1,4 +1,4 @@
-// Deferred lighting (thesis 2.4.1, MainDeferredRenderer's second pass): reads the G-buffer at
+// Deferred lighting: reads the G-buffer at
 // this pixel and shades it with every light of the frame, or shows one of its channels. With
 // TD_SSAO the ambient light is multiplied by the (blurred) ambient occlusion.
 #include "common.glsl"

@@ -1,5 +1,5 @@
 // Fragment outputs of every material shader. Forward: one sRGB (or linear) colour. Deferred
-// (TD_GBUFFER): the surface goes to the G-buffer instead, in the thesis' packed layout:
+// (TD_GBUFFER): the surface goes to the G-buffer instead, in the packed layout:
 //   packed.x = half(albedo.r, albedo.g)     packed.y = half(albedo.b, normal.x)
 //   packed.z = half(normal.y, normal.z)     packed.w = model (| no-shadows bit) | specular << 8 | emissive565 << 16
 //   position = (world xyz, shininess), RGBA32F or RGBA16F; RGBA32UI as raw float bits

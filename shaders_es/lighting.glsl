@@ -1,4 +1,4 @@
-// Blinn-Phong over the lights that reach this object (thesis 2.3.1): per light an ambient,
+// Blinn-Phong over the lights that reach this object: per light an ambient,
 // a diffuse and a specular term. Point lights fade smoothly to exactly 0 at their range.
 #include "frame.glsl"
 

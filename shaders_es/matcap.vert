@@ -1,4 +1,4 @@
-// Spherical environment mapping (thesis 4.2, code 7): view-space position and normal; the
+// Spherical environment mapping: view-space position and normal; the
 // lookup itself is per fragment, which keeps the reflection smooth on coarse meshes.
 #include "frame.glsl"
 

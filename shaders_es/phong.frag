@@ -1,7 +1,7 @@
-// Phong shader (thesis 2.3.1 and 4.2, codes 5 and 6) with its variants:
-//   TD_DIFFUSE_MAP  the diffuse albedo comes from a texture (thesis "Phong V2");
-//   TD_NORMAL_MAP   a tangent-space normal map perturbs the normal (thesis 2.4.3);
-//   TD_RIM          adds rim lighting (thesis 2.3.2); the rim shader defines it.
+// Phong shader with its variants:
+//   TD_DIFFUSE_MAP  the diffuse albedo comes from a texture;
+//   TD_NORMAL_MAP   a tangent-space normal map perturbs the normal;
+//   TD_RIM          adds rim lighting; the rim shader defines it.
 #include "common.glsl"
 #include "gbuffer.glsl"
 #include "lighting.glsl"

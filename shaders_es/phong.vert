@@ -1,4 +1,4 @@
-// Phong shader (thesis 4.2, code 4), in world space so any number of lights can share it.
+// Phong shader, in world space so any number of lights can share it.
 #include "frame.glsl"
 
 layout(location = 0) in vec3 a_position;

@@ -1,3 +1,3 @@
-// Rim lighting (thesis 2.3.2): Phong plus a glow where the surface turns away from the eye.
+// Rim lighting: Phong plus a glow where the surface turns away from the eye.
 #define TD_RIM 1
 #include "phong.frag"

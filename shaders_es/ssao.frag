@@ -1,4 +1,4 @@
-// Screen-space ambient occlusion (thesis 2.4.2, 3.1.6): for each pixel, kernel points in the
+// Screen-space ambient occlusion: for each pixel, kernel points in the
 // hemisphere around its normal (TdSsao block, up to 256) are projected into the G-buffer; a
 // point counts as occluded when the surface seen there lies in front of it, above this
 // pixel's tangent plane and within the radius. The kernel turns per pixel (interleaved

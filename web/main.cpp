@@ -8,7 +8,7 @@
 //   --overlay 0|1   the frame-time GuiText overlay (default on, off in test mode)
 //   --dt SECONDS    every frame advances this much (tests simulating a frame rate)
 //   --renderer forward|deferred|ssao, --vis lit|normals|positions|albedo|material|ao,
-//   --gbuffer thesis|compact, --ao-samples N, --ao-radius R, --srgb fast|exact   as for
+//   --gbuffer wide|compact, --ao-samples N, --ao-radius R, --srgb fast|exact   as for
 //   `teardrop render`
 //   --ao-blur 1|0, --ao-target r8|r16f   the AO blur and the AO targets' format (C++
 //                   SsaoSettings::blur, halfFloatTarget), for the report's browser measurements

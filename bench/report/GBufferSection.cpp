@@ -1,4 +1,4 @@
-// gbuffer: the deferred renderer's G-buffer layouts (docs/gbuffer.md) — the thesis layout with
+// gbuffer: the deferred renderer's G-buffer layouts (docs/gbuffer.md) — the wide layout with
 // its position target in each format the capabilities can choose (RGBA32F; RGBA16F without
 // EXT_color_buffer_float; RGBA32UI float bits without half floats either, forced through
 // ContextOptions::disabledExtensions) and the compact layout (octahedral normal, positions
@@ -12,7 +12,7 @@
 // Cost: the lighting pass's GPU time (timer queries) in the deferred + SSAO frame of the
 // primitives scene (the scene docs/gbuffer.md timed), layouts interleaved run by run; the
 // G-buffer, SSAO and blur passes and the frame are kept as parameters. The same frames give
-// the SSAO picture's agreement with the thesis layout's (docs/gbuffer.md claims 1/255).
+// the SSAO picture's agreement with the wide layout's (docs/gbuffer.md claims 1/255).
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -43,9 +43,9 @@ struct LayoutCase {
 
 const std::vector<LayoutCase>& layoutCases() {
   static const std::vector<LayoutCase> cases = {
-      {"thesis-f32", GBufferLayout::Thesis, {}, "RGBA32F"},
-      {"thesis-f16", GBufferLayout::Thesis, {"EXT_color_buffer_float"}, "RGBA16F"},
-      {"thesis-bits", GBufferLayout::Thesis, {"EXT_color_buffer_float", "EXT_color_buffer_half_float"}, "RGBA32UI"},
+      {"wide-f32", GBufferLayout::Wide, {}, "RGBA32F"},
+      {"wide-f16", GBufferLayout::Wide, {"EXT_color_buffer_float"}, "RGBA16F"},
+      {"wide-bits", GBufferLayout::Wide, {"EXT_color_buffer_float", "EXT_color_buffer_half_float"}, "RGBA32UI"},
       {"compact", GBufferLayout::Compact, {}, ""},
   };
   return cases;
@@ -476,7 +476,7 @@ bool measureGBuffer(const RunSettings& run, Section& s, std::string& error) {
   const EngineOptions defaults;
   for (const LayoutCase& c : layoutCases())
     if (c.layout == defaults.gbufferLayout && c.disabled.empty()) s.defaultLabel = c.label;
-  s.defaultReason = "thesis-bits keeps the same 32-bit positions (the same error) as raw bits in an integer "
+  s.defaultReason = "wide-bits keeps the same 32-bit positions (the same error) as raw bits in an integer "
                     "target, the fallback for contexts whose float targets do not render; where they do, "
                     "float positions are the format every GPU renders natively, and llvmpipe's timings alone "
                     "do not justify trading it for bit casts in every G-buffer read";
@@ -502,7 +502,7 @@ bool measureGBuffer(const RunSettings& run, Section& s, std::string& error) {
   }
 
   // Timed SSAO frames, interleaved; the last run's picture is compared with the first case's
-  // (thesis-f32, the most precise layout).
+  // (wide-f32, the most precise layout).
   std::vector<std::vector<RenderResult>> timed(cases.size());
   if (!interleave(run.runs, cases.size(), [&](size_t i, int) {
         RenderJob job;
@@ -612,8 +612,8 @@ bool measureGBuffer(const RunSettings& run, Section& s, std::string& error) {
                     "origin, the compact layout's with distance from the camera (and the near plane, here the "
                     "engine's far/10000).");
   s.notes.push_back("ssao_*: the deferred + SSAO picture of the primitives scene (lit, and the ao view) against "
-                    "thesis-f32's, in 8-bit steps and the share of pixels that differ; docs/gbuffer.md's claim "
-                    "and Ssao.CompactLayoutAgreesWithTheThesisLayout's tolerance can be read from them.");
+                    "wide-f32's, in 8-bit steps and the share of pixels that differ; docs/gbuffer.md's claim "
+                    "and Ssao.CompactLayoutAgreesWithTheWideLayout's tolerance can be read from them.");
   if (cpuTimed)
     s.notes.push_back("This context has no GPU timer queries: pass times are CPU submission times, not GPU work.");
   return true;

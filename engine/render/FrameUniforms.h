@@ -8,7 +8,7 @@
 
 namespace td {
 
-constexpr int kMaxLights = 64;  // lights in the per-frame block (thesis: "many lights")
+constexpr int kMaxLights = 64;  // lights in the per-frame block
 
 // One light as the shaders see it (std140: four vec4s).
 struct GpuLight {

@@ -7,8 +7,8 @@
 
 namespace td {
 
-// GPU copy of a PackedMesh: one VAO + vertex buffer + index buffer per shape (thesis: "GPU
-// buffers per shape"), uploaded from the packed bytes as they are. Attribute locations: 0
+// GPU copy of a PackedMesh: one VAO + vertex buffer + index buffer per shape, uploaded from
+// the packed bytes as they are. Attribute locations: 0
 // position, 1 normal, 2 uv, 3 tangent, for every shader; an absent tangent reads (1,0,0,1).
 class GpuMesh {
  public:

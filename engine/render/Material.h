@@ -52,19 +52,19 @@ class Material {
   // glUniform calls made. Call validate() and uploadTextures() first.
   int apply(const Shader& program, unsigned firstUnit) const;
 
-  // The thesis' materials, with every parameter set to a sensible default.
+  // The built-in materials, with every parameter set to a sensible default.
   static std::shared_ptr<Material> basic(const glm::vec3& color,
                                          std::shared_ptr<Texture> diffuseMap = nullptr);
   static std::shared_ptr<Material> phong(const glm::vec3& diffuse,
                                          const glm::vec3& specular = glm::vec3(0.5f),
                                          float shininess = 32.0f,
                                          std::shared_ptr<Texture> diffuseMap = nullptr);
-  // Phong plus a rim term: rimColor * (1 - N.V)^rimPower (thesis 2.3.2).
+  // Phong plus a rim term: rimColor * (1 - N.V)^rimPower.
   static std::shared_ptr<Material> rim(const glm::vec3& diffuse, const glm::vec3& rimColor,
                                        float rimPower = 3.0f);
-  // Spherical environment mapping with a matcap texture (thesis 4.2).
+  // Spherical environment mapping with a matcap texture.
   static std::shared_ptr<Material> matcap(std::shared_ptr<Texture> matcap);
-  // Phong with a tangent-space normal map (thesis 2.4.3); the map must be Linear.
+  // Phong with a tangent-space normal map; the map must be Linear.
   static std::shared_ptr<Material> normalMapped(const glm::vec3& diffuse,
                                                 std::shared_ptr<Texture> normalMap,
                                                 float normalScale = 1.0f,

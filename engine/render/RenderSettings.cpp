@@ -42,10 +42,11 @@ bool parseVisMode(const std::string& name, VisMode& out) {
   return false;
 }
 
-const char* gbufferLayoutName(GBufferLayout l) { return l == GBufferLayout::Thesis ? "thesis" : "compact"; }
+const char* gbufferLayoutName(GBufferLayout l) { return l == GBufferLayout::Wide ? "wide" : "compact"; }
 
 bool parseGBufferLayout(const std::string& name, GBufferLayout& out) {
-  if (name == "thesis") out = GBufferLayout::Thesis;
+  // "thesis" is wide's first name (docs/history.md), still accepted.
+  if (name == "wide" || name == "thesis") out = GBufferLayout::Wide;
   else if (name == "compact") out = GBufferLayout::Compact;
   else return false;
   return true;

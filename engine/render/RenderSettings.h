@@ -5,18 +5,20 @@
 
 namespace td {
 
-// How the scene becomes a picture. Forward shades each object as it is drawn; deferred
-// (thesis 2.4.1) writes a G-buffer first and lights every pixel once in a full-screen pass.
+// How the scene becomes a picture. Forward shades each object as it is drawn; deferred writes
+// a G-buffer first and lights every pixel once in a full-screen pass.
 enum class RenderPath { Forward, Deferred, DeferredSsao };
 const char* renderPathName(RenderPath p);  // "forward", "deferred", "ssao"
 bool parseRenderPath(const std::string& name, RenderPath& out);
 
-// How the G-buffer stores a surface. Thesis: the packed RGBA32UI (half albedo and normal) plus
+// How the G-buffer stores a surface. Wide: the packed RGBA32UI (half albedo and normal) plus
 // a position target (RGBA32F, or a fallback); 36 bytes a pixel with RGBA32F. Compact: the same
 // packed target with an octahedral 16-bit normal, positions rebuilt from the depth buffer;
 // 20 bytes a pixel. Their errors against float32 are stated in docs/gbuffer.md and tested.
-enum class GBufferLayout { Thesis, Compact };
-const char* gbufferLayoutName(GBufferLayout l);  // "thesis", "compact"
+// (Wide was first called "thesis", after the document Teardrop began as, docs/history.md;
+// the parsers still accept that name.)
+enum class GBufferLayout { Wide, Compact };
+const char* gbufferLayoutName(GBufferLayout l);  // "wide", "compact"
 bool parseGBufferLayout(const std::string& name, GBufferLayout& out);
 
 // What the deferred lighting pass shows: the lit image, or one G-buffer channel.

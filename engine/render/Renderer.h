@@ -8,7 +8,7 @@
 namespace td {
 
 // Makes its GameObject visible: draws the object's Mesh with one material for all shapes, or
-// one per shape (thesis 4.1: materials.size() == shapes, or a single material).
+// one per shape (as many materials as shapes).
 class Renderer final : public Component {
  public:
   using Component::Component;

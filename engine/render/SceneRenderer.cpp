@@ -627,7 +627,7 @@ std::vector<std::string> SceneRenderer::shadowDefines(bool fromGBuffer) const {
   std::vector<std::string> d{"TD_SHADOWS", "TD_SHADOW_FILTER=" + std::to_string(shadowFilter())};
   // Half-float G-buffer positions (the fallback where 32-bit float targets do not render):
   // 11 bits of mantissa, so a relative error of 2^-11 the shadow lookup must step over.
-  if (fromGBuffer && layout_ == GBufferLayout::Thesis && caps_.formats.gbufferPosition == platform::TextureFormat::RGBA16F)
+  if (fromGBuffer && layout_ == GBufferLayout::Wide && caps_.formats.gbufferPosition == platform::TextureFormat::RGBA16F)
     d.push_back("TD_SHADOW_POSITION_ERROR=0.00048828125");
   return d;
 }

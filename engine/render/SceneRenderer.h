@@ -35,7 +35,7 @@ struct RenderTarget {
   int width = 0, height = 0;
 };
 
-// The thesis' MainRenderer, grown into a frame graph (RenderGraph): per frame it decides the
+// The renderer, as a frame graph (RenderGraph): per frame it decides the
 // effects the scene's content needs (lights, sun shadows, AO, occlusion culling, text: the
 // statistics' `effects` say why), then sets up the render path's passes (forward; or G-buffer,
 // the AO passes and lighting) with the shadow pass before and a "gui" pass after when those run.
@@ -128,7 +128,7 @@ class SceneRenderer {
   RenderPath path_ = RenderPath::Forward;
   VisMode vis_ = VisMode::Lit;
   SsaoSettings ssao_;
-  GBufferLayout layout_ = GBufferLayout::Thesis;
+  GBufferLayout layout_ = GBufferLayout::Wide;
   std::unique_ptr<SsaoKernelBuffer> ssaoKernel_;
   std::shared_ptr<Material> defaultMaterial_;
   // (material, its revision, program) pairs already validated.

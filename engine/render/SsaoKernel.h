@@ -9,10 +9,10 @@
 
 namespace td {
 
-constexpr int kMaxSsaoSamples = 256;  // as in the thesis' points_buffer
+constexpr int kMaxSsaoSamples = 256;  // the kernel buffer's size (TdSsao)
 
 // How AO is estimated from the G-buffer. Hemisphere: kernel points in the normal's hemisphere
-// tested against the depth buffer (the thesis' SSAO, shaders_es/ssao.frag). Horizon: per-pixel
+// tested against the depth buffer (shaders_es/ssao.frag). Horizon: per-pixel
 // slices whose horizons are found by marching the depth and whose visible arc is integrated,
 // cosine-weighted (GTAO, shaders_es/gtao.frag). Their errors against ray-traced AO and their
 // costs are in the report's ao section.

@@ -16,7 +16,7 @@ enum class ColorSpace {
   Linear,  // data (normal maps, masks): sampled as stored
 };
 
-// A 2D texture with mipmaps and trilinear filtering (thesis 4.1): from PNG/JPG/BMP/TGA (a mip
+// A 2D texture with mipmaps and trilinear filtering: from PNG/JPG/BMP/TGA (a mip
 // chain is generated) or DDS (its own mips; BC1-3 stay compressed on the GPU). The pixels stay
 // on the CPU until the renderer first uploads the texture, so scenes can be built (and
 // tested) without a GL context. Images are stored top row first, as files are; the upload

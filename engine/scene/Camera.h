@@ -8,8 +8,8 @@
 
 namespace td {
 
-// Perspective camera with the thesis' defaults: 45 degree vertical field of view, near 0.1,
-// far 1000, aspect from the render target (setAspect is called by the renderer each frame).
+// Perspective camera with the original defaults (docs/history.md): 45 degree vertical field of
+// view, near 0.1, far 1000, aspect from the render target (setAspect is called by the renderer each frame).
 class Camera final : public Component {
  public:
   using Component::Component;

@@ -9,7 +9,7 @@ namespace td {
 class Input;
 class Transform;
 
-// Fly-through camera control (thesis 3.1.8 FPSController) as a Script on the camera's object:
+// Fly-through camera control as a Script on the camera's object:
 //   W/S along the view, A/D sideways, Space or E up, C or Q down (world up), Shift runs;
 //   a left click locks the cursor, Escape frees it; the mouse looks while the cursor is locked,
 //   or while the right button is held (for hosts without pointer lock).
@@ -18,9 +18,9 @@ class Transform;
 // keeps Script free of any route to the engine, and lets a test drive one with its own Input.
 // The Input must outlive the controller (the engine's does: it outlives the scene).
 //
-// The thesis' feel (acceleration, top speed, velocity damping, rotational damping) in terms of
-// elapsed time, so the path is the same at 30, 60, 144 or 240 fps. Each frame is integrated
-// exactly (the keys are constant within a frame, so the solution is closed-form):
+// The original controller's feel (docs/history.md: acceleration, top speed, velocity damping,
+// rotational damping) in terms of elapsed time, so the path is the same at 30, 60, 144 or
+// 240 fps. Each frame is integrated exactly (the keys are constant within a frame, so the solution is closed-form):
 //   keys held:    dv/dt = (target - v) * acceleration / maxSpeed, target = maxSpeed along keys
 //   none held:    dv/dt = -damping * v            (v *= exp(-damping * dt))
 // The mouse moves a target yaw/pitch; the view follows it by 1 - exp(-dt / smoothingTime).
@@ -29,7 +29,7 @@ class FPSController final : public Script {
  public:
   FPSController(GameObject& owner, Input& input) : Script(owner), input_(&input) {}
 
-  // Defaults translate the thesis' per-frame constants at its 60 Hz into rates where it gives
+  // Defaults translate the original per-frame constants at its 60 Hz into rates where it gives
   // them: damping 0.85 a frame = 9.75/s; rotational damping 0.6 a frame = a 33 ms time constant.
   float maxSpeed = 5.0f;          // m/s, the walking speed held keys approach
   float acceleration = 20.0f;     // m/s², from rest (times boostFactor while running)

@@ -7,7 +7,7 @@
 
 namespace td {
 
-// 2D text on top of the frame (thesis 3.1.3 GuiText): TrueType glyphs rasterised on demand
+// 2D text on top of the frame: TrueType glyphs rasterised on demand
 // into an atlas, at any size. Position is in pixels from the target's top-left corner.
 class GuiText final : public Component {
  public:

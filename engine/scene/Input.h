@@ -14,7 +14,7 @@ using platform::InputEvent;
 using platform::Key;
 using platform::MouseButton;
 
-// Keyboard and mouse state for one frame (thesis 3.1.7 Input), fed by events rather than read
+// Keyboard and mouse state for one frame, fed by events rather than read
 // from a window: the engine owns one, and each frame calls beginFrame() and then apply() for
 // every event the platform gathered; tests do the same with synthetic events, no window needed.
 //   down(k):     held now
@@ -44,7 +44,7 @@ class Input {
 
   // Window coordinates, pixels from the top-left (y grows downwards).
   glm::vec2 cursorPosition() const { return glm::vec2(cursor_); }
-  // How far the cursor moved this frame (the thesis' getMouseDelta). Also while locked, where
+  // How far the cursor moved this frame. Also while locked, where
   // the position is virtual and unbounded. The jump a lock change can cause is not motion.
   glm::vec2 cursorDelta() const { return glm::vec2(delta_); }
   glm::vec2 scroll() const { return scroll_; }  // wheel offsets this frame

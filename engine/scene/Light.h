@@ -5,7 +5,7 @@
 
 namespace td {
 
-// A Phong light source (thesis 2.3.1): ambient, diffuse and specular colours, linear RGB.
+// A Phong light source: ambient, diffuse and specular colours, linear RGB.
 // Directional lights shine along their owner's forward (-Z); point lights from its position.
 class Light final : public Component {
  public:

@@ -18,7 +18,7 @@ class Mesh final : public Component {
   explicit Mesh(GameObject& owner);
   ~Mesh() override;
 
-  // Loads an OBJ (thesis loadOBJ). False with `error` naming the file and line.
+  // Loads an OBJ. False with `error` naming the file and line.
   bool loadOBJ(const std::string& path, std::string& error);
   // CPU data (primitives, procedural meshes): packed exactly, with tangents.
   void setData(const MeshData& data);

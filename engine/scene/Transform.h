@@ -9,7 +9,7 @@
 namespace td {
 
 // Position, rotation (unit quaternion) and scale of a GameObject, relative to its parent.
-// World = parent's world x local. Angles are in degrees, as in the thesis' API.
+// World = parent's world x local. Angles are in degrees.
 // Convention: the object looks down its local -Z, with local +Y up (OpenGL's camera frame).
 // World matrices are cached: a change marks the transform and its descendants dirty, and
 // worldMatrix() recomputes only the dirty part of the chain above it, root first, without

@@ -115,7 +115,7 @@ GameObject& addPointLight(Scene& scene, const char* name, const glm::vec3& color
   return o;
 }
 
-// Every shading technique side by side (thesis 2.3-2.4, 4.2). Front row, left to right:
+// Every shading technique side by side. Front row, left to right:
 // basic, basic textured, Phong, Phong textured, normal mapped. Back row: rim, and the four
 // generated matcaps. Two coloured point lights show several lights with bounded ranges.
 void buildMaterials(Scene& scene) {

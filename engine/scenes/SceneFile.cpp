@@ -519,7 +519,7 @@ bool SceneReader::renderer(const JsonValue& v, const std::string& path, bool eng
     GBufferLayout l;
     if (!parseGBufferLayout(name, l))
       return fail(v.get("gbuffer"), path + ".gbuffer",
-                  "unknown G-buffer layout " + quotedText(name) + " (expected thesis or compact)");
+                  "unknown G-buffer layout " + quotedText(name) + " (expected wide or compact)");
     settings_.gbufferLayout = l;
   }
   if (const JsonValue* oc = v.find("occlusion")) {

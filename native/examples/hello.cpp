@@ -1,4 +1,4 @@
-// The thesis' first scene (section 4.5), in Teardrop today: a model, a material, a camera,
+// The first scene of Teardrop's history (docs/history.md), as Teardrop writes it today: a model, a material, a camera,
 // and a rotation that is independent of the frame rate.
 //   build/native/bin/teardrop-hello            (a window; Escape quits)
 //   build/native/bin/teardrop-hello --headless --frames 3 --api gles

@@ -240,7 +240,7 @@ struct Pictures {
   test::Capture on, off, ambient;
 };
 
-Pictures render(RenderPath path, const ShadowSettings& settings, GBufferLayout layout = GBufferLayout::Thesis) {
+Pictures render(RenderPath path, const ShadowSettings& settings, GBufferLayout layout = GBufferLayout::Wide) {
   Pictures p;
   EngineOptions o = options(path);
   o.shadows = settings;
@@ -263,8 +263,8 @@ Pictures render(RenderPath path, const ShadowSettings& settings, GBufferLayout l
 TEST(Shadows, NoAcneOnLitSurfacesAndNoGapAtTheBase) {
   const View view;
   const Samples samples(true, true);
-  const std::pair<RenderPath, GBufferLayout> cases[] = {{RenderPath::Forward, GBufferLayout::Thesis},
-                                                        {RenderPath::Deferred, GBufferLayout::Thesis},
+  const std::pair<RenderPath, GBufferLayout> cases[] = {{RenderPath::Forward, GBufferLayout::Wide},
+                                                        {RenderPath::Deferred, GBufferLayout::Wide},
                                                         {RenderPath::Deferred, GBufferLayout::Compact}};
   for (const auto& [path, layout] : cases) {
     SCOPED_TRACE(std::string(renderPathName(path)) + " " + gbufferLayoutName(layout));

@@ -291,28 +291,28 @@ TEST(Ssao, EveryPassIsTimed) {
   }
 }
 
-// The compact layout (20 B/px, no position target) gives the thesis layout's picture: the
+// The compact layout (20 B/px, no position target) gives the wide layout's picture: the
 // octahedral normal and depth-rebuilt positions are within a step of 8-bit output.
-TEST(Ssao, CompactLayoutAgreesWithTheThesisLayout) {
-  EngineOptions thesis = ssao(VisMode::Lit, 160, 90, 2);
-  EngineOptions compact = thesis;
+TEST(Ssao, CompactLayoutAgreesWithTheWideLayout) {
+  EngineOptions wide = ssao(VisMode::Lit, 160, 90, 2);
+  EngineOptions compact = wide;
   compact.gbufferLayout = GBufferLayout::Compact;
-  const test::Capture a = test::runHeadless(thesis, buildPrimitives);
+  const test::Capture a = test::runHeadless(wide, buildPrimitives);
   const test::Capture b = test::runHeadless(compact, buildPrimitives);
   ASSERT_EQ(a.exitCode, 0) << a.error;
   ASSERT_EQ(b.exitCode, 0) << b.error;
   EXPECT_EQ(b.stats.lastFrame.gbufferBytesPerPixel, 20);
   EXPECT_FALSE(hasTarget(b.stats.lastFrame, "gbuffer.position"));
-  // Where the thesis layout keeps float32 positions (RGBA32F, or their bits in RGBA32UI), the
+  // Where the wide layout keeps float32 positions (RGBA32F, or their bits in RGBA32UI), the
   // two pictures differ by the compact layout's depth rebuild alone: at most 1/255 on any pixel
-  // (docs/gbuffer.md). The no-float fallback's thesis layout stores half-float positions, whose
+  // (docs/gbuffer.md). The no-float fallback's wide layout stores half-float positions, whose
   // own error is larger than the depth rebuild's: 3/255 there (llvmpipe measures 2 at 160x90).
   std::string position;
   for (const auto& target : a.stats.lastFrame.renderTargets)
     if (target.name == "gbuffer.position") position = target.format;
   const ImageTolerance t{position == "RGBA16F" ? 3 : 1, 0.0};
   const ImageComparison cmp = compareImages(a.image, b.image, t);
-  EXPECT_TRUE(cmp.passes(t)) << "thesis position target " << position << ": " << cmp.describe();
+  EXPECT_TRUE(cmp.passes(t)) << "wide position target " << position << ": " << cmp.describe();
 }
 
 TEST(Ssao, NaNNormalsAndExtremeLightsGiveNoNaN) {

@@ -8,7 +8,7 @@
 namespace td {
 namespace {
 
-TEST(Camera, ThesisDefaults) {
+TEST(Camera, OriginalDefaults) {
   GameObject o;
   Camera* c = o.addComponent<Camera>();
   EXPECT_FLOAT_EQ(c->fieldOfView(), 45.0f);

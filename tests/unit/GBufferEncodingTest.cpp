@@ -44,14 +44,14 @@ std::vector<glm::vec3> directions(int n) {
   return out;
 }
 
-TEST(GBufferEncoding, ThesisHalfNormalsStayWithinAFewHundredthsOfADegree) {
+TEST(GBufferEncoding, WideHalfNormalsStayWithinAFewHundredthsOfADegree) {
   float worst = 0;
   for (const glm::vec3& n : directions(200000)) {
     const glm::vec2 xy = glm::unpackHalf2x16(glm::packHalf2x16({n.x, n.y}));
     const glm::vec2 yz = glm::unpackHalf2x16(glm::packHalf2x16({n.z, 0.0f}));
     worst = std::max(worst, angleDegrees(n, {xy.x, xy.y, yz.x}));
   }
-  std::printf("thesis (3 x half) normal: max %.4f degrees\n", worst);
+  std::printf("wide (3 x half) normal: max %.4f degrees\n", worst);
   EXPECT_LT(worst, 0.05f);
 }
 
