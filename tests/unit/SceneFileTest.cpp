@@ -295,6 +295,21 @@ TEST(SceneFile, AnUnknownOcclusionModeIsAnErrorNamingIt) {
   EXPECT_NE(r.error.find("auto, on or off"), std::string::npos) << r.error;
 }
 
+// The wide layout's first name, "thesis", is still read, by the scene file and the parser.
+TEST(SceneFile, TheGBufferLayoutsOldNameStillReads) {
+  Scene scene;
+  const Loaded r = load(R"({"renderer": {"gbuffer": "thesis"}})", scene);
+  ASSERT_TRUE(r.ok) << r.error;
+  EXPECT_EQ(r.settings.gbufferLayout, GBufferLayout::Wide);
+  GBufferLayout l = GBufferLayout::Compact;
+  EXPECT_TRUE(parseGBufferLayout("wide", l));
+  EXPECT_EQ(l, GBufferLayout::Wide);
+  EXPECT_STREQ(gbufferLayoutName(GBufferLayout::Wide), "wide");
+  const Loaded bad = load(R"({"renderer": {"gbuffer": "narrow"}})", scene);
+  ASSERT_FALSE(bad.ok);
+  EXPECT_NE(bad.error.find("expected wide or compact"), std::string::npos) << bad.error;
+}
+
 TEST(SceneFile, OcclusionTakesAModeOrAModeAndAutosThreshold) {
   Scene scene;
   const Loaded r = load(R"({"renderer": {"occlusion": {"mode": "auto", "auto_chunks": 12}}})", scene);
