@@ -4,7 +4,7 @@ set_target_properties(teardrop-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE
 
 # Asset-loading benchmark (issue 5): OBJ, mesh cache and read floor, docs/asset-loading.md.
 add_executable(teardrop-asset-bench asset_bench.cpp)
-target_link_libraries(teardrop-asset-bench PRIVATE teardrop_engine)
+target_link_libraries(teardrop-asset-bench PRIVATE teardrop_engine teardrop_citygen)
 set_target_properties(teardrop-asset-bench PROPERTIES
                       RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
@@ -38,7 +38,7 @@ add_executable(teardrop-report-bench
   report/ReportWorkloads.cpp
   ${TEARDROP_REPORT_SECTIONS}
 )
-target_link_libraries(teardrop-report-bench PRIVATE teardrop_engine)
+target_link_libraries(teardrop-report-bench PRIVATE teardrop_engine teardrop_citygen)
 target_include_directories(teardrop-report-bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/report)
 if(TARGET teardrop_ao_reference)  # the ray-traced AO reference, for the ao section
   target_link_libraries(teardrop-report-bench PRIVATE teardrop_ao_reference)

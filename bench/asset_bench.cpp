@@ -33,7 +33,7 @@
 #include <string>
 #include <vector>
 
-#include "assets/CityGenerator.h"
+#include "citygen/CityGenerator.h"
 #include "assets/MeshCache.h"
 #include "assets/ObjLoader.h"
 #include "core/Clock.h"

@@ -26,19 +26,6 @@ add_library(teardrop_engine STATIC
   scene/Scene.cpp
   scene/Script.cpp
   scene/Transform.cpp
-  assets/CityGenerator.cpp
-  assets/city/Atlas.cpp
-  assets/city/Boats.cpp
-  assets/city/Buildings.cpp
-  assets/city/Cells.cpp
-  assets/city/Details.cpp
-  assets/city/Mesher.cpp
-  assets/city/ObjWriter.cpp
-  assets/city/Random.cpp
-  assets/city/Streets.cpp
-  assets/city/StreetView.cpp
-  assets/city/Terrain.cpp
-  assets/city/Town.cpp
   assets/MeshCache.cpp
   assets/MeshChunking.cpp
   assets/ModelLoader.cpp

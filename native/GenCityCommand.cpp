@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "assets/CityGenerator.h"
+#include "citygen/CityGenerator.h"
 
 namespace td::cli {
 

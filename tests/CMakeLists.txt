@@ -31,7 +31,7 @@ add_executable(teardrop_unit_tests
   unit/TransformTest.cpp
   unit/UntrustedInputTest.cpp
 )
-target_link_libraries(teardrop_unit_tests PRIVATE teardrop_engine GTest::gtest_main)
+target_link_libraries(teardrop_unit_tests PRIVATE teardrop_engine teardrop_citygen GTest::gtest_main)
 target_compile_definitions(teardrop_unit_tests PRIVATE
   TEARDROP_TESTDATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
   TEARDROP_TEST_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -59,7 +59,7 @@ add_executable(teardrop_gl_tests
   gl/ShadowTest.cpp
   gl/TextureFilteringTest.cpp
 )
-target_link_libraries(teardrop_gl_tests PRIVATE teardrop_engine GTest::gtest_main)
+target_link_libraries(teardrop_gl_tests PRIVATE teardrop_engine teardrop_citygen GTest::gtest_main)
 target_compile_definitions(teardrop_gl_tests PRIVATE
   TEARDROP_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/goldens"
   TEARDROP_SCENES_DIR="${CMAKE_SOURCE_DIR}/scenes"

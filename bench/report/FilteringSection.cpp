@@ -13,9 +13,9 @@
 #include <cstdio>
 
 #include "ReportRender.h"
-#include "assets/city/Atlas.h"
-#include "assets/city/Blocks.h"
-#include "assets/city/Random.h"
+#include "citygen/city/Atlas.h"
+#include "citygen/city/Blocks.h"
+#include "citygen/city/Random.h"
 #include "platform/gl.h"
 #include "render/Material.h"
 #include "render/Renderer.h"

@@ -3,7 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "assets/CityGenerator.h"
+#include "citygen/CityGenerator.h"
 #include "core/JsonReader.h"
 #include "scenes/BuiltinScenes.h"
 

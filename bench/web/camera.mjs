@@ -18,7 +18,7 @@ export function cornerCamera(bounds) {
   return cameraAt(bounds, eye, target);
 }
 
-// The street view: the camera gen-city writes as city.view.json (engine/assets/city/
+// The street view: the camera gen-city writes as city.view.json (citygen/city/
 // StreetView.cpp: a street near the centre, eye 1.7 blocks above it, looking along it), with
 // the clip planes Teardrop's setCamera fits (fitClipPlanes) from that eye.
 export function streetCamera(bounds, view) {

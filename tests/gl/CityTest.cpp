@@ -10,7 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "GlTestSupport.h"
-#include "assets/CityGenerator.h"
+#include "citygen/CityGenerator.h"
 #include "assets/MeshCache.h"
 #include "assets/ObjLoader.h"
 #include "core/JsonReader.h"

@@ -11,7 +11,7 @@
 #include <gtest/gtest.h>
 #include <tiny_obj_loader.h>
 
-#include "assets/CityGenerator.h"
+#include "citygen/CityGenerator.h"
 #include "core/Image.h"
 #include "core/JsonReader.h"
 

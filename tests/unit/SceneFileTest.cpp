@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "Engine.h"
-#include "assets/CityGenerator.h"
+#include "citygen/CityGenerator.h"
 #include "render/Material.h"
 #include "render/Renderer.h"
 #include "scene/Camera.h"

@@ -1,11 +1,11 @@
-#include "assets/city/StreetView.h"
+#include "citygen/city/StreetView.h"
 
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <string>
 
-#include "assets/city/Town.h"
+#include "citygen/city/Town.h"
 
 namespace td::city {
 

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "assets/city/Blocks.h"
+#include "citygen/city/Blocks.h"
 
 // The voxel grid the builders write and the mesher reads: one byte per block, columns
 // contiguous so a column scan is sequential, plus per-column ground heights and flags and the

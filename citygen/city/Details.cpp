@@ -1,6 +1,6 @@
 #include <array>
 
-#include "assets/city/Town.h"
+#include "citygen/city/Town.h"
 
 namespace td::city {
 namespace {

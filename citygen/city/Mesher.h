@@ -2,8 +2,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "assets/city/Blocks.h"
-#include "assets/city/VoxelWorld.h"
+#include "citygen/city/Blocks.h"
+#include "citygen/city/VoxelWorld.h"
 #include "core/Progress.h"
 
 // Meshing: every visible face a quad on lattice corners, corners deduplicated through a hash map.

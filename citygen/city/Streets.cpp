@@ -1,5 +1,5 @@
 // The streets of the town plan, their lamps, and the piers where streets run into the sea.
-#include "assets/city/Town.h"
+#include "citygen/city/Town.h"
 
 namespace td::city {
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "assets/city/Blocks.h"
-#include "assets/city/Random.h"
+#include "citygen/city/Blocks.h"
+#include "citygen/city/Random.h"
 
 namespace td::city {
 namespace {

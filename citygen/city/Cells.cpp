@@ -2,8 +2,8 @@
 // with fenced gardens, and the trees among them.
 #include <cstdlib>
 
-#include "assets/city/Buildings.h"
-#include "assets/city/Town.h"
+#include "citygen/city/Buildings.h"
+#include "citygen/city/Town.h"
 
 namespace td::city {
 namespace {

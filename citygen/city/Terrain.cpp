@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <utility>
 
-#include "assets/city/Town.h"
+#include "citygen/city/Town.h"
 
 namespace td::city {
 

@@ -3,7 +3,7 @@
 
 #include <glm/glm.hpp>
 
-#include "assets/city/VoxelWorld.h"
+#include "citygen/city/VoxelWorld.h"
 
 namespace td::city {
 

@@ -1,7 +1,7 @@
 #pragma once
 #include <cstdint>
 
-#include "assets/city/VoxelWorld.h"
+#include "citygen/city/VoxelWorld.h"
 
 // Houses and churches: the buildings of a cell. Their windows and doors are sub-block models
 // set into openings in the walls.

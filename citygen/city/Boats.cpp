@@ -1,4 +1,4 @@
-#include "assets/city/Town.h"
+#include "citygen/city/Town.h"
 
 namespace td::city {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <array>
 
-#include "assets/city/PointIndex.h"
+#include "citygen/city/PointIndex.h"
 
 namespace td::city {
 namespace {

@@ -1,8 +1,8 @@
 #pragma once
 #include <cstdint>
 
-#include "assets/city/Random.h"
-#include "assets/city/VoxelWorld.h"
+#include "citygen/city/Random.h"
+#include "citygen/city/VoxelWorld.h"
 #include "core/Progress.h"
 
 // The town's plan and the stages that build it. Each stage reads what the earlier ones left in

@@ -2,7 +2,7 @@
 #include <cstdint>
 #include <string>
 
-#include "assets/city/Mesher.h"
+#include "citygen/city/Mesher.h"
 #include "core/Progress.h"
 
 // The city's text files. Numbers are formatted by hand from integers (sixteenths of a block,

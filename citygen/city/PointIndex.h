@@ -4,7 +4,7 @@
 #include <utility>
 #include <vector>
 
-#include "assets/city/Random.h"
+#include "citygen/city/Random.h"
 
 // Position deduplication for the mesher: each distinct packed point gets the next index on its
 // first use. Header-only because the mesher looks up every corner of every face.

@@ -1,7 +1,7 @@
 // The generated city: a voxel town built in a byte grid, meshed into visible unit-cube faces and
 // written as OBJ + MTL + PNG atlas. Everything that decides content is integer arithmetic on a
 // hashed seed, so the files are byte-identical on every machine and compiler. This file checks
-// the options and runs the stages in order; each stage lives under assets/city/.
+// the options and runs the stages in order; each stage lives under citygen/city/.
 #include "CityGenerator.h"
 #include "core/ErrorId.h"
 
@@ -10,12 +10,12 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "assets/city/Atlas.h"
-#include "assets/city/Mesher.h"
-#include "assets/city/ObjWriter.h"
-#include "assets/city/Town.h"
-#include "assets/city/VoxelWorld.h"
-#include "assets/city/StreetView.h"
+#include "citygen/city/Atlas.h"
+#include "citygen/city/Mesher.h"
+#include "citygen/city/ObjWriter.h"
+#include "citygen/city/Town.h"
+#include "citygen/city/VoxelWorld.h"
+#include "citygen/city/StreetView.h"
 #include "core/AtomicFile.h"
 #include "core/Clock.h"
 #include "core/Image.h"

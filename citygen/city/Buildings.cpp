@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cstdlib>
 
-#include "assets/city/Random.h"
+#include "citygen/city/Random.h"
 
 namespace td::city {
 namespace {
