@@ -53,6 +53,10 @@ add_library(teardrop_engine STATIC
   render/Material.cpp
   render/graph/GraphTargets.cpp
   render/graph/RenderGraph.cpp
+  render/passes/FrameGraph.cpp
+  render/passes/FullScreenPass.cpp
+  render/passes/RenderPaths.cpp
+  render/passes/ScenePasses.cpp
   render/Shader.cpp
   render/SsaoKernel.cpp
   render/ShaderLibrary.cpp

@@ -23,6 +23,7 @@ add_executable(teardrop_unit_tests
   unit/ObjLoaderTest.cpp
   unit/PlatformOptionsTest.cpp
   unit/RenderGraphTest.cpp
+  unit/FrameGraphTest.cpp
   unit/SceneFileTest.cpp
   unit/SceneTest.cpp
   unit/ShaderSourceTest.cpp

@@ -13,7 +13,9 @@
 #include "Frustum.h"
 #include "GpuMesh.h"
 #include "Renderer.h"
-#include "graph/RenderGraph.h"
+#include "passes/FrameGraph.h"
+#include "passes/RenderPaths.h"
+#include "passes/ScenePasses.h"
 #include "core/Log.h"
 #include "platform/gl.h"
 #include "scene/Camera.h"
@@ -85,7 +87,7 @@ bool SceneRenderer::hasDrawable(Scene& scene) {
   return any;
 }
 
-void SceneRenderer::clearOutput(Scene& scene, const RenderTarget& target) {
+void SceneRenderer::clearTo(Scene& scene, const RenderTarget& target) {
   // What every path shows where nothing was drawn: the background when lit; the deferred
   // visualisations' "no data" (white for AO, black for the others).
   glm::vec3 c = scene.background;
@@ -147,162 +149,56 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
     if (cam->visMode) vis_ = *cam->visMode;
   }
   stats.renderer = renderPathName(path_);
-  // The frame as a graph: "forward" draws the scene into the output; "gui" blends text over
-  // it and is only set up when the scene has text.
-  RenderGraph graph;
-  const RenderGraph::Resource output = graph.importOutput();
-  bool ok = true;
   const bool drawable = hasDrawable(scene);
   // The frame's camera, lights and sun shadows, decided before any pass is set up: the sun
   // shadow's pass and atlas exist only when a light casts onto what the view shows.
   const bool sized = target.width > 0 && target.height > 0;
   if (drawable && sized) prepareFrame(scene, target, stats);
   else sunShadows_ = false;
-  RenderGraph::Resource shadowMap = -1;
-  bool aoRuns = false;  // the frame's AO passes are set up (the ssao path, a view that reads AO)
+  // The frame as a graph of pass objects (passes/): the shadow pass when a light casts, the
+  // render path's passes, and "gui" over the output when the scene has text.
+  FrameGraph frame;
+  const RenderGraph::Resource output = frame.output();
+  frameShadowMap_ = -1;
   if (sunShadows_) {
     RenderGraph::TextureDesc atlas{caps_.formats.depth};
     atlas.width = sun_.atlasWidth(), atlas.height = sun_.atlasHeight(), atlas.compare = true;
-    shadowMap = graph.createTexture("shadow.map", atlas);
-    graph.addPass("shadows", [&](RenderGraph::PassBuilder& b) { b.write(shadowMap); },
-                  [&] {
-                    const unsigned fbo = targets_.framebuffer({}, "shadow.map", error);
-                    ok = ok && fbo && sun_.draw(shaders_, fbo, stats, error);
-                  });
+    frameShadowMap_ = frame.createTexture("shadow.map", atlas);
+    frame.add(std::make_unique<ShadowPass>(sun_, frameShadowMap_));
   }
+  std::string aoReason;
+  // AO exists only on the ssao path; its passes are set up only when the view reads AO (the ao
+  // view, or the lit view where AO can change what is shown: aoDecision).
+  const bool readsAo = drawable && path_ == RenderPath::DeferredSsao &&
+                       (vis_ == VisMode::Ao || (vis_ == VisMode::Lit && aoDecision(aoReason)));
+  SceneDrawing& drawing = *this;
   if (!drawable) {
     // Nothing to draw (an empty scene, one still loading its model): the frame is a clear.
     // No G-buffer, no AO, no targets: they exist only while there is something to shade.
-    graph.addPass("clear", [&](RenderGraph::PassBuilder& b) { b.write(output); },
-                  [&] { clearOutput(scene, target); });
-  } else if (path_ == RenderPath::Forward) {
-    graph.addPass("forward",
-                  [&](RenderGraph::PassBuilder& b) {
-                    if (sunShadows_) b.read(shadowMap);
-                    b.write(output);
-                  },
-                  [&] { ok = ok && drawScene(scene, target, stats, error, false); });
+    frame.add(std::make_unique<ClearPass>(drawing, output));
   } else {
-    // G-buffer formats come from the capabilities (RGBA32F positions, or the fallbacks).
-    const bool compact = layout_ == GBufferLayout::Compact;
-    const auto packed = graph.createTexture("gbuffer.packed", {caps_.formats.gbufferPacked});
-    const auto depth = graph.createTexture("gbuffer.depth", {caps_.formats.depth});
-    // Compact: depth stands in for the position target in every read below.
-    const auto position =
-        compact ? depth : graph.createTexture("gbuffer.position", {caps_.formats.gbufferPosition});
-    graph.addPass("gbuffer",
-                  [&](RenderGraph::PassBuilder& b) {
-                    b.write(packed);
-                    if (!compact) b.write(position);
-                    b.write(depth);
-                  },
-                  [&] { ok = ok && drawGBuffer(scene, target, stats, error); });
-    // AO exists only on the ssao path; its passes run only when the view reads AO (the ao
-    // view, or the lit view where AO can change what is shown: aoDecision), so the other
-    // visualisations cull them and their targets.
-    const bool ssaoPath = path_ == RenderPath::DeferredSsao;
-    aoReason_.clear();
-    const bool readsAo = ssaoPath && (vis_ == VisMode::Ao || (vis_ == VisMode::Lit && aoDecision(aoReason_)));
-    aoRuns = readsAo;
-    if (readsAo) {
-      // R16F where asked for and renderable (TextureFormat's table), else R8.
-      const platform::TextureFormat aoFormat =
-          ssao_.halfFloatTarget ? platform::firstRenderable({platform::TextureFormat::R16F, platform::TextureFormat::R8}, caps_)
-                                : platform::TextureFormat::R8;
-      const bool halfSize = ssao_.halfResolution;
-      const float aoScale = halfSize ? 0.5f : 1.0f;
-      const auto aoRaw = graph.createTexture("ao.raw", {aoFormat, aoScale});
-      const auto aoHalf = graph.createTexture("ao.blurred-x", {aoFormat, aoScale});
-      const auto aoBlurred = graph.createTexture("ao.blurred", {aoFormat, aoScale});
-      const auto aoUpsampled = graph.createTexture("ao.upsampled", {aoFormat});
-      // Without the blur the lighting reads the raw AO, and the blur passes are not set up.
-      const auto aoSmall = ssao_.blur ? aoBlurred : aoRaw;
-      const char* aoSmallName = ssao_.blur ? "ao.blurred" : "ao.raw";
-      const auto aoShown = halfSize ? aoUpsampled : aoSmall;
-      std::vector<std::string> aoDefines = ssaoDefines();
-      if (halfSize) aoDefines.push_back("TD_AO_HALF");
-      graph.addPass("ssao",
-                    [&](RenderGraph::PassBuilder& b) {
-                      b.read(packed);
-                      b.read(position);
-                      b.write(aoRaw);
-                    },
-                    [&, aoDefines] {
-                      if (!ssaoKernel_) ssaoKernel_ = std::make_unique<SsaoKernelBuffer>(memory_);
-                      ssaoKernel_->update(ssao_);
-                      const char* estimator = ssao_.estimator == AoEstimator::Horizon ? "gtao" : "ssao";
-                      ok = ok && drawToTarget(estimator, "ao.raw",
-                                                {{"td_gbufferPacked", "gbuffer.packed"}, positionInput()},
-                                                target, error, aoDefines);
-                    });
-      // The blur, separable: along x into ao.blurred-x, then along y into ao.blurred.
-      std::vector<std::string> blurX{"TD_BLUR_X"}, blurY;
-      if (halfSize) blurX.push_back("TD_AO_HALF"), blurY.push_back("TD_AO_HALF");
-      if (ssao_.blur) graph.addPass("ssao-blur-x",
-                    [&](RenderGraph::PassBuilder& b) {
-                      b.read(aoRaw);
-                      b.read(packed);
-                      b.read(position);
-                      b.write(aoHalf);
-                    },
-                    [&, blurX] {
-                      ok = ok && drawToTarget("ssao_blur", "ao.blurred-x",
-                                                {{"td_aoRaw", "ao.raw"},
-                                                 {"td_gbufferPacked", "gbuffer.packed"}, positionInput()},
-                                                target, error, blurX);
-                    });
-      if (ssao_.blur) graph.addPass("ssao-blur-y",
-                    [&](RenderGraph::PassBuilder& b) {
-                      b.read(aoHalf);
-                      b.read(packed);
-                      b.read(position);
-                      b.write(aoBlurred);
-                    },
-                    [&, blurY] {
-                      ok = ok && drawToTarget("ssao_blur", "ao.blurred",
-                                                {{"td_aoRaw", "ao.blurred-x"},
-                                                 {"td_gbufferPacked", "gbuffer.packed"}, positionInput()},
-                                                target, error, blurY);
-                    });
-      if (halfSize) graph.addPass("ssao-upsample",
-                    [&](RenderGraph::PassBuilder& b) {
-                      b.read(aoSmall);
-                      b.read(packed);
-                      b.read(position);
-                      b.write(aoUpsampled);
-                    },
-                    [&, aoSmallName] {
-                      ok = ok && drawToTarget("ao_upsample", "ao.upsampled",
-                                                {{"td_aoSmall", aoSmallName},
-                                                 {"td_gbufferPacked", "gbuffer.packed"}, positionInput()},
-                                                target, error);
-                    });
-      graph.addPass("lighting",
-                    [&, readsAo, aoShown](RenderGraph::PassBuilder& b) {
-                      b.read(packed);
-                      b.read(position);
-                      if (readsAo) b.read(aoShown);
-                      if (sunShadows_) b.read(shadowMap);
-                      b.write(output);
-                    },
-                    [&, readsAo] { ok = ok && drawLighting(scene, target, readsAo, error); });
+    FrameSetup setup{caps_, drawing, vis_, ssao_, layout_};
+    setup.readsAo = readsAo;
+    setup.shadowMap = frameShadowMap_;
+    if (path_ == RenderPath::Forward) {
+      addForwardPath(frame, setup, output);
     } else {
-      graph.addPass("lighting",
-                    [&](RenderGraph::PassBuilder& b) {
-                      b.read(packed);
-                      b.read(position);
-                      if (sunShadows_) b.read(shadowMap);
-                      b.write(output);
-                    },
-                    [&] { ok = ok && drawLighting(scene, target, false, error); });
+      setup.gbufferDefines = gbufferDefines();
+      setup.lightingDefines = lightingDefines(readsAo);
+      setup.updateAoKernel = [this] {
+        if (!ssaoKernel_) ssaoKernel_ = std::make_unique<SsaoKernelBuffer>(memory_);
+        ssaoKernel_->update(ssao_);
+      };
+      addDeferredPath(frame, setup, output);
     }
+  }
+  if (readsAo) {
     const bool horizon = ssao_.estimator == AoEstimator::Horizon;
-    stats.ssaoSamples = !readsAo ? 0
-                        : horizon ? 2 * std::clamp(ssao_.slices, 1, kMaxAoSlices) * std::clamp(ssao_.steps, 1, kMaxAoSteps)
-                                  : std::clamp(ssao_.samples, 1, kMaxSsaoSamples);
-    stats.ssaoRadius = readsAo ? ssao_.radius : 0.0f;
-    stats.ssaoEstimator = readsAo ? aoEstimatorName(ssao_.estimator) : "";
-    stats.ssaoHalfResolution = readsAo && ssao_.halfResolution;
+    stats.ssaoSamples = horizon ? 2 * std::clamp(ssao_.slices, 1, kMaxAoSlices) * std::clamp(ssao_.steps, 1, kMaxAoSteps)
+                                : std::clamp(ssao_.samples, 1, kMaxSsaoSamples);
+    stats.ssaoRadius = ssao_.radius;
+    stats.ssaoEstimator = aoEstimatorName(ssao_.estimator);
+    stats.ssaoHalfResolution = ssao_.halfResolution;
   }
   // Why AO and text run, or not (lights and shadows decide in prepareFrame, occlusion in
   // drawScene).
@@ -320,18 +216,11 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
   else if (vis_ == VisMode::Ao)
     stats.decide("ssao", true, std::string("the view shows AO (") + (ssao_.halfResolution ? "half" : "full") + " resolution)");
   else
-    stats.decide("ssao", aoRuns, aoReason_ + (aoRuns ? (ssao_.halfResolution ? " (half resolution)" : " (full resolution)") : ""));
+    stats.decide("ssao", readsAo, aoReason + (readsAo ? (ssao_.halfResolution ? " (half resolution)" : " (full resolution)") : ""));
   const bool hasText = text_.hasText(scene);
   stats.decide("text", hasText, hasText ? "the scene has GUI text" : "the scene has no GUI text");
-  if (hasText) {
-    graph.addPass("gui",
-                  [&](RenderGraph::PassBuilder& b) {
-                    b.read(output);
-                    b.write(output);
-                  },
-                  [&] { ok = ok && text_.render(scene, target, stats, error); });
-  }
-  const RenderGraph::Plan plan = graph.compile();
+  if (hasText) frame.add(std::make_unique<GuiPass>(text_, output));
+  const RenderGraph::Plan plan = frame.compile();
   if (!plan.ok) {
     error = "render graph: " + plan.error;
     return false;
@@ -344,20 +233,24 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
   }
   stats.passes = plan.passNames;
   stats.culledPasses = plan.culledNames;
+  const RenderGraph& graph = frame.graph();
   if (!targets_.realize(graph, plan, target.width, target.height, error)) return false;
   stats.renderTargets = targets_.stats();
   for (RenderGraph::Resource r : plan.textures)
     if (graph.name(r).rfind("gbuffer.", 0) == 0) stats.gbufferBytesPerPixel += GraphTargets::bytesPerPixel(graph.desc(r).format);
+  if (!emptyVao_) glGenVertexArrays(1, &emptyVao_);
+  PassContext ctx{scene, target, output, stats, error, targets_, shaders_, emptyVao_};
   timer_.beginFrame();
-  graph.execute(plan, [&](const std::string& pass, bool begin) {
+  const bool ok = frame.execute(plan, ctx, [&](int pass, bool begin) {
     if (begin) {
-      timer_.begin(pass);
+      timer_.begin(graph.passName(pass));
       targets_.beginPass(graph, pass);
     } else {
       targets_.endPass();
       timer_.end();
     }
   });
+  frameShadowMap_ = -1;  // the frame's graph, whose handle it was, is gone
   stats.passTimes = timer_.latest();
   stats.memory = memory_;
   stats.programs = shaders_.programNames();
@@ -397,88 +290,13 @@ bool SceneRenderer::checkGlErrors(std::string& error) {
   return true;
 }
 
-bool SceneRenderer::drawGBuffer(Scene& scene, const RenderTarget& target, FrameStats& stats,
-                                std::string& error) {
-  const std::vector<std::string> colors =
-      layout_ == GBufferLayout::Compact ? std::vector<std::string>{"gbuffer.packed"}
-                                        : std::vector<std::string>{"gbuffer.packed", "gbuffer.position"};
-  const unsigned fbo = targets_.framebuffer(colors, "gbuffer.depth", error);
-  if (!fbo) return false;
-  return drawScene(scene, {fbo, target.width, target.height}, stats, error, true);
-}
-
 std::vector<std::string> SceneRenderer::gbufferDefines() const {
   if (layout_ == GBufferLayout::Compact) return {"TD_GBUFFER_COMPACT"};
   if (caps_.formats.gbufferPosition == platform::TextureFormat::RGBA32UI) return {"TD_GBUFFER_POSITION_BITS"};
   return {};
 }
 
-std::pair<std::string, std::string> SceneRenderer::positionInput() const {
-  if (layout_ == GBufferLayout::Compact) return {"td_gbufferDepth", "gbuffer.depth"};
-  return {"td_gbufferPosition", "gbuffer.position"};
-}
-
-std::vector<std::string> SceneRenderer::ssaoDefines() const {
-  // A constant-count variant for the usual counts (the panel's steps); any other count runs
-  // the general loop, so dragging a slider over 1..256 does not compile 256 programs.
-  if (ssao_.estimator == AoEstimator::Horizon)
-    return {"TD_GTAO_SLICES=" + std::to_string(std::clamp(ssao_.slices, 1, kMaxAoSlices)),
-            "TD_GTAO_STEPS=" + std::to_string(std::clamp(ssao_.steps, 1, kMaxAoSteps))};
-  const int n = std::clamp(ssao_.samples, 1, kMaxSsaoSamples);
-  if (n <= 64 && (n % 8 == 0 || n == 1 || n == 2 || n == 4))
-    return {"TD_SSAO_SAMPLES=" + std::to_string(n)};
-  return {};
-}
-
-bool SceneRenderer::drawToTarget(const std::string& shader, const std::string& output,
-                                 const std::vector<std::pair<std::string, std::string>>& inputs,
-                                 const RenderTarget& target, std::string& error,
-                                 const std::vector<std::string>& extraDefines) {
-  std::vector<std::string> defines = gbufferDefines();
-  defines.insert(defines.end(), extraDefines.begin(), extraDefines.end());
-  Shader* program = shaders_.get(shader, defines, error);
-  if (!program) return false;
-  const unsigned fbo = targets_.framebuffer({output}, "", error);
-  if (!fbo) return false;
-  // The output's own size: a scaled target (half-resolution AO) is smaller than the frame.
-  int width = target.width, height = target.height;
-  targets_.size(output, width, height);
-  return drawFullScreen(*program, {fbo, width, height}, inputs, error);
-}
-
-bool SceneRenderer::drawFullScreen(const Shader& program, const RenderTarget& target,
-                                   const std::vector<std::pair<std::string, std::string>>& inputs,
-                                   std::string& error, const std::function<void()>& setUniforms) {
-  // Every input first: a name the pass did not declare, or the frame does not have, fails
-  // before any state changes.
-  std::vector<unsigned> textures;
-  for (const auto& input : inputs) {
-    textures.push_back(targets_.texture(input.second, error));
-    if (!textures.back()) return false;
-  }
-  if (!emptyVao_) glGenVertexArrays(1, &emptyVao_);
-  glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
-  glViewport(0, 0, target.width, target.height);
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_CULL_FACE);
-  glDisable(GL_BLEND);
-  glUseProgram(program.program());
-  for (size_t i = 0; i < inputs.size(); ++i) {
-    glActiveTexture(GLenum(GL_TEXTURE0 + i));
-    glBindTexture(GL_TEXTURE_2D, textures[i]);
-    glUniform1i(program.uniform(inputs[i].first), int(i));
-  }
-  if (setUniforms) setUniforms();
-  glBindVertexArray(emptyVao_);
-  glDrawArrays(GL_TRIANGLES, 0, 3);
-  glBindVertexArray(0);
-  glEnable(GL_DEPTH_TEST);
-  glUseProgram(0);
-  return true;
-}
-
-bool SceneRenderer::drawLighting(Scene& scene, const RenderTarget& target, bool withAo,
-                                 std::string& error) {
+std::vector<std::string> SceneRenderer::lightingDefines(bool withAo) const {
   std::vector<std::string> defines = gbufferDefines();
   if (linearOutput_) defines.push_back("TD_LINEAR_OUTPUT");
   else if (exactSrgb_) defines.push_back("TD_SRGB_EXACT");
@@ -488,17 +306,7 @@ bool SceneRenderer::drawLighting(Scene& scene, const RenderTarget& target, bool 
     defines.push_back(d);
   if (lightRangeCulling_) defines.push_back("TD_PER_PIXEL_RANGE");
   if (sunShadows_) for (const auto& d : shadowDefines(true)) defines.push_back(d);
-  Shader* program = shaders_.get("deferred", defines, error);
-  if (!program) return false;
-  std::vector<std::pair<std::string, std::string>> inputs = {{"td_gbufferPacked", "gbuffer.packed"},
-                                                             positionInput()};
-  if (sunShadows_) inputs.push_back({"td_shadowMap", "shadow.map"});
-  if (withAo)
-    inputs.push_back({"td_ao", ssao_.halfResolution ? "ao.upsampled" : ssao_.blur ? "ao.blurred" : "ao.raw"});
-  return drawFullScreen(*program, target, inputs, error, [&] {
-    glUniform1i(program->uniform("td_visMode"), int(vis_));
-    glUniform3fv(program->uniform("td_background"), 1, glm::value_ptr(scene.background));
-  });
+  return defines;
 }
 
 void SceneRenderer::cullOccluded(const Camera& camera, const glm::vec3& eye, FrameStats& stats) {
@@ -632,7 +440,7 @@ std::vector<std::string> SceneRenderer::shadowDefines(bool fromGBuffer) const {
   return d;
 }
 
-bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameStats& stats,
+bool SceneRenderer::drawMeshes(Scene& scene, const RenderTarget& target, FrameStats& stats,
                                 std::string& error, bool gbuffer) {
   if (validatedGeneration_ != shaders_.generation()) {
     validated_.clear();  // hot-reloaded programs must be checked again
@@ -678,7 +486,7 @@ bool SceneRenderer::drawScene(Scene& scene, const RenderTarget& target, FrameSta
     const int count = frameLights_;
     if (!gbuffer && sunShadows_) {
       // The sun's atlas on a unit of its own, above the materials' and the passes' inputs.
-      const unsigned atlas = targets_.texture("shadow.map", error);
+      const unsigned atlas = targets_.texture(frameShadowMap_, error);
       if (!atlas) return false;
       glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
       glBindTexture(GL_TEXTURE_2D, atlas);

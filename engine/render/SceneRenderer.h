@@ -18,6 +18,7 @@
 #include "SunShadows.h"
 #include "TextRenderer.h"
 #include "graph/GraphTargets.h"
+#include "passes/ScenePasses.h"
 #include "platform/Capabilities.h"
 
 namespace td {
@@ -41,7 +42,7 @@ struct RenderTarget {
 // the AO passes and lighting) with the shadow pass before and a "gui" pass after when those run.
 // Camera matrices and lights live in one uniform block uploaded once per frame; each draw sends
 // only its model matrices and the indices of the lights that reach its bounds.
-class SceneRenderer {
+class SceneRenderer : private SceneDrawing {
  public:
   SceneRenderer(const platform::Capabilities& caps, std::string shaderDirectory);
   ~SceneRenderer();
@@ -91,29 +92,21 @@ class SceneRenderer {
   bool aoDecision(std::string& reason) const;
   // TD_SHADOWS, its filter, and (fromGBuffer) the error of half-float positions.
   std::vector<std::string> shadowDefines(bool fromGBuffer) const;
-  void clearOutput(Scene& scene, const RenderTarget& target);
+  // SceneDrawing, for the scene passes (passes/ScenePasses.h).
+  bool drawScene(PassContext& ctx, const RenderTarget& into, bool gbuffer) override {
+    return drawMeshes(ctx.scene, into, ctx.stats, ctx.error, gbuffer);
+  }
+  void clearOutput(PassContext& ctx) override { clearTo(ctx.scene, ctx.output); }
+  void clearTo(Scene& scene, const RenderTarget& target);
   static std::vector<std::string> lightDefines(int count, bool inFrameOrder, unsigned pointMask,
                                                unsigned specularMask);
   Shader* programFor(const Material& m, bool gbuffer, const std::vector<std::string>& lightVariant,
                      std::string& error);
-  bool drawScene(Scene& scene, const RenderTarget& target, FrameStats& stats, std::string& error,
-                 bool gbuffer);
-  bool drawGBuffer(Scene& scene, const RenderTarget& target, FrameStats& stats, std::string& error);
-  bool drawLighting(Scene& scene, const RenderTarget& target, bool withAo, std::string& error);
-  // A full-screen pass of `shader` (G-buffer variant) into the graph target `output`.
-  bool drawToTarget(const std::string& shader, const std::string& output,
-                    const std::vector<std::pair<std::string, std::string>>& inputs,
-                    const RenderTarget& target, std::string& error,
-                    const std::vector<std::string>& extraDefines = {});
-  std::vector<std::string> ssaoDefines() const;  // the SSAO program's sample-count variant
-  // One full-screen triangle with `program` into `target`; inputs are (sampler, graph target).
-  // False with `error` for an input the running pass did not declare or the frame lacks.
-  bool drawFullScreen(const Shader& program, const RenderTarget& target,
-                      const std::vector<std::pair<std::string, std::string>>& inputs, std::string& error,
-                      const std::function<void()>& setUniforms = {});
+  bool drawMeshes(Scene& scene, const RenderTarget& target, FrameStats& stats, std::string& error,
+                  bool gbuffer);
+  // The deferred lighting program's variant: the frame's lights, AO, shadows, the G-buffer.
+  std::vector<std::string> lightingDefines(bool withAo) const;
   std::vector<std::string> gbufferDefines() const;
-  // The sampler and target that give positions: the position target, or depth when compact.
-  std::pair<std::string, std::string> positionInput() const;
   const platform::Capabilities& caps_;
   // Shared so that textures, which users may hold past the engine, can tell that their
   // renderer (and its context) is gone: they keep a weak_ptr to it (Texture::upload).
@@ -175,6 +168,7 @@ class SceneRenderer {
   ShadowSettings shadows_;
   SunShadows sun_;
   bool sunShadows_ = false;  // this frame draws and samples the sun's shadow
+  RenderGraph::Resource frameShadowMap_ = -1;  // ... its atlas in the frame's graph, while it runs
   // Above the units materials and full-screen passes bind (from 0 up); GLES 3.0 has 16.
   static constexpr int kShadowTextureUnit = 15;
   GpuFrameBlock frameBlock_{};  // this frame's camera, lights and shadow cascades
@@ -183,7 +177,6 @@ class SceneRenderer {
   std::vector<GpuLight> sceneLights_;
   FrameLightChoice frameLightChoice_;
   float frameAmbient_ = 0.0f;  // the kept lights' ambient light, largest channel (linear)
-  std::string aoReason_;       // why AO runs in the lit view, or not (aoDecision)
   int frameLights_ = 0;  // lights in this frame's block (the deferred program's variant)
   unsigned framePointMask_ = 0;     // ... bit k: light k is a point light
   unsigned frameSpecularMask_ = 0;  // ... bit k: light k has a specular colour

@@ -318,43 +318,48 @@ TEST(Output, FastSrgbIsWithinOneStepOfExact) {
   }
 }
 
-// The frame graph's targets refuse, while a pass runs, every name that pass did not declare,
-// and every name the frame has not allocated: a misspelled resource is an error naming the pass
-// and the name, never texture 0 bound in silence.
+// The frame graph's targets refuse, while a pass runs, every resource that pass did not
+// declare, a handle the graph does not have, and a resource the frame has not allocated: a
+// pass that binds what it never declared is an error naming the pass and the resource, never
+// texture 0 bound in silence.
 TEST(FrameWork, APassGetsOnlyTheTargetsItDeclared) {
   std::string error;
   const auto context = platform::createContext(test::contextUnderTest(16, 16), error);
   ASSERT_TRUE(context) << error;
   GpuMemory memory;
   GraphTargets targets(memory);
-  RenderGraph g;
-  const auto out = g.importOutput();
-  const auto ao = g.createTexture("ao.raw", {platform::TextureFormat::R8});
-  const auto blurred = g.createTexture("ao.blurred", {platform::TextureFormat::R8});
-  g.addPass("ssao", [&](RenderGraph::PassBuilder& b) { b.write(ao); });
-  g.addPass("blur", [&](RenderGraph::PassBuilder& b) {
-    b.read(ao);
-    b.write(blurred);
+  RenderGraph g2;
+  const auto out2 = g2.importOutput();
+  const auto ao2 = g2.createTexture("ao.raw", {platform::TextureFormat::R8});
+  const auto blurred2 = g2.createTexture("ao.blurred", {platform::TextureFormat::R8});
+  g2.addPass("ssao", [&](RenderGraph::PassBuilder& b) { b.write(ao2); });
+  g2.addPass("blur", [&](RenderGraph::PassBuilder& b) {
+    b.read(ao2);
+    b.write(blurred2);
   });
-  g.addPass("lighting", [&](RenderGraph::PassBuilder& b) {
-    b.read(blurred);
-    b.write(out);
+  g2.addPass("lighting", [&](RenderGraph::PassBuilder& b) {
+    b.read(blurred2);
+    b.write(out2);
   });
-  const auto plan = g.compile();
+  const auto plan = g2.compile();
   ASSERT_TRUE(plan.ok) << plan.error;
-  ASSERT_TRUE(targets.realize(g, plan, 16, 16, error)) << error;
-  targets.beginPass(g, "blur");
-  EXPECT_NE(targets.texture("ao.raw", error), 0u) << error;
-  EXPECT_NE(targets.framebuffer({"ao.blurred"}, "", error), 0u) << error;
-  EXPECT_EQ(targets.texture("ao.blured", error), 0u);
-  EXPECT_EQ(error, "render graph: pass 'blur' uses 'ao.blured', which it did not declare");
+  ASSERT_TRUE(targets.realize(g2, plan, 16, 16, error)) << error;
+  targets.beginPass(g2, 1);  // blur
+  EXPECT_NE(targets.texture(ao2, error), 0u) << error;
+  EXPECT_NE(targets.framebuffer({blurred2}, -1, error), 0u) << error;
+  EXPECT_EQ(targets.texture(7, error), 0u);
+  EXPECT_EQ(error, "render graph: pass 'blur' uses resource #7, which the frame's graph does not have");
+  EXPECT_EQ(targets.texture(out2, error), 0u);  // declared? no: blur does not touch the output
+  EXPECT_EQ(error, "render graph: pass 'blur' uses 'output', which it did not declare");
   targets.endPass();
-  targets.beginPass(g, "lighting");
-  EXPECT_EQ(targets.framebuffer({"ao.raw"}, "", error), 0u);  // allocated, but not lighting's
+  targets.beginPass(g2, 2);  // lighting
+  EXPECT_EQ(targets.framebuffer({ao2}, -1, error), 0u);  // allocated, but not lighting's
   EXPECT_EQ(error, "render graph: pass 'lighting' uses 'ao.raw', which it did not declare");
+  EXPECT_EQ(targets.texture(out2, error), 0u);  // declared, but the platform owns it
+  EXPECT_EQ(error, "render graph: the frame has no target 'output'");
   targets.endPass();
-  EXPECT_EQ(targets.texture("shadow.map", error), 0u);
-  EXPECT_EQ(error, "render graph: the frame has no target 'shadow.map'");
+  EXPECT_EQ(targets.texture(ao2, error), 0u);
+  EXPECT_EQ(error, "render graph: a target was asked for while no pass runs");
   EXPECT_NE(targets.allocated("ao.raw"), 0u);  // tools reading after the frame
 }
 

@@ -83,24 +83,42 @@ bool GraphTargets::realize(const RenderGraph& graph, const RenderGraph::Plan& pl
   return glGetError() == GL_NO_ERROR || (error = "allocating render targets failed", false);
 }
 
-void GraphTargets::beginPass(const RenderGraph& graph, const std::string& pass) {
+void GraphTargets::beginPass(const RenderGraph& graph, int pass) {
+  graph_ = &graph;
   pass_ = pass;
-  declared_ = graph.declaredNames(pass);
 }
 
 void GraphTargets::endPass() {
-  pass_.clear();
-  declared_.clear();
+  graph_ = nullptr;
+  pass_ = -1;
 }
 
-unsigned GraphTargets::texture(const std::string& name, std::string& error) const {
-  if (!pass_.empty() && std::find(declared_.begin(), declared_.end(), name) == declared_.end()) {
-    error = "render graph: pass '" + pass_ + "' uses '" + name + "', which it did not declare";
-    return 0;
+const GraphTargets::Target* GraphTargets::find(RenderGraph::Resource r, std::string& error) const {
+  if (!graph_) {
+    error = "render graph: a target was asked for while no pass runs";
+    return nullptr;
   }
-  const unsigned t = allocated(name);
-  if (!t) error = "render graph: the frame has no target '" + name + "'";
-  return t;
+  if (r < 0 || size_t(r) >= graph_->resourceCount()) {
+    error = "render graph: pass '" + graph_->passName(pass_) + "' uses resource #" + std::to_string(r) +
+            ", which the frame's graph does not have";
+    return nullptr;
+  }
+  const std::string& name = graph_->name(r);
+  if (!graph_->declares(pass_, r)) {
+    error = "render graph: pass '" + graph_->passName(pass_) + "' uses '" + name + "', which it did not declare";
+    return nullptr;
+  }
+  auto it = targets_.find(name);
+  if (it == targets_.end() || !it->second.texture) {
+    error = "render graph: the frame has no target '" + name + "'";
+    return nullptr;
+  }
+  return &it->second;
+}
+
+unsigned GraphTargets::texture(RenderGraph::Resource r, std::string& error) const {
+  const Target* t = find(r, error);
+  return t ? t->texture : 0;
 }
 
 unsigned GraphTargets::allocated(const std::string& name) const {
@@ -108,25 +126,28 @@ unsigned GraphTargets::allocated(const std::string& name) const {
   return it == targets_.end() ? 0 : it->second.texture;
 }
 
-bool GraphTargets::size(const std::string& name, int& width, int& height) const {
-  auto it = targets_.find(name);
-  if (it == targets_.end()) return false;
-  width = it->second.width, height = it->second.height;
+bool GraphTargets::size(RenderGraph::Resource r, int& width, int& height) const {
+  std::string ignored;
+  const Target* t = find(r, ignored);
+  if (!t) return false;
+  width = t->width, height = t->height;
   return true;
 }
 
-unsigned GraphTargets::framebuffer(const std::vector<std::string>& colors, const std::string& depth,
-                                   std::string& error) {
-  // Every name is checked, cached or not: a pass must have declared what it draws into.
+unsigned GraphTargets::framebuffer(const std::vector<RenderGraph::Resource>& colors,
+                                   RenderGraph::Resource depth, std::string& error) {
+  // Every resource is checked, cached or not: a pass must have declared what it draws into.
   std::vector<unsigned> colorTextures;
-  for (const auto& c : colors) {
+  for (RenderGraph::Resource c : colors) {
     colorTextures.push_back(texture(c, error));
     if (!colorTextures.back()) return 0;
   }
-  const unsigned depthTexture = depth.empty() ? 0 : texture(depth, error);
-  if (!depth.empty() && !depthTexture) return 0;
-  std::string key = depth;
-  for (const auto& c : colors) key += "|" + c;
+  const bool hasDepth = depth >= 0;
+  const unsigned depthTexture = hasDepth ? texture(depth, error) : 0;
+  if (hasDepth && !depthTexture) return 0;
+  // Keyed by the textures themselves: a reallocated target drops every framebuffer anyway.
+  std::string key = std::to_string(depthTexture);
+  for (unsigned t : colorTextures) key += "|" + std::to_string(t);
   if (auto it = framebuffers_.find(key); it != framebuffers_.end()) return it->second;
   unsigned fbo = 0;
   glGenFramebuffers(1, &fbo);
@@ -137,15 +158,16 @@ unsigned GraphTargets::framebuffer(const std::vector<std::string>& colors, const
                            colorTextures[i], 0);
     buffers.push_back(GLenum(GL_COLOR_ATTACHMENT0 + i));
   }
-  if (!depth.empty())
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depthTexture, 0);
+  if (hasDepth) glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depthTexture, 0);
   // Depth only (a shadow map): no colour is drawn or read.
   if (buffers.empty()) buffers.push_back(GL_NONE);
   glDrawBuffers(GLsizei(buffers.size()), buffers.data());
   if (colors.empty()) glReadBuffer(GL_NONE);
   const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
   if (status != GL_FRAMEBUFFER_COMPLETE) {
-    error = "framebuffer (" + key + ") is incomplete (status " + std::to_string(status) + ")";
+    std::string names = hasDepth ? graph_->name(depth) : "";
+    for (RenderGraph::Resource c : colors) names += (names.empty() ? "" : ", ") + graph_->name(c);
+    error = "framebuffer (" + names + ") is incomplete (status " + std::to_string(status) + ")";
     glDeleteFramebuffers(1, &fbo);
     return 0;
   }

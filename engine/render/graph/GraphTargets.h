@@ -23,22 +23,24 @@ class GraphTargets {
   // format the engine does not know.
   bool realize(const RenderGraph& graph, const RenderGraph::Plan& plan, int width, int height,
                std::string& error);
-  // The pass now running, and what it declared: from beginPass until endPass, texture() and
-  // framebuffer() refuse any other name, so a misspelled or undeclared resource is an error
-  // naming the pass and the resource, never a silent texture 0.
-  void beginPass(const RenderGraph& graph, const std::string& pass);
+  // The pass now running (its index in `graph`): from beginPass until endPass, texture(),
+  // size() and framebuffer() refuse every resource it did not declare, so a pass that binds
+  // what it never declared is an error naming the pass and the resource, never texture 0 bound
+  // in silence. Resources are the graph's handles: no name is looked up while a frame runs.
+  void beginPass(const RenderGraph& graph, int pass);
   void endPass();
-  // The texture of `name`: 0 with `error` when the frame has no such target, or when the
-  // running pass did not declare it.
-  unsigned texture(const std::string& name, std::string& error) const;
+  // The texture of `r`: 0 with `error` when no pass is running, the running pass did not
+  // declare `r`, or the frame has no target for it (the imported output has none).
+  unsigned texture(RenderGraph::Resource r, std::string& error) const;
+  // The allocated size of `r` (a scaled target is smaller than the output); false when it
+  // is not allocated.
+  bool size(RenderGraph::Resource r, int& width, int& height) const;
+  // A framebuffer with these colour targets (in order) and optional depth target (-1: none),
+  // cached; 0 with `error` for a resource refused as texture() refuses it.
+  unsigned framebuffer(const std::vector<RenderGraph::Resource>& colors, RenderGraph::Resource depth,
+                       std::string& error);
   // For tools that read a target after the frame (no pass running): 0 when not allocated.
   unsigned allocated(const std::string& name) const;
-  // The allocated size of `name` (a scaled target is smaller than the output); false when
-  // it is not allocated.
-  bool size(const std::string& name, int& width, int& height) const;
-  // A framebuffer with these colour targets (in order) and optional depth target, cached.
-  unsigned framebuffer(const std::vector<std::string>& colors, const std::string& depth,
-                       std::string& error);
   std::vector<RenderTargetStat> stats() const;
 
   static int bytesPerPixel(platform::TextureFormat format);
@@ -54,8 +56,9 @@ class GraphTargets {
   void release(Target& t);
   void dropFramebuffers();
   GpuMemory& memory_;
-  std::string pass_;                   // the pass running, empty between passes
-  std::vector<std::string> declared_;  // what it declared
+  const Target* find(RenderGraph::Resource r, std::string& error) const;
+  const RenderGraph* graph_ = nullptr;  // the graph of the pass running, null between passes
+  int pass_ = -1;
   std::map<std::string, Target> targets_;
   std::map<std::string, unsigned> framebuffers_;
 };

@@ -90,14 +90,20 @@ std::vector<std::string> RenderGraph::declaredNames(const std::string& pass) con
   return names;
 }
 
-void RenderGraph::execute(const Plan& plan,
-                          const std::function<void(const std::string&, bool)>& around) const {
+bool RenderGraph::declares(int pass, Resource r) const {
+  if (pass < 0 || size_t(pass) >= passes_.size()) return false;
+  const Pass& p = passes_[size_t(pass)];
+  return std::find(p.reads.begin(), p.reads.end(), r) != p.reads.end() ||
+         std::find(p.writes.begin(), p.writes.end(), r) != p.writes.end();
+}
+
+void RenderGraph::execute(const Plan& plan, const std::function<void(int, bool)>& around) const {
   for (int i : plan.passes) {
     const Pass& p = passes_[size_t(i)];
     if (!p.run) continue;
-    if (around) around(p.name, true);
+    if (around) around(i, true);
     p.run();
-    if (around) around(p.name, false);
+    if (around) around(i, false);
   }
 }
 

@@ -56,13 +56,16 @@ class RenderGraph {
   };
   Plan compile() const;
   // Runs the `run` callbacks of the planned passes, in order; `around` (optional) is told each
-  // pass's name before (begin = true) and after it runs, for timing.
-  void execute(const Plan& plan,
-               const std::function<void(const std::string&, bool begin)>& around = {}) const;
+  // pass's index before (begin = true) and after it runs, for timing and for what the pass
+  // may touch (GraphTargets::beginPass).
+  void execute(const Plan& plan, const std::function<void(int pass, bool begin)>& around = {}) const;
 
   // The names of the resources pass `pass` declared (reads, then writes); empty for a pass the
-  // graph does not have. What the pass's work may touch (GraphTargets::beginPass).
+  // graph does not have.
   std::vector<std::string> declaredNames(const std::string& pass) const;
+  // Whether pass number `pass` declared `r` (read or written): what its work may touch.
+  bool declares(int pass, Resource r) const;
+  const std::string& passName(int pass) const { return passes_[size_t(pass)].name; }
 
   const std::string& name(Resource r) const { return resources_[size_t(r)].name; }
   const TextureDesc& desc(Resource r) const { return resources_[size_t(r)].desc; }
