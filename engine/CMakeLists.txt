@@ -42,6 +42,8 @@ add_library(teardrop_engine STATIC
   render/CapabilitiesJson.cpp
   render/EffectMode.cpp
   render/RenderSettings.cpp
+  RenderOptionTable.cpp
+  render/OutputTransform.cpp
   render/SceneRenderer.cpp
   render/FrameLights.cpp
   render/ShadowCascades.cpp
@@ -55,6 +57,8 @@ add_library(teardrop_engine STATIC
   render/graph/RenderGraph.cpp
   render/passes/FrameGraph.cpp
   render/passes/FullScreenPass.cpp
+  render/passes/FxaaPass.cpp
+  render/passes/OutputPass.cpp
   render/passes/RenderPaths.cpp
   render/passes/ScenePasses.cpp
   render/Shader.cpp

@@ -36,6 +36,7 @@ void Engine::createRenderer() {
   renderer_->setSsao(options_.ssao);
   renderer_->setGBufferLayout(options_.gbufferLayout);
   renderer_->setExactSrgb(options_.exactSrgb);
+  renderer_->setOutput(options_.output);
   renderer_->setTextureAnisotropy(options_.textureAnisotropy);
   renderer_->setOcclusion(options_.occlusion);
   renderer_->setOcclusionAutoChunks(options_.occlusionAutoChunks);

@@ -26,6 +26,8 @@ struct EngineOptions {
   // The sRGB encode of 8-bit outputs: a fit within 0.25/255 of the curve (default), or the
   // exact pow() (--srgb exact). docs/srgb.md has the error and the cost.
   bool exactSrgb = false;
+  // Exposure, tone map, the linear scene colour and post anti-aliasing (OutputSettings).
+  OutputSettings output;
   // Anisotropic filtering of material textures: the most samples along a pixel's footprint
   // (1 = off: trilinear only, the default; clamped to the context's limit, ignored without
   // EXT_texture_filter_anisotropic). The report's filtering section has its error and cost.

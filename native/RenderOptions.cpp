@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "RenderOptionTable.h"
 #include "core/Json.h"
 #include "core/Log.h"
 #include "core/Progress.h"
@@ -46,6 +47,14 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
       value = args[++i];
       return true;
     };
+    // The render settings every front end shares (engine/RenderOptionTable.h).
+    if (flag.rfind("--", 0) == 0 && findRenderOption(flag.substr(2))) {
+      if (!next()) return false;
+      if (!applyRenderOption(flag.substr(2), value, o.engine, error)) return false;
+      if (flag == "--renderer") o.renderer = value;
+      if (flag == "--vis") visGiven = true;
+      continue;
+    }
     if (flag == "--overlay") {
       o.overlay = true;
     } else if (flag == "--scene") {
@@ -69,131 +78,6 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
       else if (value == "write") o.load.cache = CachePolicy::ReadWrite;
       else {
         error = "--cache " + value + ": expected off, read or write";
-        return false;
-      }
-    } else if (flag == "--renderer") {
-      if (!next()) return false;
-      if (!parseRenderPath(value, o.engine.renderPath)) {
-        error = "--renderer " + value + ": expected forward, deferred or ssao";
-        return false;
-      }
-      o.renderer = value;
-    } else if (flag == "--vis") {
-      if (!next()) return false;
-      if (!parseVisMode(value, o.engine.visMode)) {
-        error = "--vis " + value + ": expected lit, normals, positions, albedo, material or ao";
-        return false;
-      }
-      visGiven = true;
-    } else if (flag == "--srgb") {
-      if (!next()) return false;
-      if (value != "fast" && value != "exact") {
-        error = "--srgb " + value + ": expected fast or exact";
-        return false;
-      }
-      o.engine.exactSrgb = value == "exact";
-    } else if (flag == "--occlusion") {
-      if (!next()) return false;
-      if (!parseOcclusionMode(value, o.engine.occlusion)) {
-        error = "--occlusion " + value + ": expected auto, on or off";
-        return false;
-      }
-    } else if (flag == "--occlusion-auto-chunks") {
-      if (!next()) return false;
-      int& n = o.engine.occlusionAutoChunks;
-      if (!parseInt(value, n) || n < 1 || n > kMaxAutoOcclusionChunks) {
-        error = "--occlusion-auto-chunks " + value + ": expected 1 to " + std::to_string(kMaxAutoOcclusionChunks);
-        return false;
-      }
-    } else if (flag == "--shadows") {
-      if (!next()) return false;
-      if (!parseShadowMode(value, o.engine.shadows.mode)) {
-        error = "--shadows " + value + ": expected auto, on or off";
-        return false;
-      }
-    } else if (flag == "--shadow-cascades" || flag == "--shadow-resolution" || flag == "--shadow-filter") {
-      if (!next()) return false;
-      ShadowSettings& sh = o.engine.shadows;
-      int& n = flag == "--shadow-cascades" ? sh.cascades : flag == "--shadow-resolution" ? sh.resolution : sh.filter;
-      const int least = flag == "--shadow-resolution" ? 16 : 1;
-      const int most = flag == "--shadow-cascades" ? kMaxShadowCascades
-                       : flag == "--shadow-resolution" ? kMaxShadowResolution : kMaxShadowFilter;
-      if (!parseInt(value, n) || n < least || n > most) {
-        error = flag + " " + value + ": expected " + std::to_string(least) + " to " + std::to_string(most);
-        return false;
-      }
-    } else if (flag == "--shadow-distance") {
-      if (!next()) return false;
-      char* end = nullptr;
-      o.engine.shadows.distance = std::strtof(value.c_str(), &end);
-      if (value.empty() || *end || !(o.engine.shadows.distance >= 0) || !std::isfinite(o.engine.shadows.distance)) {
-        error = "--shadow-distance " + value + ": expected a distance in world units (0: the camera's far plane)";
-        return false;
-      }
-    } else if (flag == "--gbuffer") {
-      if (!next()) return false;
-      if (!parseGBufferLayout(value, o.engine.gbufferLayout)) {
-        error = "--gbuffer " + value + ": expected wide or compact";
-        return false;
-      }
-    } else if (flag == "--ao-samples") {
-      if (!next()) return false;
-      if (!parseInt(value, o.engine.ssao.samples) || o.engine.ssao.samples < 1 ||
-          o.engine.ssao.samples > kMaxSsaoSamples) {
-        error = "--ao-samples " + value + ": expected 1 to " + std::to_string(kMaxSsaoSamples);
-        return false;
-      }
-    } else if (flag == "--ao") {
-      if (!next()) return false;
-      if (!parseEffectMode(value, o.engine.ssao.mode)) {
-        error = "--ao " + value + ": expected auto, on or off";
-        return false;
-      }
-    } else if (flag == "--ao-skip-steps") {
-      if (!next()) return false;
-      char* end = nullptr;
-      const float steps = std::strtof(value.c_str(), &end);
-      if (value.empty() || *end || !(steps >= 0.0f) || !std::isfinite(steps)) {
-        error = "--ao-skip-steps " + value + ": expected 8-bit steps, 0 or more";
-        return false;
-      }
-      o.engine.ssao.skipSteps = steps;
-    } else if (flag == "--ao-estimator") {
-      if (!next()) return false;
-      if (!parseAoEstimator(value, o.engine.ssao.estimator)) {
-        error = "--ao-estimator " + value + ": expected hemisphere or horizon";
-        return false;
-      }
-    } else if (flag == "--ao-resolution") {
-      if (!next()) return false;
-      if (value != "full" && value != "half") {
-        error = "--ao-resolution " + value + ": expected full or half";
-        return false;
-      }
-      o.engine.ssao.halfResolution = value == "half";
-    } else if (flag == "--ao-slices" || flag == "--ao-steps") {
-      if (!next()) return false;
-      const bool slices = flag == "--ao-slices";
-      int& n = slices ? o.engine.ssao.slices : o.engine.ssao.steps;
-      const int most = slices ? kMaxAoSlices : kMaxAoSteps;
-      if (!parseInt(value, n) || n < 1 || n > most) {
-        error = flag + " " + value + ": expected 1 to " + std::to_string(most);
-        return false;
-      }
-    } else if (flag == "--ao-radius") {
-      if (!next()) return false;
-      char* end = nullptr;
-      o.engine.ssao.radius = std::strtof(value.c_str(), &end);
-      if (value.empty() || *end || !(o.engine.ssao.radius > 0)) {
-        error = "--ao-radius " + value + ": expected a positive distance in world units";
-        return false;
-      }
-    } else if (flag == "--ao-intensity") {
-      if (!next()) return false;
-      char* end = nullptr;
-      o.engine.ssao.intensity = std::strtof(value.c_str(), &end);
-      if (value.empty() || *end || !(o.engine.ssao.intensity >= 0)) {
-        error = "--ao-intensity " + value + ": expected a number >= 0 (0: no darkening)";
         return false;
       }
     } else if (flag == "--size") {

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "RenderOptionTable.h"
 #include "render/CapabilitiesJson.h"
 #include "ConvertCommand.h"
 #include "GenCityCommand.h"
@@ -123,17 +124,12 @@ int usage(FILE* to) {
       "         --compact (quantised vertices)  --cache off|read|write (the .tdmesh beside an OBJ)\n"
       "         --allow-outside-paths (a model's files may lie outside its folder)\n"
       "         --input-limit NAME=VALUE (raise a bound on input files: docs/limits.md)\n"
-      "         --api gl|gles  --disable-extensions A,B  --renderer forward|deferred|ssao\n"
-      "         --vis lit|normals|positions|albedo|material|ao  --ao-samples N  --ao-radius R  --ao-intensity I\n"
-      "         --ao auto|on|off (auto: where AO can change the picture by more than S steps)  --ao-skip-steps S\n"
-      "         --ao-estimator hemisphere|horizon  --ao-slices N  --ao-steps N (horizon)  --ao-resolution full|half\n"
-      "         --gbuffer wide|compact  --srgb fast|exact (8-bit output encode)\n"
-      "         --occlusion auto|on|off (skip chunks hidden behind nearer ones)\n"
-      "         --occlusion-auto-chunks N (auto: on from N chunks in view)\n"
-      "         --shadows auto|on|off (sun shadows)  --shadow-cascades N  --shadow-resolution N\n"
-      "         --shadow-filter N (PCF taps per side)  --shadow-distance D\n"
-      "         --size WxH  --frames N  --out FILE.png  --stats FILE.json  --overlay\n",
+      "         --api gl|gles  --disable-extensions A,B\n"
+      "         --size WxH  --frames N  --out FILE.png  --stats FILE.json  --overlay\n"
+      "render settings (in the browser, create()'s options of the same names in camelCase):\n",
       to);
+  for (const RenderOption& r : renderOptionTable())
+    std::fprintf(to, "  --%-22s %s: %s\n", r.name, r.expected.c_str(), r.help);
   return to == stdout ? 0 : 2;
 }
 

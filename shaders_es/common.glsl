@@ -1,4 +1,5 @@
 // Shared helpers, GLSL ES 3.00 like every body here; the platform adds the prologue.
+#include "frame.glsl"
 
 // Normalises, or returns `fallback` for a zero/NaN/huge vector (degenerate normals, a light at
 // the surface point): normalize(0) is undefined and would poison the pixel.
@@ -11,17 +12,8 @@ vec3 td_safeNormalize(vec3 v, vec3 fallback) {
   return mix(fallback, v * inversesqrt(max(len2, 1e-24)), bvec3(ok));
 }
 
-// Lighting happens in linear RGB. The sRGB output (8-bit targets, the screen) is clamped and
-// encoded, and a non-finite value becomes black, so NaN/Inf never reach the framebuffer.
-// TD_LINEAR_OUTPUT (float targets: tests, references) keeps linear HDR values, clamped only
-// to the largest half float (65504) so RGBA16F targets never overflow to Inf; NaN is not
-// masked there, so a float readback proves the lighting itself stays finite.
-vec3 td_outputColor(vec3 linear) {
-#ifdef TD_LINEAR_OUTPUT
-  return min(max(linear, vec3(0.0)), vec3(65504.0));
-#else
-  bvec3 bad = bvec3(uvec3(isnan(linear)) | uvec3(isinf(linear)));  // no short-circuit
-  vec3 c = clamp(mix(linear, vec3(0.0), bad), 0.0, 1.0);
+// sRGB encoding of linear values in [0, 1].
+vec3 td_encodeSrgb(vec3 c) {
   vec3 lo = c * 12.92;
 #ifdef TD_SRGB_EXACT
   vec3 hi = 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055;
@@ -34,5 +26,55 @@ vec3 td_outputColor(vec3 linear) {
   vec3 hi = 0.662002687 * s1 + 0.684122060 * s2 - 0.323583601 * s3 - 0.0225411470 * c;
 #endif
   return mix(hi, lo, lessThanEqual(c, vec3(0.0031308)));
+}
+
+// The tone map (TD_TONE_MAP, OutputSettings::toneMap; engine/render/OutputTransform.cpp is the
+// same on the CPU): none clips at 1; 1 is Khronos PBR Neutral, which leaves colours below 0.76
+// as they are (but for a small offset near black) and rolls highlights off towards white; 2
+// is Narkowicz's fit of the ACES filmic curve.
+vec3 td_toneMap(vec3 c) {
+#ifndef TD_TONE_MAP
+  return c;
+#elif TD_TONE_MAP == 1
+  float x = min(c.r, min(c.g, c.b));
+  float offset = x < 0.08 ? x - 6.25 * x * x : 0.04;
+  c -= offset;
+  float peak = max(c.r, max(c.g, c.b));
+  const float start = 0.76, d = 0.24;
+  if (peak < start) return c;
+  float newPeak = 1.0 - d * d / (peak + d - start);
+  c *= newPeak / peak;
+  float g = 1.0 - 1.0 / (0.15 * (peak - newPeak) + 1.0);
+  return mix(c, vec3(newPeak), g);
+#elif TD_TONE_MAP == 2
+  return (c * (2.51 * c + 0.03)) / (c * (2.43 * c + 0.59) + 0.14);
+#else
+  return c;
+#endif
+}
+
+// The output transform: lighting happens in linear RGB, and the picture a person sees is
+// that light times the exposure (td_output.x, OutputSettings::exposure), tone mapped, clamped
+// and sRGB-encoded. A non-finite value becomes black, so NaN/Inf never reach the framebuffer.
+// It runs in the output pass when the scene colour is kept linear (RGBA16F), else folded into
+// the passes that write the picture (SceneRenderer: the same function either way).
+// TD_OUTPUT_DISPLAY_LINEAR stops before the encode (the FXAA pass encodes).
+// TD_LINEAR_OUTPUT (the scene colour target, float targets of tests and references) keeps
+// linear HDR values, clamped only to the largest half float (65504) so RGBA16F targets never
+// overflow to Inf; NaN is not masked there, so a float readback proves the lighting itself
+// stays finite.
+vec3 td_outputColor(vec3 linear) {
+#ifdef TD_LINEAR_OUTPUT
+  return min(max(linear, vec3(0.0)), vec3(65504.0));
+#else
+  bvec3 bad = bvec3(uvec3(isnan(linear)) | uvec3(isinf(linear)));  // no short-circuit
+  vec3 c = clamp(td_toneMap(max(mix(linear, vec3(0.0), bad), vec3(0.0)) * td_output.x), 0.0, 1.0);
+#ifdef TD_OUTPUT_DISPLAY_LINEAR
+  // Into the anti-aliasing pass's RGBA16F input: the picture's light, which FXAA blends where
+  // light adds up, and encodes as it writes.
+  return c;
+#else
+  return td_encodeSrgb(c);
+#endif
 #endif
 }

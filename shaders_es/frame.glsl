@@ -20,6 +20,7 @@ layout(std140) uniform TdFrame {
   vec4 td_shadowSplits;        // view distance each cascade ends at
   vec4 td_shadowNormalOffset;  // per cascade, world units along the receiver's normal
   vec4 td_shadowParams;        // x: cascades, y: 1 / atlas width, z: 1 / atlas height
+  vec4 td_output;              // x: exposure (td_outputColor in common.glsl)
   TdLight td_lights[TD_MAX_LIGHTS];
 };
 

@@ -10,5 +10,6 @@ layout(location = 0) out vec4 o_color;
 
 void main() {
   float coverage = texture(td_atlas, v_uv).r;
-  o_color = vec4(td_outputColor(v_color.rgb), v_color.a * coverage);
+  // Over the finished picture: a UI colour, encoded only (no exposure or tone map).
+  o_color = vec4(td_encodeSrgb(clamp(v_color.rgb, 0.0, 1.0)), v_color.a * coverage);
 }

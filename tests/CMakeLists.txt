@@ -24,6 +24,8 @@ add_executable(teardrop_unit_tests
   unit/PlatformOptionsTest.cpp
   unit/RenderGraphTest.cpp
   unit/FrameGraphTest.cpp
+  unit/OutputTransformTest.cpp
+  unit/RenderOptionTableTest.cpp
   unit/SceneFileTest.cpp
   unit/SceneTest.cpp
   unit/ShaderSourceTest.cpp
@@ -50,6 +52,7 @@ add_executable(teardrop_gl_tests
   gl/FrameWorkTest.cpp
   gl/OcclusionTest.cpp
   gl/GoldenTest.cpp
+  gl/OutputTest.cpp
   gl/GuiTextTest.cpp
   gl/CityTest.cpp
   gl/MaterialsTest.cpp

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "Engine.h"
+#include "RenderOptionTable.h"
 #include "WebState.h"
 #include "assets/MeshCache.h"
 #include "assets/ObjLoader.h"
@@ -292,7 +293,12 @@ int main(int argc, char** argv) {
   int overlay = -1;
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string flag = argv[i], value = argv[i + 1];
-    if (flag == "--size") {
+    std::string bad;
+    if (flag.rfind("--", 0) == 0 && td::findRenderOption(flag.substr(2))) {
+      // The render settings every front end shares (engine/RenderOptionTable.h); create()'s
+      // camelCase options arrive as these flags. The first bad value is the start's error.
+      if (!td::applyRenderOption(flag.substr(2), value, o, bad) && state.error.empty()) state.error = bad;
+    } else if (flag == "--size") {
       std::sscanf(value.c_str(), "%dx%d", &o.context.width, &o.context.height);
     } else if (flag == "--scene") {
       scene = value;
@@ -302,64 +308,8 @@ int main(int argc, char** argv) {
       captureAt = std::atoi(value.c_str());
     } else if (flag == "--overlay") {
       overlay = std::atoi(value.c_str());
-    } else if (flag == "--renderer") {
-      if (!td::parseRenderPath(value, o.renderPath)) state.error = "unknown renderer '" + value + "'";
-    } else if (flag == "--vis") {
-      if (!td::parseVisMode(value, o.visMode)) state.error = "unknown visualisation '" + value + "'";
-    } else if (flag == "--srgb") {
-      if (value != "fast" && value != "exact") state.error = "unknown sRGB encode '" + value + "' (fast or exact)";
-      o.exactSrgb = value == "exact";
-    } else if (flag == "--occlusion") {
-      if (!td::parseOcclusionMode(value, o.occlusion))
-        state.error = "unknown occlusion mode '" + value + "' (auto, on or off)";
-    } else if (flag == "--occlusion-auto-chunks") {
-      o.occlusionAutoChunks = std::clamp(std::atoi(value.c_str()), 1, td::kMaxAutoOcclusionChunks);
-    } else if (flag == "--shadows") {
-      if (!td::parseShadowMode(value, o.shadows.mode))
-        state.error = "unknown shadow mode '" + value + "' (auto, on or off)";
-    } else if (flag == "--shadow-cascades") {
-      o.shadows.cascades = std::clamp(std::atoi(value.c_str()), 1, td::kMaxShadowCascades);
-    } else if (flag == "--shadow-resolution") {
-      o.shadows.resolution = std::clamp(std::atoi(value.c_str()), 16, td::kMaxShadowResolution);
-    } else if (flag == "--shadow-filter") {
-      o.shadows.filter = std::clamp(std::atoi(value.c_str()), 1, td::kMaxShadowFilter);
-    } else if (flag == "--shadow-distance") {
-      o.shadows.distance = std::max(float(std::atof(value.c_str())), 0.0f);
-    } else if (flag == "--gbuffer") {
-      if (!td::parseGBufferLayout(value, o.gbufferLayout))
-        state.error = "unknown G-buffer layout '" + value + "'";
-    } else if (flag == "--ao-samples") {
-      o.ssao.samples = std::clamp(std::atoi(value.c_str()), 1, td::kMaxSsaoSamples);
-    } else if (flag == "--ao-intensity") {
-      o.ssao.intensity = std::max(float(std::atof(value.c_str())), 0.0f);
-    } else if (flag == "--ao") {
-      if (!td::parseEffectMode(value, o.ssao.mode)) state.error = "unknown AO mode '" + value + "' (auto, on or off)";
-    } else if (flag == "--ao-skip-steps") {
-      o.ssao.skipSteps = std::max(float(std::atof(value.c_str())), 0.0f);
-    } else if (flag == "--ao-estimator") {
-      if (!td::parseAoEstimator(value, o.ssao.estimator))
-        state.error = "unknown AO estimator '" + value + "' (hemisphere or horizon)";
-    } else if (flag == "--ao-resolution") {
-      if (value != "full" && value != "half")
-        state.error = "unknown AO resolution '" + value + "' (full or half)";
-      o.ssao.halfResolution = value == "half";
-    } else if (flag == "--ao-slices") {
-      o.ssao.slices = std::clamp(std::atoi(value.c_str()), 1, td::kMaxAoSlices);
-    } else if (flag == "--ao-steps") {
-      o.ssao.steps = std::clamp(std::atoi(value.c_str()), 1, td::kMaxAoSteps);
-    } else if (flag == "--ao-radius") {
-      o.ssao.radius = std::max(float(std::atof(value.c_str())), 1e-3f);
-    } else if (flag == "--ao-blur") {
-      if (value != "0" && value != "1" && value != "false" && value != "true")
-        state.error = "--ao-blur '" + value + "': expected 1 or 0";
-      o.ssao.blur = value == "1" || value == "true";
-    } else if (flag == "--ao-target") {
-      // The AO targets' format: r8 (the default) or r16f (below an 8-bit step, where half
-      // floats render: what the report measures AO on).
-      if (value != "r8" && value != "r16f") state.error = "--ao-target '" + value + "': expected r8 or r16f";
-      o.ssao.halfFloatTarget = value == "r16f";
-    } else {
-      td::log::warning() << "ignoring unknown option " << flag;
+    } else if (state.error.empty()) {
+      state.error = "unknown option " + flag + " (a create() option the engine does not have?)";
     }
   }
   if (!state.error.empty()) {

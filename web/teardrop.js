@@ -437,24 +437,19 @@ export class Viewer extends EventTarget {
   }
 }
 
-// Starts an engine on `canvas`. Options: width, height (pixels; default the canvas's size),
-// renderer (forward|deferred|ssao), vis, gbuffer, ao (auto|on|off: auto computes AO where it
-// can change the picture by more than aoSkipSteps 8-bit steps, default 1; docs/ao-reference.md), aoSamples, aoRadius, aoIntensity,
-// aoEstimator (hemisphere|horizon), aoSlices, aoSteps (horizon), aoResolution (full|half:
-// AO computed at half width and height, then upsampled), aoBlur (true|false: the depth-aware
-// blur, default true), aoTarget (r8|r16f: the AO targets' format, default r8; r16f resolves AO
-// below an 8-bit step where half floats render), srgb (fast|exact: the
-// 8-bit output encode, docs/srgb.md), occlusion (auto|on|off: skip chunks hidden behind
-// nearer ones, docs/occlusion.md), occlusionAutoChunks (auto's threshold: on from this many
-// chunks in view, default 64), shadows (auto|on|off: sun shadows, docs/shadows.md;
-// auto casts from a sun that asks for them, as the city's does), shadowCascades (1-4),
-// shadowResolution (texels per cascade side), shadowFilter (PCF taps per side), shadowDistance
-// (where shadows end; 0: the last receiver or the far plane), scene (a built-in
-// scene name), overlay (frame-time text), capture (test mode: fixed 1/60 s steps; frame N
-// is held), dt (fixed seconds per frame), wasmUrl (where teardrop-core.wasm lives, default beside this module),
-// stallTimeout (milliseconds a download may receive nothing before load() fails; default
-// 30000, 0 waits forever), maxMemory (bytes the engine's WebAssembly memory may grow to;
-// default and most 4 GiB, least 16 MiB).
+// Starts an engine on `canvas`. Options of the page: width, height (pixels; default the
+// canvas's size), scene (a built-in scene name), overlay (frame-time text), wasmUrl (where
+// teardrop-core.wasm lives, default beside this module), stallTimeout (milliseconds a download
+// may receive nothing before load() fails; default 30000, 0 waits forever), maxMemory (bytes
+// the engine's WebAssembly memory may grow to; default and most 4 GiB, least 16 MiB), capture
+// (test mode: fixed 1/60 s steps; frame N is held) and dt (fixed seconds per frame).
+// Every other option is a render setting of the engine's one table (engine/RenderOptionTable.cpp,
+// the same as the native CLI's flags, README "Render settings"), in camelCase: renderer
+// (forward|deferred|ssao), vis, gbuffer, srgb, exposure, toneMap (none|neutral|aces), hdr, aa
+// (auto|on|off: FXAA), fxaaThreshold, fxaaSubpixel, occlusion, occlusionAutoChunks, shadows,
+// shadowCascades, shadowResolution, shadowFilter, shadowDistance, ao, aoSkipSteps, aoEstimator,
+// aoSamples, aoSlices, aoSteps, aoRadius, aoIntensity, aoResolution, aoBlur, aoTarget. An
+// unknown option or a bad value makes create() throw with the engine's message.
 export async function create(canvas, options = {}) {
   if (!(canvas instanceof HTMLCanvasElement)) throw new Error("create(canvas): not a <canvas>");
   const probe = document.createElement("canvas").getContext("webgl2");
@@ -473,21 +468,20 @@ export async function create(canvas, options = {}) {
   return viewer;
 }
 
+// create()'s own options; the rest go to the engine (startCore).
+const kPageOptions = new Set(["width", "height", "scene", "overlay", "wasmUrl", "stallTimeout", "maxMemory"]);
+
 // One engine instance (the module factory) on `canvas` with create()'s options. An abort
 // (Emscripten's, e.g. memory that cannot grow) is kept in core.teardropStatus.abort.
 async function startCore(canvas, options) {
   const args = ["--size", `${options.width}x${options.height}`, "--scene", options.scene ?? "empty"];
-  const flags = { renderer: "--renderer", vis: "--vis", gbuffer: "--gbuffer", srgb: "--srgb",
-                  occlusion: "--occlusion", occlusionAutoChunks: "--occlusion-auto-chunks", shadows: "--shadows", shadowCascades: "--shadow-cascades",
-                  shadowResolution: "--shadow-resolution", shadowFilter: "--shadow-filter",
-                  shadowDistance: "--shadow-distance",
-                  ao: "--ao", aoSkipSteps: "--ao-skip-steps", aoSamples: "--ao-samples", aoRadius: "--ao-radius", aoIntensity: "--ao-intensity",
-                  aoEstimator: "--ao-estimator", aoSlices: "--ao-slices", aoSteps: "--ao-steps",
-                  aoResolution: "--ao-resolution", aoBlur: "--ao-blur", aoTarget: "--ao-target",
-                  capture: "--capture",
-                  dt: "--dt" };
-  for (const [key, flag] of Object.entries(flags))
-    if (options[key] !== undefined) args.push(flag, String(options[key]));
+  // Every option create() does not handle itself is a render setting: passed to the engine as
+  // --kebab-case (aoSkipSteps: --ao-skip-steps; engine/RenderOptionTable.cpp lists them), which
+  // refuses a setting it does not have or a bad value, and create() throws with its message.
+  for (const [key, value] of Object.entries(options)) {
+    if (kPageOptions.has(key) || value === undefined) continue;
+    args.push("--" + key.replace(/[A-Z]/g, (c) => "-" + c.toLowerCase()), String(value));
+  }
   args.push("--overlay", options.overlay ? "1" : "0");
   const status = { abort: "", what: "" };
   const init = {

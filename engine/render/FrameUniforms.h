@@ -33,9 +33,10 @@ struct GpuFrameBlock {
   glm::vec4 shadowSplits;        // view distance at which each cascade ends
   glm::vec4 shadowNormalOffset;  // per cascade: how far receivers move along their normal
   glm::vec4 shadowParams;        // x: cascades, y: 1 / atlas width, z: 1 / atlas height
+  glm::vec4 output;              // x: exposure (OutputSettings)
   GpuLight lights[kMaxLights];
 };
-static_assert(sizeof(GpuFrameBlock) == 4 * 64 + 16 + 16 + kMaxShadowCascades * 64 + 3 * 16 + kMaxLights * 64,
+static_assert(sizeof(GpuFrameBlock) == 4 * 64 + 16 + 16 + kMaxShadowCascades * 64 + 4 * 16 + kMaxLights * 64,
               "std140 layout");
 
 // Owns the uniform buffer for TdFrame: written once per frame, read by every program.

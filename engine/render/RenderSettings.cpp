@@ -1,4 +1,5 @@
 #include "RenderSettings.h"
+#include "OutputSettings.h"
 
 namespace td {
 
@@ -50,6 +51,24 @@ bool parseGBufferLayout(const std::string& name, GBufferLayout& out) {
   else if (name == "compact") out = GBufferLayout::Compact;
   else return false;
   return true;
+}
+
+const char* toneMapName(ToneMap t) {
+  switch (t) {
+    case ToneMap::None: return "none";
+    case ToneMap::Neutral: return "neutral";
+    case ToneMap::Aces: return "aces";
+  }
+  return "none";
+}
+
+bool parseToneMap(const std::string& name, ToneMap& out) {
+  for (ToneMap t : {ToneMap::None, ToneMap::Neutral, ToneMap::Aces})
+    if (name == toneMapName(t)) {
+      out = t;
+      return true;
+    }
+  return false;
 }
 
 }  // namespace td

@@ -10,10 +10,13 @@
 
 #include "DrawTransforms.h"
 #include "Drawables.h"
+#include "OutputTransform.h"
 #include "Frustum.h"
 #include "GpuMesh.h"
 #include "Renderer.h"
 #include "passes/FrameGraph.h"
+#include "passes/FxaaPass.h"
+#include "passes/OutputPass.h"
 #include "passes/RenderPaths.h"
 #include "passes/ScenePasses.h"
 #include "core/Log.h"
@@ -26,11 +29,6 @@
 namespace td {
 
 namespace {
-
-float linearToSrgb(float c) {
-  c = std::clamp(std::isfinite(c) ? c : 0.0f, 0.0f, 1.0f);
-  return c <= 0.0031308f ? c * 12.92f : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f;
-}
 
 // Whether a point light's sphere of influence touches a box (closest point on the box).
 bool reaches(const GpuLight& light, const Bounds& box) {
@@ -92,7 +90,7 @@ void SceneRenderer::clearTo(Scene& scene, const RenderTarget& target) {
   // visualisations' "no data" (white for AO, black for the others).
   glm::vec3 c = scene.background;
   if (path_ != RenderPath::Forward && vis_ != VisMode::Lit) c = glm::vec3(vis_ == VisMode::Ao ? 1.0f : 0.0f);
-  if (!linearOutput_) c = {linearToSrgb(c.r), linearToSrgb(c.g), linearToSrgb(c.b)};
+  if (!linearOutput_) c = vis_ == VisMode::Lit || path_ == RenderPath::Forward ? outputTransform(c, output_) : glm::clamp(c, 0.0f, 1.0f);
   glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
   glViewport(0, 0, target.width, target.height);
   glDepthMask(GL_TRUE);
@@ -123,8 +121,7 @@ Shader* SceneRenderer::programFor(const Material& m, bool gbuffer,
     defines.push_back("TD_GBUFFER");
     for (const auto& d : gbufferDefines()) defines.push_back(d);
   } else {
-    if (linearOutput_) defines.push_back("TD_LINEAR_OUTPUT");
-    else if (exactSrgb_) defines.push_back("TD_SRGB_EXACT");
+    for (const auto& d : outputDefines(linearOutput_ || frameLinear_)) defines.push_back(d);
     if (shaders_.fragmentIncludes(m.shader(), "lighting.glsl")) {
       defines.insert(defines.end(), lightVariant.begin(), lightVariant.end());
       if (sunShadows_) for (const auto& d : shadowDefines(false)) defines.push_back(d);
@@ -171,6 +168,22 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
   // view, or the lit view where AO can change what is shown: aoDecision).
   const bool readsAo = drawable && path_ == RenderPath::DeferredSsao &&
                        (vis_ == VisMode::Ao || (vis_ == VisMode::Lit && aoDecision(aoReason)));
+  // The post chain, decided before the scene's passes since it decides what they draw into:
+  // the scene colour kept linear for the output pass (OutputSettings::hdr), then FXAA.
+  const bool lit = path_ == RenderPath::Forward || vis_ == VisMode::Lit;
+  std::string hdrReason, aaReason;
+  frameLinear_ = hdrDecision(drawable && sized && !linearOutput_ && lit, hdrReason);
+  const bool aa = aaDecision(drawable, aaReason) && sized;
+  RenderGraph::Resource sceneInto = output, picture = -1, sceneColor = -1;
+  // FXAA's input holds the picture's light (RGBA16F) where half floats render, so that its
+  // blends add light as the pixel's coverage would; else the encoded picture (RGBA8).
+  frameDisplayLinear_ = aa && platform::renderable(platform::TextureFormat::RGBA16F, caps_);
+  if (aa) {
+    RenderGraph::TextureDesc desc{frameDisplayLinear_ ? platform::TextureFormat::RGBA16F : platform::TextureFormat::RGBA8};
+    desc.filtered = true;  // FXAA samples it bilinearly
+    sceneInto = picture = frame.createTexture("post.picture", desc);
+  }
+  if (frameLinear_) sceneInto = sceneColor = frame.createTexture("scene.color", {platform::TextureFormat::RGBA16F});
   SceneDrawing& drawing = *this;
   if (!drawable) {
     // Nothing to draw (an empty scene, one still loading its model): the frame is a clear.
@@ -181,7 +194,7 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
     setup.readsAo = readsAo;
     setup.shadowMap = frameShadowMap_;
     if (path_ == RenderPath::Forward) {
-      addForwardPath(frame, setup, output);
+      addForwardPath(frame, setup, sceneInto);
     } else {
       setup.gbufferDefines = gbufferDefines();
       setup.lightingDefines = lightingDefines(readsAo);
@@ -189,8 +202,10 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
         if (!ssaoKernel_) ssaoKernel_ = std::make_unique<SsaoKernelBuffer>(memory_);
         ssaoKernel_->update(ssao_);
       };
-      addDeferredPath(frame, setup, output);
+      addDeferredPath(frame, setup, sceneInto);
     }
+    if (frameLinear_) addOutputPass(frame, sceneColor, aa ? picture : output, outputDefines(false));
+    if (aa) addFxaaPass(frame, picture, output, output_, frameDisplayLinear_, exactSrgb_);
   }
   if (readsAo) {
     const bool horizon = ssao_.estimator == AoEstimator::Horizon;
@@ -217,6 +232,13 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
     stats.decide("ssao", true, std::string("the view shows AO (") + (ssao_.halfResolution ? "half" : "full") + " resolution)");
   else
     stats.decide("ssao", readsAo, aoReason + (readsAo ? (ssao_.halfResolution ? " (half resolution)" : " (full resolution)") : ""));
+  if (drawable && !sized) {
+    stats.decide("output", false, "nothing to draw into (a 0x0 target)");
+    stats.decide("aa", false, "nothing to draw into (a 0x0 target)");
+  } else {
+    stats.decide("output", frameLinear_, hdrReason);
+    stats.decide("aa", aa, aaReason);
+  }
   const bool hasText = text_.hasText(scene);
   stats.decide("text", hasText, hasText ? "the scene has GUI text" : "the scene has no GUI text");
   if (hasText) frame.add(std::make_unique<GuiPass>(text_, output));
@@ -296,10 +318,41 @@ std::vector<std::string> SceneRenderer::gbufferDefines() const {
   return {};
 }
 
+std::vector<std::string> SceneRenderer::outputDefines(bool linear) const {
+  if (linear) return {"TD_LINEAR_OUTPUT"};
+  std::vector<std::string> d;
+  if (frameDisplayLinear_) d.push_back("TD_OUTPUT_DISPLAY_LINEAR");
+  else if (exactSrgb_) d.push_back("TD_SRGB_EXACT");
+  if (output_.toneMap != ToneMap::None) d.push_back("TD_TONE_MAP=" + std::to_string(int(output_.toneMap)));
+  return d;
+}
+
+bool SceneRenderer::hdrDecision(bool picture, std::string& reason) const {
+  if (!picture) return reason = "the frame is not a lit picture: nothing to convert", false;
+  if (output_.hdr == EffectMode::Off)
+    return reason = "off (the setting): the output transform runs in the passes that write the picture", false;
+  if (output_.hdr == EffectMode::Auto)
+    return reason = "auto: no pass reads the scene colour linear, so the output transform runs in the passes "
+                    "that write the picture (exact, no target)", false;
+  if (!platform::renderable(platform::TextureFormat::RGBA16F, caps_))
+    return reason = "on, but RGBA16F targets do not render here: the output transform runs in the passes that "
+                    "write the picture", false;
+  return reason = "on (the setting): the scene colour is RGBA16F, the output pass converts it", true;
+}
+
+bool SceneRenderer::aaDecision(bool drawable, std::string& reason) const {
+  if (!drawable) return reason = "nothing to draw", false;
+  if (linearOutput_) return reason = "the output is linear data (a reference), not a picture", false;
+  if (output_.aa == EffectMode::Off) return reason = "off (the setting)", false;
+  if (output_.aa == EffectMode::On) return reason = "on (the setting)", true;
+  if (path_ != RenderPath::Forward && vis_ != VisMode::Lit)
+    return reason = std::string("auto: the view shows ") + visModeName(vis_) + ", data that smoothing would change", false;
+  return reason = "auto: a lit picture, whose geometric edges FXAA smooths", true;
+}
+
 std::vector<std::string> SceneRenderer::lightingDefines(bool withAo) const {
   std::vector<std::string> defines = gbufferDefines();
-  if (linearOutput_) defines.push_back("TD_LINEAR_OUTPUT");
-  else if (exactSrgb_) defines.push_back("TD_SRGB_EXACT");
+  for (const auto& d : outputDefines(linearOutput_ || frameLinear_)) defines.push_back(d);
   if (withAo) defines.push_back("TD_SSAO");
   // Every light of the frame, in order, each skipped per pixel out of its range.
   for (const auto& d : lightDefines(frameLights_, true, framePointMask_, frameSpecularMask_))
@@ -412,6 +465,7 @@ void SceneRenderer::prepareFrame(Scene& scene, const RenderTarget& target, Frame
   }
   stats.decide("shadows", sunShadows_, shadowReason);
   block.lightCount = glm::ivec4(count, 0, 0, 0);
+  block.output = glm::vec4(safeExposure(output_.exposure), 0.0f, 0.0f, 0.0f);
   frameUniforms_->upload(block);
   ++stats.frameBlockUploads;
 }
@@ -420,7 +474,8 @@ bool SceneRenderer::aoDecision(std::string& reason) const {
   if (ssao_.mode == EffectMode::On) return reason = "on (the setting)", true;
   if (ssao_.mode == EffectMode::Off) return reason = "off (the setting)", false;
   // Non-finite ambient light (a NaN or Inf colour) counts as visible: nothing is skipped for it.
-  const float steps = 255.0f * linearToSrgb(std::isfinite(frameAmbient_) ? frameAmbient_ : 1.0f);
+  // In output terms: the ambient light through the output transform (exposure, tone map).
+  const float steps = 255.0f * outputTransform(glm::vec3(std::isfinite(frameAmbient_) ? frameAmbient_ : 1.0f), output_).r;
   const bool visible = steps > ssao_.skipSteps;
   char why[200];
   std::snprintf(why, sizeof why, "auto: AO can change an output value by at most %.3g 8-bit steps (ambient light %.3g) %s %.3g",
@@ -474,8 +529,10 @@ bool SceneRenderer::drawMeshes(Scene& scene, const RenderTarget& target, FrameSt
     }
     glClearBufferfv(GL_DEPTH, 0, &far);
   } else {
-    if (linearOutput_) glClearColor(bg.r, bg.g, bg.b, 1.0f);
-    else glClearColor(linearToSrgb(bg.r), linearToSrgb(bg.g), linearToSrgb(bg.b), 1.0f);
+    const glm::vec3 c = linearOutput_ || frameLinear_ ? bg
+                        : frameDisplayLinear_           ? displayLight(bg, output_)
+                                                        : outputTransform(bg, output_);
+    glClearColor(c.r, c.g, c.b, 1.0f);
     glClearDepthf(1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }

@@ -11,9 +11,11 @@
 #include "GpuMemory.h"
 #include "Material.h"
 #include "OcclusionCuller.h"
+#include "OutputSettings.h"
 #include "ShaderLibrary.h"
 #include "PassTimer.h"
 #include "RenderSettings.h"
+#include "RenderTarget.h"
 #include "SsaoKernel.h"
 #include "SunShadows.h"
 #include "TextRenderer.h"
@@ -29,12 +31,6 @@ struct PackedMesh;
 
 class Scene;
 class Camera;
-
-// Where a frame goes: a framebuffer and its size.
-struct RenderTarget {
-  unsigned framebuffer = 0;
-  int width = 0, height = 0;
-};
 
 // The renderer, as a frame graph (RenderGraph): per frame it decides the
 // effects the scene's content needs (lights, sun shadows, AO, occlusion culling, text: the
@@ -59,6 +55,9 @@ class SceneRenderer : private SceneDrawing {
   void setSsao(const SsaoSettings& s) { ssao_ = s; }
   void setGBufferLayout(GBufferLayout l) { layout_ = l; }
   void setExactSrgb(bool on) { exactSrgb_ = on; }
+  // Exposure, tone map, the linear scene colour and post anti-aliasing (OutputSettings).
+  void setOutput(const OutputSettings& o) { output_ = o; }
+  const OutputSettings& output() const { return output_; }
   // Anisotropic filtering of material textures (1 = off); textures uploaded from then on.
   void setTextureAnisotropy(float maxAnisotropy) { textureAnisotropy_ = maxAnisotropy; }
   void setOcclusion(OcclusionMode m) { occlusionMode_ = m; }
@@ -106,6 +105,13 @@ class SceneRenderer : private SceneDrawing {
                   bool gbuffer);
   // The deferred lighting program's variant: the frame's lights, AO, shadows, the G-buffer.
   std::vector<std::string> lightingDefines(bool withAo) const;
+  // How a program that writes the picture ends: linear (TD_LINEAR_OUTPUT) when the frame keeps
+  // its scene colour linear or the output is linear, else the output transform's variant.
+  std::vector<std::string> outputDefines(bool linear) const;
+  // The post chain's decisions (stats.effects "output" and "aa"), made before the scene's
+  // passes are set up, since they decide what those passes draw into.
+  bool hdrDecision(bool picture, std::string& reason) const;
+  bool aaDecision(bool drawable, std::string& reason) const;
   std::vector<std::string> gbufferDefines() const;
   const platform::Capabilities& caps_;
   // Shared so that textures, which users may hold past the engine, can tell that their
@@ -129,6 +135,9 @@ class SceneRenderer : private SceneDrawing {
   uint64_t validatedGeneration_ = 0;
   bool linearOutput_ = false;
   bool exactSrgb_ = false;
+  OutputSettings output_;
+  bool frameLinear_ = false;  // this frame's scene passes write linear colour (the output pass converts)
+  bool frameDisplayLinear_ = false;  // ... or the picture's light, unencoded (FXAA encodes)
   float textureAnisotropy_ = 1.0f;
   // What drawScene found visible this frame, then drew front to back: per object its
   // transforms and light list, per shape its nearest visible chunk, per chunk its distance.

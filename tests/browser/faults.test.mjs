@@ -241,3 +241,41 @@ test("files outside the model's folder or origin are refused by name before anyt
     await page.close();
   }
 });
+
+// create()'s render settings are the engine's one option table (engine/RenderOptionTable.cpp):
+// a camelCase option reaches the engine as its flag, and an option the engine does not have,
+// or a value it does not allow, makes create() throw with the engine's words.
+test("create() options are the engine's render settings, checked by the engine", { timeout: 120000 }, async () => {
+  const { page, logs } = await openViewerPage();
+  try {
+    await page.evaluate(pageHelpers);
+    const result = await page.evaluate(async () => {
+      const attempt = async (options) => {
+        try {
+          const v = await window.makeViewer({ scene: "primitives", ...options });
+          await v.capture();
+          const passes = v.stats().passes, effects = v.stats().effects;
+          v.destroy();
+          return { passes, effects };
+        } catch (e) {
+          return { error: e.message };
+        }
+      };
+      return {
+        aaOff: await attempt({ aa: "off" }),
+        linear: await attempt({ hdr: "on", toneMap: "aces", exposure: 2 }),
+        typo: await attempt({ shadowz: "on" }),
+        badValue: await attempt({ toneMap: "filmic" }),
+        badNumber: await attempt({ fxaaThreshold: 2 }),
+      };
+    }).catch((e) => assert.fail(e.message + "\n" + logs.slice(-20).join("\n")));
+    assert.deepEqual(result.aaOff.passes, ["forward"], JSON.stringify(result.aaOff));
+    assert.equal(result.aaOff.effects.aa.reason, "off (the setting)");
+    assert.deepEqual(result.linear.passes, ["forward", "output", "fxaa"], JSON.stringify(result.linear));
+    assert.match(result.typo.error, /unknown option --shadowz/);
+    assert.match(result.badValue.error, /--tone-map filmic: expected none, neutral or aces/);
+    assert.match(result.badNumber.error, /--fxaa-threshold 2: expected a number from 0 to 1/);
+  } finally {
+    await page.close();
+  }
+});

@@ -110,7 +110,10 @@ bool hasProgram(const FrameStats& f, const std::string& name) {
 }
 
 TEST(FrameWork, LightCountVariantsShadeLikeTheGeneralLoop) {
-  const EngineOptions o = test::optionsUnderTest(160, 80, 1);
+  EngineOptions o = test::optionsUnderTest(160, 80, 1);
+  // Shading precision, compared before post AA, whose edge thresholds can turn a one-step
+  // difference into a moved blend.
+  o.output.aa = EffectMode::Off;
   const test::Capture indexed = test::runHeadless(o, [](Scene& s) { twoSpheres(s, true, 0); });
   const test::Capture ordered = test::runHeadless(o, [](Scene& s) { twoSpheres(s, false, 0); });
   const test::Capture general = test::runHeadless(o, [](Scene& s) { twoSpheres(s, false, 8); });
@@ -295,6 +298,9 @@ TEST(Output, FastSrgbIsWithinOneStepOfExact) {
   for (RenderPath path : {RenderPath::Forward, RenderPath::Deferred}) {
     SCOPED_TRACE(renderPathName(path));
     EngineOptions fast = onPath(path, VisMode::Lit, 320, 180, 1);
+    // Shading precision, compared before post AA, whose edge thresholds can turn a one-step
+    // difference into a moved blend.
+    fast.output.aa = EffectMode::Off;
     EngineOptions exact = fast;
     exact.exactSrgb = true;
     auto build = [](Scene& s) {

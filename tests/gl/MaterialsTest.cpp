@@ -134,7 +134,8 @@ TEST(MaterialReflection, UnknownUniformIsAnErrorWithItsName) {
   const test::Capture c = renderWith(m);
   EXPECT_EQ(c.exitCode, 1);
   EXPECT_EQ(errorIdOf(c.error), ErrorId::MaterialMismatch) << c.error;
-  EXPECT_NE(c.error.find("material 'phong' (shader 'phong+TD_LIGHT_COUNT=1"), std::string::npos) << c.error;
+  EXPECT_NE(c.error.find("material 'phong' (shader 'phong+"), std::string::npos) << c.error;
+  EXPECT_NE(c.error.find("+TD_LIGHT_COUNT=1"), std::string::npos) << c.error;
   EXPECT_NE(c.error.find("'shinyness'"), std::string::npos) << c.error;
 }
 
@@ -323,7 +324,9 @@ TEST(HotReload, EditedShaderIsUsedAndABrokenEditKeepsTheLastGoodProgram) {
   EXPECT_EQ(r.centres[3], glm::u8vec3(0, 255, 0));
   ASSERT_EQ(c.shaderErrors.size(), 1u);  // reported once, not every frame
   const std::string& report = c.shaderErrors[0];
-  EXPECT_NE(report.find("shader 'basic': fragment stage failed"), std::string::npos) << report;
+  // 'basic', or 'basic+TD_OUTPUT_DISPLAY_LINEAR' where the picture goes to FXAA as light.
+  EXPECT_EQ(report.rfind("shader 'basic", 0), 0u) << report;
+  EXPECT_NE(report.find("': fragment stage failed"), std::string::npos) << report;
   EXPECT_NE(report.find("colour"), std::string::npos) << report;
   EXPECT_NE(report.find(">   4 |   o_color = vec4(colour, 1.0);"), std::string::npos) << report;
   EXPECT_NE(report.find("keeping the last good program"), std::string::npos) << report;

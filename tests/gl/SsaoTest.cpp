@@ -36,8 +36,10 @@ TEST(Ssao, LitAndAoViewsMatchTheirGoldens) {
   for (VisMode vis : {VisMode::Lit, VisMode::Ao}) {
     const test::Capture c = test::runHeadless(ssao(vis, 320, 180, 3), buildPrimitives);
     ASSERT_EQ(c.exitCode, 0) << c.error;
-    EXPECT_EQ(c.stats.lastFrame.passes,
-              (std::vector<std::string>{"gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample", "lighting"}));
+    // Auto AA smooths the lit picture, never the AO view's data.
+    std::vector<std::string> passes{"gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample", "lighting"};
+    if (vis == VisMode::Lit) passes.push_back("fxaa");
+    EXPECT_EQ(c.stats.lastFrame.passes, passes);
     EXPECT_EQ(c.stats.lastFrame.ssaoSamples, SsaoSettings{}.samples);
     EXPECT_TRUE(test::matchesGolden(c.image, std::string("ssao_") + visModeName(vis),
                                     kAoTolerance));
@@ -93,6 +95,7 @@ TEST(Ssao, AutoSkipsAoWhereItCannotChangeThePicture) {
   auto run = [&](EffectMode mode, float ambient) {
     EngineOptions o = ssao(VisMode::Lit, 160, 90);
     o.ssao.mode = mode;
+    o.output.aa = EffectMode::Off;  // the shading within a step, before post AA moves blends
     return test::runHeadless(o, [&](Scene& s) { primitivesWithAmbient(s, ambient); });
   };
   const test::Capture skipped = run(EffectMode::Auto, faint), forced = run(EffectMode::On, faint);
@@ -281,8 +284,8 @@ TEST(Ssao, EveryPassIsTimed) {
   const test::Capture c = test::runHeadless(ssao(VisMode::Lit, 64, 36, 3), buildPrimitives);
   ASSERT_EQ(c.exitCode, 0) << c.error;
   const auto& times = c.stats.lastFrame.passTimes;
-  ASSERT_EQ(times.size(), 6u);
-  const std::vector<std::string> expected = {"gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample", "lighting"};
+  ASSERT_EQ(times.size(), 7u);
+  const std::vector<std::string> expected = {"gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample", "lighting", "fxaa"};
   const bool gpu = c.capabilities.gpuTimerQuery.available;
   for (size_t i = 0; i < times.size(); ++i) {
     EXPECT_EQ(times[i].pass, expected[i]);
@@ -295,6 +298,9 @@ TEST(Ssao, EveryPassIsTimed) {
 // octahedral normal and depth-rebuilt positions are within a step of 8-bit output.
 TEST(Ssao, CompactLayoutAgreesWithTheWideLayout) {
   EngineOptions wide = ssao(VisMode::Lit, 160, 90, 2);
+  // Shading precision, compared before post AA, whose edge thresholds can turn a one-step
+  // difference into a moved blend.
+  wide.output.aa = EffectMode::Off;
   EngineOptions compact = wide;
   compact.gbufferLayout = GBufferLayout::Compact;
   const test::Capture a = test::runHeadless(wide, buildPrimitives);

@@ -62,7 +62,7 @@ TEST(ShaderSource, IncludesExpandWithLineDirectives) {
   ASSERT_TRUE(expandIncludes(platform::shaderDirectory(), "x.frag",
                              "a\n#include \"common.glsl\"\nb\n", out, files, error))
       << error;
-  EXPECT_EQ(files, (std::vector<std::string>{"x.frag", "common.glsl"}));
+  EXPECT_EQ(files, (std::vector<std::string>{"x.frag", "common.glsl", "frame.glsl"}));  // common includes frame
   EXPECT_NE(out.find("#line 1 1\n"), std::string::npos);
   EXPECT_NE(out.find("#line 3 0\nb\n"), std::string::npos);
   EXPECT_NE(out.find("td_outputColor"), std::string::npos);

@@ -38,25 +38,34 @@ bool GraphTargets::realize(const RenderGraph& graph, const RenderGraph::Plan& pl
       error = std::string("render target '") + name + "': comparison sampling needs a depth format, not " + f.name;
       return false;
     }
+    if (d.filtered && (f.depth || f.needs == platform::TextureFormatInfo::Needs::FloatTargets ||
+                       d.format == platform::TextureFormat::RGBA32UI)) {
+      error = std::string("render target '") + name + "': " + f.name + " cannot be sampled with filtering";
+      return false;
+    }
     // Sizes follow the output (never a hard-coded resolution), unless the target has its own.
     const bool ownSize = d.width > 0 && d.height > 0;
     const int w = ownSize ? d.width : std::max(1, int(std::lround(width * d.scale)));
     const int h = ownSize ? d.height : std::max(1, int(std::lround(height * d.scale)));
     wanted[name] = true;
     Target& t = targets_[name];
-    if (t.texture && t.format == d.format && t.width == w && t.height == h && t.compare == d.compare) continue;
+    if (t.texture && t.format == d.format && t.width == w && t.height == h && t.compare == d.compare &&
+        t.filtered == d.filtered)
+      continue;
     release(t);
     changed = true;
     t.format = d.format;
     t.width = w;
     t.height = h;
     t.compare = d.compare;
+    t.filtered = d.filtered;
     glGenTextures(1, &t.texture);
     glBindTexture(GL_TEXTURE_2D, t.texture);
     glTexImage2D(GL_TEXTURE_2D, 0, GLint(f.internalFormat), w, h, 0, f.pixelFormat, f.type, nullptr);
     // Read with texelFetch or as exact texels: no filtering (integer and 32-bit float targets
-    // are not filterable on GLES anyway). Comparison reads filter the 2x2 results instead.
-    const GLint filter = d.compare ? GL_LINEAR : GL_NEAREST;
+    // are not filterable on GLES anyway), unless asked for. Comparison reads filter the 2x2
+    // results instead.
+    const GLint filter = d.compare || d.filtered ? GL_LINEAR : GL_NEAREST;
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
     if (d.compare) {

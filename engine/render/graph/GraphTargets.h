@@ -49,7 +49,7 @@ class GraphTargets {
   struct Target {
     platform::TextureFormat format = platform::TextureFormat::RGBA8;
     int width = 0, height = 0;
-    bool compare = false;
+    bool compare = false, filtered = false;
     unsigned texture = 0;
     int64_t bytes = 0;
   };

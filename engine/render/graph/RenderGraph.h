@@ -28,6 +28,8 @@ class RenderGraph {
     // A depth target read with comparison (sampler2DShadow) and bilinear filtering: each
     // lookup is a 2x2 percentage-closer filter.
     bool compare = false;
+    // Sampled with bilinear filtering (a post effect's input) instead of as exact texels.
+    bool filtered = false;
   };
 
   // The frame's destination, owned by the platform: never allocated, always read.

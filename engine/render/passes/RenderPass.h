@@ -1,6 +1,7 @@
 #pragma once
 #include <string>
 
+#include "render/RenderTarget.h"
 #include "render/graph/RenderGraph.h"
 
 namespace td {
@@ -9,7 +10,6 @@ class GraphTargets;
 class Scene;
 class ShaderLibrary;
 struct FrameStats;
-struct RenderTarget;
 
 // What a pass's work is given while the frame runs: the scene, the frame's destination, its
 // statistics and error, and the targets, which it reaches through the handles it declared.

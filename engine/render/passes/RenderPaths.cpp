@@ -74,7 +74,9 @@ RenderGraph::Resource addAoPasses(FrameGraph& frame, const FrameSetup& setup, co
 }  // namespace
 
 void addForwardPath(FrameGraph& frame, const FrameSetup& setup, RenderGraph::Resource color) {
-  frame.add(std::make_unique<ForwardPass>(setup.drawing, color, setup.shadowMap));
+  // Into a target of the graph (a post effect follows): a depth buffer of its own.
+  const auto depth = color == frame.output() ? -1 : frame.createTexture("scene.depth", {setup.caps.formats.depth});
+  frame.add(std::make_unique<ForwardPass>(setup.drawing, color, depth, setup.shadowMap));
 }
 
 void addDeferredPath(FrameGraph& frame, const FrameSetup& setup, RenderGraph::Resource color) {

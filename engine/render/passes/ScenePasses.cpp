@@ -15,11 +15,16 @@ bool ClearPass::execute(PassContext& ctx) {
 void ForwardPass::declare(RenderGraph::PassBuilder& b) const {
   if (shadowMap_ >= 0) b.read(shadowMap_);
   b.write(color_);
+  if (depth_ >= 0) b.write(depth_);
 }
 
 bool ForwardPass::execute(PassContext& ctx) {
-  RenderTarget into;
-  return ctx.drawTarget(color_, into) && drawing_.drawScene(ctx, into, false);
+  if (depth_ < 0) {
+    RenderTarget into;
+    return ctx.drawTarget(color_, into) && drawing_.drawScene(ctx, into, false);
+  }
+  const unsigned fbo = ctx.targets.framebuffer({color_}, depth_, ctx.error);
+  return fbo && drawing_.drawScene(ctx, {fbo, ctx.output.width, ctx.output.height}, false);
 }
 
 void GBufferPass::declare(RenderGraph::PassBuilder& b) const {

@@ -37,18 +37,20 @@ class ClearPass : public RenderPass {
   RenderGraph::Resource output_;
 };
 
-// The forward frame: every visible mesh lit into `color` (the output, or the scene colour a
-// later pass reads), reading the sun's shadow map when one was drawn (-1: none).
+// The forward frame: every visible mesh lit into `color` (the output, or a target a later pass
+// reads, which then needs `depth` of its own: the output's framebuffer has one, a graph target
+// does not), reading the sun's shadow map when one was drawn (-1: none).
 class ForwardPass : public RenderPass {
  public:
-  ForwardPass(SceneDrawing& drawing, RenderGraph::Resource color, RenderGraph::Resource shadowMap)
-      : RenderPass("forward"), drawing_(drawing), color_(color), shadowMap_(shadowMap) {}
+  ForwardPass(SceneDrawing& drawing, RenderGraph::Resource color, RenderGraph::Resource depth,
+              RenderGraph::Resource shadowMap)
+      : RenderPass("forward"), drawing_(drawing), color_(color), depth_(depth), shadowMap_(shadowMap) {}
   void declare(RenderGraph::PassBuilder& b) const override;
   bool execute(PassContext& ctx) override;
 
  private:
   SceneDrawing& drawing_;
-  RenderGraph::Resource color_, shadowMap_;
+  RenderGraph::Resource color_, depth_, shadowMap_;
 };
 
 // The deferred paths' G-buffer: packed material data, positions (-1 in the compact layout,
