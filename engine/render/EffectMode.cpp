@@ -1,23 +1,14 @@
 #include "EffectMode.h"
 
+#include "core/NameTable.h"
+
 namespace td {
 
-const char* effectModeName(EffectMode m) {
-  switch (m) {
-    case EffectMode::Auto: return "auto";
-    case EffectMode::On: return "on";
-    case EffectMode::Off: return "off";
-  }
-  return "auto";
+namespace {
+const NamedValue<EffectMode> kNames[] = {{EffectMode::Auto, "auto"}, {EffectMode::On, "on"}, {EffectMode::Off, "off"}};
 }
 
-bool parseEffectMode(const std::string& name, EffectMode& out) {
-  for (EffectMode m : {EffectMode::Auto, EffectMode::On, EffectMode::Off})
-    if (name == effectModeName(m)) {
-      out = m;
-      return true;
-    }
-  return false;
-}
+const char* effectModeName(EffectMode m) { return nameIn(kNames, m); }
+bool parseEffectMode(const std::string& name, EffectMode& out) { return parseIn(kNames, name, out); }
 
 }  // namespace td

@@ -78,12 +78,7 @@ SceneRenderer::~SceneRenderer() {
 }
 
 
-bool SceneRenderer::hasDrawable(Scene& scene) {
-  if (!scene.currentCamera()) return false;
-  bool any = false;
-  forEachDrawable(scene, [&](GameObject&, Mesh&, Renderer&) { any = true; });
-  return any;
-}
+bool SceneRenderer::hasDrawable(Scene& scene) { return scene.currentCamera() && anyDrawable(scene); }
 
 void SceneRenderer::clearTo(Scene& scene, const RenderTarget& target) {
   // What every path shows where nothing was drawn: the background when lit; the deferred
@@ -510,8 +505,8 @@ bool SceneRenderer::drawMeshes(Scene& scene, const RenderTarget& target, FrameSt
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
   glDisable(GL_BLEND);
-  // Shaders write sRGB-encoded colour (portable: default framebuffers differ in sRGB support
-  // between GL, GLES and WebGL), so the clear colour is encoded the same way.
+  // The clear colour goes through what the shaders apply to what they write: the output
+  // transform (encoded), the picture's light for FXAA, or linear light.
   const glm::vec3 bg = scene.background;
   if (gbuffer) {
     // Model 0 marks background pixels for the lighting pass.

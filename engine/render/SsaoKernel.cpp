@@ -1,5 +1,7 @@
 #include "SsaoKernel.h"
 
+#include "core/NameTable.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -37,16 +39,12 @@ void buildSsaoKernel(int samples, glm::vec4* out) {
   }
 }
 
-const char* aoEstimatorName(AoEstimator e) {
-  return e == AoEstimator::Horizon ? "horizon" : "hemisphere";
+namespace {
+const NamedValue<AoEstimator> kEstimators[] = {{AoEstimator::Hemisphere, "hemisphere"}, {AoEstimator::Horizon, "horizon"}};
 }
 
-bool parseAoEstimator(const std::string& name, AoEstimator& out) {
-  if (name == "hemisphere") out = AoEstimator::Hemisphere;
-  else if (name == "horizon") out = AoEstimator::Horizon;
-  else return false;
-  return true;
-}
+const char* aoEstimatorName(AoEstimator e) { return nameIn(kEstimators, e); }
+bool parseAoEstimator(const std::string& name, AoEstimator& out) { return parseIn(kEstimators, name, out); }
 
 SsaoKernelBuffer::SsaoKernelBuffer(GpuMemory& memory) : memory_(memory) {
   glGenBuffers(1, &buffer_);
