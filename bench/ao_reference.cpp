@@ -25,7 +25,7 @@
 #include "reference/AoReference.h"
 #include "reference/AoValuesFile.h"
 #include "scene/Camera.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 using namespace td;
 

@@ -16,7 +16,7 @@
 #include "Engine.h"
 #include "core/Image.h"
 #include "core/Json.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace {
 

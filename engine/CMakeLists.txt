@@ -69,10 +69,10 @@ add_library(teardrop_engine STATIC
   text/FontAtlas.cpp
   text/FontValidation.cpp
   text/StbTruetypeImplementation.cpp
-  scenes/BuiltinScenes.cpp
-  scenes/ModelTextures.cpp
-  scenes/HardCaseScenes.cpp
-  scenes/SceneFile.cpp
+  builders/BuiltinScenes.cpp
+  builders/ModelTextures.cpp
+  builders/HardCaseScenes.cpp
+  builders/SceneFile.cpp
 )
 target_include_directories(teardrop_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(teardrop_engine PUBLIC teardrop_platform)

@@ -1,7 +1,7 @@
 #include "Engine.h"
 
 #include "render/CapabilitiesJson.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "scene/Mesh.h"
 
 #include "core/Clock.h"
@@ -49,7 +49,7 @@ void Engine::recreateGpuResources() {
   // Meshes and textures first: their GPU objects are accounted in the renderer's memory.
   for (const auto& object : scene_->objects()) {
     if (Mesh* mesh = object->getComponent<Mesh>()) mesh->releaseGpu();
-    if (Renderer* r = object->getComponent<Renderer>())
+    if (MeshRenderer* r = object->getComponent<MeshRenderer>())
       for (const auto& m : r->materials())
         if (m) m->releaseTextures();
   }

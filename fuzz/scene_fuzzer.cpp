@@ -10,7 +10,7 @@
 
 #include "core/InputLimits.h"
 #include "scene/Transform.h"
-#include "scenes/SceneFile.h"
+#include "builders/SceneFile.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   // gui_text's limit within -max_len (text.chars, docs/limits.md).

@@ -7,8 +7,8 @@
 #include "core/Json.h"
 #include "core/Log.h"
 #include "core/Progress.h"
-#include "scenes/BuiltinScenes.h"
-#include "scenes/SceneFile.h"
+#include "builders/BuiltinScenes.h"
+#include "builders/SceneFile.h"
 
 namespace td::cli {
 

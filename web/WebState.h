@@ -27,7 +27,7 @@ extern Engine* app;
 // The frame statistics (the same JSON as `teardrop render --stats`) plus the camera.
 std::string statsWithCamera(Engine& engine);
 
-// Renderer settings between frames. They also hold for scenes loaded later.
+// Render settings between frames. They also hold for scenes loaded later.
 void setRenderPath(Engine& engine, RenderPath path);
 void setVisMode(Engine& engine, VisMode vis);
 void setSsao(Engine& engine, const SsaoSettings& settings);

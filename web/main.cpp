@@ -32,8 +32,8 @@
 #include "scene/Camera.h"
 #include "scene/FPSController.h"
 #include "scene/Light.h"
-#include "scenes/BuiltinScenes.h"
-#include "scenes/SceneFile.h"
+#include "builders/BuiltinScenes.h"
+#include "builders/SceneFile.h"
 
 namespace {
 

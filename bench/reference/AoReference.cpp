@@ -8,7 +8,7 @@
 
 #include "assets/PackedMesh.h"
 #include "render/Drawables.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "scene/Mesh.h"
 #include "scene/Scene.h"
 
@@ -16,7 +16,7 @@ namespace td {
 
 TriangleSoup soupFromScene(Scene& scene) {
   TriangleSoup soup;
-  forEachDrawable(scene, [&](GameObject& object, Mesh& mesh, Renderer&) {
+  forEachDrawable(scene, [&](GameObject& object, Mesh& mesh, MeshRenderer&) {
     const PackedMesh& packed = *mesh.data();
     const glm::mat4 model = object.transform().worldMatrix();
     for (const PackedShape& s : packed.shapes) {

@@ -15,7 +15,7 @@ struct TriangleSoup {
   std::vector<uint32_t> indices;  // three per triangle
 };
 
-// Every drawable mesh of the scene (active, with an enabled Mesh and Renderer), through its
+// Every drawable mesh of the scene (active, with an enabled Mesh and MeshRenderer), through its
 // object's world matrix; compact positions decoded.
 TriangleSoup soupFromScene(Scene& scene);
 

@@ -22,8 +22,8 @@
 #include "ReportRender.h"
 #include "ReportWorkloads.h"
 #include "scene/Camera.h"
-#include "scenes/BuiltinScenes.h"
-#include "scenes/HardCaseScenes.h"
+#include "builders/BuiltinScenes.h"
+#include "builders/HardCaseScenes.h"
 
 #ifdef TEARDROP_HAVE_AO_REFERENCE
 #include "reference/AoReference.h"
@@ -115,7 +115,7 @@ bool renderFrames(const RunSettings& run, const Walk& walk, const SsaoSettings& 
   return renderJob(run, job, frames, result, error);
 }
 
-// The tests' hard cases (scenes/HardCaseScenes), for every setting, at 160x90: the floor and
+// The tests' hard cases (builders/HardCaseScenes), for every setting, at 160x90: the floor and
 // wall's crease seen from above and to the side (as AoReferenceTest sees it), against its own
 // reference; and an open floor seen 85 degrees off its normal, which must stay exactly open.
 constexpr int kHardWidth = 160, kHardHeight = 90;

@@ -19,7 +19,7 @@
 #include "ReportWorkloads.h"
 #include "assets/ModelLoader.h"
 #include "scene/Light.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace td::report {
 namespace {

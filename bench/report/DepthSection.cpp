@@ -12,10 +12,10 @@
 #include <glm/glm.hpp>
 
 #include "ReportRender.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "scene/Camera.h"
 #include "scene/Mesh.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace td::report {
 namespace {
@@ -201,7 +201,7 @@ std::vector<Strip> buildStrips(Engine& e, const Setup& setup, View& view) {
       MeshData data;
       data.shapes.push_back(std::move(s));
       o.addComponent<Mesh>()->setData(data);
-      o.addComponent<Renderer>()->setMaterial(setup.pairs ? paired : white);
+      o.addComponent<MeshRenderer>()->setMaterial(setup.pairs ? paired : white);
     }
   }
   return strips;

@@ -18,11 +18,11 @@
 #include "citygen/city/Random.h"
 #include "platform/gl.h"
 #include "render/Material.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "render/Shader.h"
 #include "scene/Camera.h"
 #include "scene/Mesh.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace td::report {
 namespace {
@@ -290,7 +290,7 @@ bool buildStreet(Engine& e, const Image& atlas, const std::shared_ptr<const Mesh
   GameObject& g = scene.createObject("ground");
   g.addComponent<Mesh>()->setData(*ground);
   // A texture per run: each run has its own context.
-  g.addComponent<Renderer>()->setMaterial(
+  g.addComponent<MeshRenderer>()->setMaterial(
       Material::basic(glm::vec3(1.0f), std::make_shared<Texture>(atlas, "city_atlas")));
   Camera* cam = scene.createObject("camera").addComponent<Camera>();
   cam->setFieldOfView(kFovDegrees);

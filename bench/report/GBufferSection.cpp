@@ -24,12 +24,12 @@
 #include "ReportRender.h"
 #include "assets/Primitives.h"
 #include "platform/gl.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "render/Shader.h"
 #include "scene/Camera.h"
 #include "scene/Light.h"
 #include "scene/Mesh.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace td::report {
 namespace {
@@ -97,7 +97,7 @@ void buildSpheres(Engine& e, SphereRig& rig) {
     rig.shapes[k] = primitives::uvSphere(kRadiusShare * float(kDistances[k]), 96, 48);
     GameObject& o = s.createObject("sphere");
     o.addComponent<Mesh>()->setData(primitives::single(rig.shapes[k]));
-    o.addComponent<Renderer>()->setMaterial(Material::phong(glm::vec3(0.7f), glm::vec3(0.5f), 32.0f));
+    o.addComponent<MeshRenderer>()->setMaterial(Material::phong(glm::vec3(0.7f), glm::vec3(0.5f), 32.0f));
     rig.spheres[k] = &o;
   }
   GameObject& sun = s.createObject("sun");

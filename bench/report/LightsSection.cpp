@@ -23,11 +23,11 @@
 
 #include "ReportRender.h"
 #include "assets/Primitives.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "scene/Camera.h"
 #include "scene/Light.h"
 #include "scene/Mesh.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace td::report {
 namespace {
@@ -64,7 +64,7 @@ void buildLightGrid(Scene& s, int lights, bool defaultAmbient) {
   auto add = [&](const std::string& name, MeshShape shape, std::shared_ptr<Material> m, const glm::vec3& at) {
     GameObject& o = s.createObject(name);
     o.addComponent<Mesh>()->setData(primitives::single(std::move(shape)));
-    o.addComponent<Renderer>()->setMaterial(std::move(m));
+    o.addComponent<MeshRenderer>()->setMaterial(std::move(m));
     o.transform().setPosition(at);
   };
   const float half = gridSide() * 0.5f, tile = gridSide() / float(kFloorTiles);

@@ -16,7 +16,7 @@
 #include "assets/MeshCache.h"
 #include "assets/ObjLoader.h"
 #include "core/Clock.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace fs = std::filesystem;
 

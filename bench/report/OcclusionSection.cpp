@@ -15,7 +15,7 @@
 #include "ReportRender.h"
 #include "ReportWorkloads.h"
 #include "assets/ModelLoader.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace td::report {
 namespace {

@@ -5,7 +5,7 @@
 
 #include "citygen/CityGenerator.h"
 #include "core/JsonReader.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace fs = std::filesystem;
 

@@ -19,7 +19,7 @@
 #include "ReportWorkloads.h"
 #include "scene/Camera.h"
 #include "scene/Light.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 #ifdef TEARDROP_HAVE_AO_REFERENCE
 #include "reference/EmbreeScene.h"

@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "ReportRender.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace td::report {
 namespace {

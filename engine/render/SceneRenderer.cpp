@@ -13,7 +13,7 @@
 #include "OutputTransform.h"
 #include "Frustum.h"
 #include "GpuMesh.h"
-#include "Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "passes/FrameGraph.h"
 #include "passes/FxaaPass.h"
 #include "passes/OutputPass.h"
@@ -563,9 +563,9 @@ bool SceneRenderer::drawMeshes(Scene& scene, const RenderTarget& target, FrameSt
     objects.clear();
     shapes.clear();
     visible.clear();
-    forEachDrawable(scene, [&](GameObject& object, Mesh& drawn, Renderer& drawer) {
+    forEachDrawable(scene, [&](GameObject& object, Mesh& drawn, MeshRenderer& drawer) {
       Mesh* mesh = &drawn;
-      Renderer* renderer = &drawer;
+      MeshRenderer* renderer = &drawer;
       DrawList::Object o{};
       o.gpu = &mesh->gpu(memory_);
       o.packed = mesh->data();

@@ -26,7 +26,7 @@
 namespace td {
 
 class GpuMesh;
-class Renderer;
+class MeshRenderer;
 struct PackedMesh;
 
 class Scene;
@@ -148,7 +148,7 @@ class SceneRenderer : private SceneDrawing {
       glm::ivec4 lightIndex[kMaxLights / 4];
       int lights = 0;
       std::vector<std::string> lightVariant;
-      const Renderer* renderer = nullptr;
+      const MeshRenderer* renderer = nullptr;
       const GpuMesh* gpu = nullptr;
       const PackedMesh* packed = nullptr;
     };

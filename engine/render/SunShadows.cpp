@@ -10,7 +10,7 @@
 #include "Drawables.h"
 #include "Frustum.h"
 #include "GpuMesh.h"
-#include "Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "ShaderLibrary.h"
 #include "platform/gl.h"
 #include "scene/Camera.h"
@@ -21,10 +21,10 @@ namespace td {
 
 namespace {
 
-// The meshes that cast: drawn, and not opted out (Renderer::castShadows).
+// The meshes that cast: drawn, and not opted out (MeshRenderer::castShadows).
 template <typename F>
 void forEachCaster(Scene& scene, F&& f) {
-  forEachDrawable(scene, [&](GameObject& object, Mesh& mesh, Renderer& renderer) {
+  forEachDrawable(scene, [&](GameObject& object, Mesh& mesh, MeshRenderer& renderer) {
     if (renderer.castShadows) f(mesh, object.transform().worldMatrix());
   });
 }
@@ -55,7 +55,7 @@ bool SunShadows::prepare(Scene& scene, GpuMemory& memory, const Camera& camera,
   Bounds casters;
   ReceiverDepths receivers;
   bool anyReceiver = false;
-  forEachDrawable(scene, [&](GameObject& object, Mesh& mesh, Renderer& renderer) {
+  forEachDrawable(scene, [&](GameObject& object, Mesh& mesh, MeshRenderer& renderer) {
     if (!renderer.castShadows && !renderer.receiveShadows) return;
     const glm::mat4 model = object.transform().worldMatrix();
     if (renderer.castShadows) casters.expand(transformBounds(mesh.data()->bounds(), model));

@@ -5,7 +5,7 @@
 #include "Engine.h"
 #include "assets/Primitives.h"
 #include "render/Material.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "scene/Camera.h"
 #include "scene/Light.h"
 #include "scene/Mesh.h"
@@ -15,7 +15,7 @@ class OurScene : public td::Engine {
   void setup() override {
     td::GameObject& ball = createObject("ball");
     ball.addComponent<td::Mesh>()->setData(td::primitives::single(td::primitives::torus(1, 0.4f, 64, 32)));
-    ball.addComponent<td::Renderer>()->setMaterial(td::Material::phong(td::srgb(1.0f, 0.08f, 0.58f)));
+    ball.addComponent<td::MeshRenderer>()->setMaterial(td::Material::phong(td::srgb(1.0f, 0.08f, 0.58f)));
     ball.transform().translate(0, 0, -5);
     ball_ = &ball;
 

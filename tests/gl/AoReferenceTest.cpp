@@ -7,11 +7,11 @@
 #include "GlTestSupport.h"
 #include "assets/Primitives.h"
 #include "reference/AoReference.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "scene/Camera.h"
 #include "scene/Mesh.h"
-#include "scenes/BuiltinScenes.h"
-#include "scenes/HardCaseScenes.h"
+#include "builders/BuiltinScenes.h"
+#include "builders/HardCaseScenes.h"
 
 namespace td {
 namespace {

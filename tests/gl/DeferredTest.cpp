@@ -6,11 +6,11 @@
 
 #include "GlTestSupport.h"
 #include "assets/Primitives.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "scene/Camera.h"
 #include "scene/Light.h"
 #include "scene/Mesh.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace td {
 namespace {
@@ -61,7 +61,7 @@ TEST(Deferred, AgreesWithForwardOnPhong) {
     for (int i = 0; i < 3; ++i) {
       GameObject& o = s.createObject("ball");
       o.addComponent<Mesh>()->setData(primitives::single(primitives::uvSphere(0.55f, 40, 20)));
-      o.addComponent<Renderer>()->setMaterial(
+      o.addComponent<MeshRenderer>()->setMaterial(
           Material::phong(srgb(0.8f, 0.3f + 0.2f * float(i), 0.2f), glm::vec3(0.6f), 16.0f * float(i + 1)));
       o.transform().setPosition(x[i], 0, 0);
     }
@@ -126,7 +126,7 @@ TEST(Deferred, SixtyFourExtremeLightsStayFinite) {
   const test::Capture c = test::runHeadless(o, [](Scene& s) {
     GameObject& b = s.createObject("ball");
     b.addComponent<Mesh>()->setData(primitives::single(primitives::uvSphere(0.6f, 32, 16)));
-    b.addComponent<Renderer>()->setMaterial(Material::phong({0.8f, 0.8f, 0.8f}, glm::vec3(1), 0.0f));
+    b.addComponent<MeshRenderer>()->setMaterial(Material::phong({0.8f, 0.8f, 0.8f}, glm::vec3(1), 0.0f));
     for (int i = 0; i < 64; ++i) {
       Light* l = s.createObject("spark").addComponent<Light>();
       l->type = Light::Type::Point;

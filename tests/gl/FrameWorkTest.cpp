@@ -11,11 +11,11 @@
 #include "platform/Context.h"
 #include "platform/gl.h"
 #include "render/graph/GraphTargets.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "scene/Camera.h"
 #include "scene/Light.h"
 #include "scene/Mesh.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace td {
 namespace {
@@ -98,7 +98,7 @@ void twoSpheres(Scene& s, bool lampFirst, int faintLights, float faintIntensity 
   for (int i = 0; i < 2; ++i) {
     GameObject& o = s.createObject("sphere" + std::to_string(i));
     o.addComponent<Mesh>()->setData(primitives::single(primitives::uvSphere(0.8f, 32, 16)));
-    o.addComponent<Renderer>()->setMaterial(Material::phong(srgb(0.8f, 0.5f, 0.3f), glm::vec3(0.5f), 24.0f));
+    o.addComponent<MeshRenderer>()->setMaterial(Material::phong(srgb(0.8f, 0.5f, 0.3f), glm::vec3(0.5f), 24.0f));
     o.transform().setPosition(x[i], 0, 0);
   }
   s.createObject("camera").addComponent<Camera>();

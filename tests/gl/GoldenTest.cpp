@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "GlTestSupport.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace td {
 namespace {

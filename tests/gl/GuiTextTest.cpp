@@ -5,7 +5,7 @@
 #include "GlTestSupport.h"
 #include "scene/Camera.h"
 #include "scene/GuiText.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace td {
 namespace {

@@ -15,11 +15,11 @@
 #include "assets/Primitives.h"
 #include "assets/ProceduralTextures.h"
 #include "platform/ShaderSource.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "scene/Camera.h"
 #include "scene/Light.h"
 #include "scene/Mesh.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace td {
 namespace {
@@ -32,7 +32,7 @@ const ImageTolerance kGoldenTolerance{4, 0.003};
 GameObject& addObject(Scene& s, const char* name, MeshShape shape, std::shared_ptr<Material> m) {
   GameObject& o = s.createObject(name);
   o.addComponent<Mesh>()->setData(primitives::single(std::move(shape)));
-  o.addComponent<Renderer>()->setMaterial(std::move(m));
+  o.addComponent<MeshRenderer>()->setMaterial(std::move(m));
   return o;
 }
 

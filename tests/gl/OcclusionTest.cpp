@@ -5,12 +5,12 @@
 
 #include "GlTestSupport.h"
 #include "assets/Primitives.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "render/SceneRenderer.h"
 #include "scene/Camera.h"
 #include "scene/Light.h"
 #include "scene/Mesh.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace td {
 namespace {
@@ -26,12 +26,12 @@ void wallScene(Scene& s) {
   sun.transform().lookAt({-0.4f, -0.7f, -1.0f});
   GameObject& wall = s.createObject("wall");
   wall.addComponent<Mesh>()->setData(primitives::single(primitives::cube(1.0f)));
-  wall.addComponent<Renderer>()->setMaterial(Material::phong(srgb(0.7f, 0.7f, 0.65f)));
+  wall.addComponent<MeshRenderer>()->setMaterial(Material::phong(srgb(0.7f, 0.7f, 0.65f)));
   wall.transform().setScale({6.0f, 4.0f, 0.4f});
   auto sphere = [&](const std::string& name, const glm::vec3& at, const glm::vec3& colour) {
     GameObject& o = s.createObject(name);
     o.addComponent<Mesh>()->setData(primitives::single(primitives::uvSphere(0.3f, 16, 8)));
-    o.addComponent<Renderer>()->setMaterial(Material::phong(colour, glm::vec3(0.4f), 24.0f));
+    o.addComponent<MeshRenderer>()->setMaterial(Material::phong(colour, glm::vec3(0.4f), 24.0f));
     o.transform().setPosition(at);
   };
   for (int i = 0; i < kHiddenSpheres; ++i)

@@ -8,10 +8,10 @@
 #include "GlTestSupport.h"
 #include "assets/Primitives.h"
 #include "render/OutputTransform.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "scene/Camera.h"
 #include "scene/Mesh.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace td {
 namespace {
@@ -37,7 +37,7 @@ void tiltedBox(Scene& s) {
   s.background = glm::vec3(0.0f);
   GameObject& box = s.createObject("box");
   box.addComponent<Mesh>()->setData(primitives::single(primitives::cube(1.0f)));
-  box.addComponent<Renderer>()->setMaterial(Material::basic(glm::vec3(1.0f)));
+  box.addComponent<MeshRenderer>()->setMaterial(Material::basic(glm::vec3(1.0f)));
   box.transform().setRotation(glm::angleAxis(glm::radians(17.0f), glm::vec3(0, 0, 1)));
   s.createObject("camera").addComponent<Camera>();
   placeCamera(s, {0, 0, 2.6f}, {0, 0, 0});

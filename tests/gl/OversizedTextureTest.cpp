@@ -11,11 +11,11 @@
 #include "assets/Primitives.h"
 #include "core/InputLimits.h"
 #include "render/Material.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "render/Texture.h"
 #include "scene/Camera.h"
 #include "scene/Mesh.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace td {
 namespace {
@@ -50,7 +50,7 @@ TEST(OversizedTexture, A20000By1PngLoadsWarnsAndRenders) {
         ASSERT_EQ(t->width(), 20000);
         GameObject& quad = s.createObject("quad");
         quad.addComponent<Mesh>()->setData(primitives::single(primitives::plane(2.0f, 2.0f, 1.0f)));
-        quad.addComponent<Renderer>()->setMaterial(Material::basic(glm::vec3(1.0f), t));
+        quad.addComponent<MeshRenderer>()->setMaterial(Material::basic(glm::vec3(1.0f), t));
         s.createObject("camera").addComponent<Camera>();
         placeCamera(s, {0.0f, 3.0f, 0.01f}, {0.0f, 0.0f, 0.0f});
       },

@@ -4,7 +4,7 @@
 
 #include "GlTestSupport.h"
 #include "scene/Camera.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace td {
 namespace {

@@ -7,13 +7,13 @@
 #include "core/ErrorId.h"
 #include "GlTestSupport.h"
 #include "assets/Primitives.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "render/Shader.h"
 #include "scene/Camera.h"
 #include "scene/Light.h"
 #include "scene/Mesh.h"
 #include "scene/Script.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace td {
 namespace {
@@ -83,7 +83,7 @@ TEST(HardCases, SceneWithoutCameraClearsOnly) {
       [](Scene& s) {
         GameObject& o = s.createObject("lonely");
         o.addComponent<Mesh>()->setData(primitives::single(primitives::cube()));
-        o.addComponent<Renderer>();
+        o.addComponent<MeshRenderer>();
       },
       8, 8);
   ASSERT_EQ(c.exitCode, 0);
@@ -100,7 +100,7 @@ TEST(HardCases, DegenerateNormalsAndZeroDistanceLightsStayFinite) {
         quad.vertices[1].normal = glm::vec3(NAN, 0.0f, 0.0f);
         GameObject& floor = s.createObject("floor");
         floor.addComponent<Mesh>()->setData(primitives::single(quad));
-        floor.addComponent<Renderer>()->setMaterial(Material::phong({0.8f, 0.8f, 0.8f}, {1, 1, 1}, 0.0f));
+        floor.addComponent<MeshRenderer>()->setMaterial(Material::phong({0.8f, 0.8f, 0.8f}, {1, 1, 1}, 0.0f));
         GameObject& lamp = s.createObject("lamp");
         Light* l = lamp.addComponent<Light>();
         l->type = Light::Type::Point;

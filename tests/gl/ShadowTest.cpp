@@ -8,11 +8,11 @@
 #include <gtest/gtest.h>
 
 #include "GlTestSupport.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "scene/Camera.h"
 #include "scene/Light.h"
-#include "scenes/BuiltinScenes.h"
-#include "scenes/HardCaseScenes.h"
+#include "builders/BuiltinScenes.h"
+#include "builders/HardCaseScenes.h"
 
 namespace td {
 namespace {
@@ -306,11 +306,11 @@ TEST(Shadows, ObjectsThatOptOutNeitherCastNorReceive) {
     SCOPED_TRACE(renderPathName(path));
     const test::Capture noCast = test::runHeadless(options(path), [](Scene& s) {
       shadowScene(s);
-      s.find("box")->getComponent<Renderer>()->castShadows = false;
+      s.find("box")->getComponent<MeshRenderer>()->castShadows = false;
     });
     const test::Capture noReceive = test::runHeadless(options(path), [](Scene& s) {
       shadowScene(s);
-      s.find("floor")->getComponent<Renderer>()->receiveShadows = false;
+      s.find("floor")->getComponent<MeshRenderer>()->receiveShadows = false;
     });
     const test::Capture off = test::runHeadless(options(path, ShadowMode::Off), shadowScene);
     const test::Capture on = test::runHeadless(options(path), shadowScene);

@@ -6,12 +6,12 @@
 
 #include "GlTestSupport.h"
 #include "assets/Primitives.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "scene/Camera.h"
 #include "scene/Light.h"
 #include "scene/Mesh.h"
-#include "scenes/BuiltinScenes.h"
-#include "scenes/HardCaseScenes.h"
+#include "builders/BuiltinScenes.h"
+#include "builders/HardCaseScenes.h"
 
 namespace td {
 namespace {
@@ -124,7 +124,7 @@ TEST(Ssao, AutoSkipsAoWhereItCannotChangeThePicture) {
 GameObject& addPlane(Scene& s, float size) {
   GameObject& o = s.createObject("floor");
   o.addComponent<Mesh>()->setData(primitives::single(primitives::plane(size, size)));
-  o.addComponent<Renderer>()->setMaterial(Material::phong({0.7f, 0.7f, 0.7f}));
+  o.addComponent<MeshRenderer>()->setMaterial(Material::phong({0.7f, 0.7f, 0.7f}));
   return o;
 }
 
@@ -332,7 +332,7 @@ TEST(Ssao, NaNNormalsAndExtremeLightsGiveNoNaN) {
     quad.vertices[1].normal = glm::vec3(0.0f);
     GameObject& f = s.createObject("floor");
     f.addComponent<Mesh>()->setData(primitives::single(quad));
-    f.addComponent<Renderer>()->setMaterial(Material::phong({0.8f, 0.8f, 0.8f}, glm::vec3(1), 1e4f));
+    f.addComponent<MeshRenderer>()->setMaterial(Material::phong({0.8f, 0.8f, 0.8f}, glm::vec3(1), 1e4f));
     for (int i = 0; i < 64; ++i) {
       Light* l = s.createObject("spark").addComponent<Light>();
       l->type = Light::Type::Point;

@@ -8,10 +8,10 @@
 #include "GlTestSupport.h"
 #include "assets/Primitives.h"
 #include "platform/gl.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "scene/Camera.h"
 #include "scene/Mesh.h"
-#include "scenes/BuiltinScenes.h"
+#include "builders/BuiltinScenes.h"
 
 namespace td {
 namespace {
@@ -21,7 +21,7 @@ namespace {
 void buildGrazingFloor(Scene& s, std::shared_ptr<Texture> checker) {
   GameObject& floor = s.createObject("floor");
   floor.addComponent<Mesh>()->setData(primitives::single(primitives::plane(200, 200, 25)));
-  floor.addComponent<Renderer>()->setMaterial(Material::basic(glm::vec3(1.0f), std::move(checker)));
+  floor.addComponent<MeshRenderer>()->setMaterial(Material::basic(glm::vec3(1.0f), std::move(checker)));
   s.createObject("camera").addComponent<Camera>()->setClipPlanes(0.1f, 300.0f);
   placeCamera(s, {0.0f, 1.0f, 50.0f}, {0.0f, 0.5f, 0.0f});
 }

@@ -14,7 +14,7 @@
 #include "assets/MeshCache.h"
 #include "assets/ObjLoader.h"
 #include "core/Image.h"
-#include "scenes/SceneFile.h"
+#include "builders/SceneFile.h"
 #include "text/FontAtlas.h"
 
 namespace td {

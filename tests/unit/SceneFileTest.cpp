@@ -15,14 +15,14 @@
 #include "Engine.h"
 #include "citygen/CityGenerator.h"
 #include "render/Material.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "scene/Camera.h"
 #include "scene/FrameTimeOverlay.h"
 #include "scene/GuiText.h"
 #include "scene/Light.h"
 #include "scene/Mesh.h"
-#include "scenes/BuiltinScenes.h"
-#include "scenes/SceneFile.h"
+#include "builders/BuiltinScenes.h"
+#include "builders/SceneFile.h"
 
 namespace td {
 namespace {
@@ -128,7 +128,7 @@ TEST(SceneFile, AppliesEverySectionOfAnObject) {
   ASSERT_TRUE(mesh && mesh->data());
   EXPECT_EQ(mesh->data()->vertexCount(), size_t(9 * 5));  // (segments + 1) x (rings + 1)
   EXPECT_FLOAT_EQ(mesh->data()->bounds().max.y, 2.0f);
-  const Renderer* renderer = base->getComponent<Renderer>();
+  const MeshRenderer* renderer = base->getComponent<MeshRenderer>();
   ASSERT_TRUE(renderer && renderer->materialFor(0));
   const Material& m = *renderer->materialFor(0);
   EXPECT_EQ(m.shader(), "phong");
@@ -186,7 +186,7 @@ TEST(SceneFile, EveryMaterialTypeAndGeneratedTexture) {
                         scene);
   ASSERT_TRUE(r.ok) << r.error;
   auto material = [&](const char* name) {
-    return scene.find(name)->getComponent<Renderer>()->materialFor(0);
+    return scene.find(name)->getComponent<MeshRenderer>()->materialFor(0);
   };
   const Material* basic = material("b");
   EXPECT_EQ(basic->shader(), "basic");
@@ -204,8 +204,8 @@ TEST(SceneFile, EveryMaterialTypeAndGeneratedTexture) {
             ColorSpace::Linear);
   EXPECT_EQ(param<float>(*normal, "normalScale"), 0.5f);
   // A mesh without a material draws with the renderer's default one.
-  ASSERT_NE(scene.find("d")->getComponent<Renderer>(), nullptr);
-  EXPECT_EQ(scene.find("d")->getComponent<Renderer>()->materialFor(0), nullptr);
+  ASSERT_NE(scene.find("d")->getComponent<MeshRenderer>(), nullptr);
+  EXPECT_EQ(scene.find("d")->getComponent<MeshRenderer>()->materialFor(0), nullptr);
 }
 
 TEST(SceneFile, TheAoEstimatorIsASetting) {
@@ -351,9 +351,9 @@ TEST(SceneFile, ShadowsComeFromTheRendererTheLightAndEachObject) {
   EXPECT_EQ(options.shadows.distance, 80.0f);
   EXPECT_TRUE(scene.find("sun")->getComponent<Light>()->castShadows);
   EXPECT_FALSE(scene.find("fill")->getComponent<Light>()->castShadows);
-  const Renderer* glass = scene.find("glass")->getComponent<Renderer>();
-  const Renderer* floor = scene.find("floor")->getComponent<Renderer>();
-  const Renderer* box = scene.find("box")->getComponent<Renderer>();
+  const MeshRenderer* glass = scene.find("glass")->getComponent<MeshRenderer>();
+  const MeshRenderer* floor = scene.find("floor")->getComponent<MeshRenderer>();
+  const MeshRenderer* box = scene.find("box")->getComponent<MeshRenderer>();
   EXPECT_FALSE(glass->castShadows);
   EXPECT_TRUE(glass->receiveShadows);
   EXPECT_TRUE(floor->castShadows);
@@ -572,14 +572,14 @@ TEST(SceneFile, ModelsLoadRelativeToTheFileWithTheirMtlMaterials) {
   const size_t shapes = room->data()->shapes.size();
   EXPECT_GT(shapes, 1u);
   // As --model shows it: one material per shape, from the MTL.
-  const Renderer* renderer = scene.find("room")->getComponent<Renderer>();
+  const MeshRenderer* renderer = scene.find("room")->getComponent<MeshRenderer>();
   ASSERT_EQ(renderer->materials().size(), shapes);
   EXPECT_EQ(renderer->materials()[0]->name(), room->data()->materials[0].name);
   // One load per (file, encoding), shared by every object naming it.
   EXPECT_EQ(scene.find("again")->getComponent<Mesh>()->data(), room->data());
   const Mesh* grey = scene.find("grey")->getComponent<Mesh>();
   EXPECT_EQ(grey->data()->encoding, VertexEncoding::Compact);
-  EXPECT_EQ(scene.find("grey")->getComponent<Renderer>()->materials().size(), 1u);
+  EXPECT_EQ(scene.find("grey")->getComponent<MeshRenderer>()->materials().size(), 1u);
   ASSERT_EQ(settings.models.size(), 2u);
   EXPECT_EQ(settings.models[1].encoding, "compact");
   fs::remove_all(dir);
@@ -615,7 +615,7 @@ TEST(SceneFile, AMissingTextureShowsThePlaceholderWithAWarning) {
       << (r.settings.warnings.empty() ? "" : r.settings.warnings[0]);
   EXPECT_TRUE(hasWarning(r.settings, (dir / "textures/wood.png").string()));
   EXPECT_TRUE(hasWarning(r.settings, "showing the placeholder texture"));
-  const Material* m = scene.find("box")->getComponent<Renderer>()->materialFor(0);
+  const Material* m = scene.find("box")->getComponent<MeshRenderer>()->materialFor(0);
   EXPECT_EQ(param<std::shared_ptr<Texture>>(*m, "diffuseMap")->name(), "placeholder");
   fs::remove_all(dir);
 }
@@ -651,8 +651,8 @@ TEST(SceneFile, PrimitivesJsonIsTheBuiltInScene) {
         EXPECT_EQ(std::memcmp(sa.vertices, sb.vertices, size_t(sa.vertexCount) * sa.format.stride),
                   0)
             << a.name();
-        const Material& xa = *a.getComponent<Renderer>()->materialFor(0);
-        const Material& xb = *b.getComponent<Renderer>()->materialFor(0);
+        const Material& xa = *a.getComponent<MeshRenderer>()->materialFor(0);
+        const Material& xb = *b.getComponent<MeshRenderer>()->materialFor(0);
         EXPECT_EQ(xa.shader(), xb.shader()) << a.name();
         ASSERT_EQ(xa.params().size(), xb.params().size()) << a.name();
         for (const auto& [name, value] : xa.params()) {

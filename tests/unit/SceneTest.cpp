@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "scene/Camera.h"
 #include "scene/Light.h"
 #include "scene/Mesh.h"
@@ -30,9 +30,9 @@ TEST(GameObject, AddAndGetComponents) {
   EXPECT_EQ(o.addComponent<Camera>(), c);  // one Camera per object
   EXPECT_EQ(o.getComponents<Camera>().size(), 1u);
   Mesh* m = o.addComponent<Mesh>();
-  Renderer* r = o.addComponent<Renderer>();
+  MeshRenderer* r = o.addComponent<MeshRenderer>();
   EXPECT_EQ(o.getComponent<Mesh>(), m);
-  EXPECT_EQ(o.getComponent<Renderer>(), r);
+  EXPECT_EQ(o.getComponent<MeshRenderer>(), r);
   EXPECT_EQ(o.getComponent<Light>(), nullptr);
 }
 
@@ -145,9 +145,9 @@ TEST(Scene, FindsObjectsAndLights) {
   EXPECT_TRUE(scene.lights().empty());
 }
 
-TEST(Renderer, OneMaterialForAllShapesOrOnePerShape) {
+TEST(MeshRenderer, OneMaterialForAllShapesOrOnePerShape) {
   GameObject o;
-  Renderer* r = o.addComponent<Renderer>();
+  MeshRenderer* r = o.addComponent<MeshRenderer>();
   EXPECT_EQ(r->materialFor(0), nullptr);
   auto a = Material::basic({1, 0, 0}), b = Material::phong({0, 1, 0});
   r->setMaterial(a);

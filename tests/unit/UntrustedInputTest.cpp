@@ -24,8 +24,8 @@
 #include "core/JsonReader.h"
 #include "render/Texture.h"
 #include "scene/GuiText.h"
-#include "scenes/ModelTextures.h"
-#include "scenes/SceneFile.h"
+#include "builders/ModelTextures.h"
+#include "builders/SceneFile.h"
 
 namespace td {
 namespace {

@@ -2,14 +2,14 @@
 #include <memory>
 #include <vector>
 
-#include "Material.h"
+#include "render/Material.h"
 #include "scene/Component.h"
 
 namespace td {
 
-// Makes its GameObject visible: draws the object's Mesh with one material for all shapes, or
-// one per shape (as many materials as shapes).
-class Renderer final : public Component {
+// Makes its GameObject visible: the scene renderer draws the object's Mesh with one material
+// for all shapes, or one per shape (as many materials as shapes).
+class MeshRenderer final : public Component {
  public:
   using Component::Component;
   void setMaterial(std::shared_ptr<Material> m) { materials_ = {std::move(m)}; }

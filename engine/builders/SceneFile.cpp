@@ -14,7 +14,7 @@
 #include "assets/Primitives.h"
 #include "assets/ProceduralTextures.h"
 #include "render/Material.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "render/SceneRenderer.h"
 #include "scene/Camera.h"
 #include "scene/FrameTimeOverlay.h"
@@ -23,8 +23,8 @@
 #include "scene/Mesh.h"
 #include "scene/Script.h"
 #include "scene/FPSController.h"
-#include "scenes/BuiltinScenes.h"
-#include "scenes/ModelTextures.h"
+#include "builders/BuiltinScenes.h"
+#include "builders/ModelTextures.h"
 #include "core/PathConfinement.h"
 #include "core/QuotedText.h"
 
@@ -1091,7 +1091,7 @@ bool SceneReader::object(const JsonValue& v, size_t index) {
     }
     // No material at all: the renderer's default one.
     spec.steps.push_back([perShape, castShadows, receiveShadows](GameObject& o) {
-      Renderer* r = o.addComponent<Renderer>();
+      MeshRenderer* r = o.addComponent<MeshRenderer>();
       r->setMaterials(perShape);
       r->castShadows = castShadows;
       r->receiveShadows = receiveShadows;

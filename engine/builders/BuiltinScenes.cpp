@@ -7,9 +7,9 @@
 #include "assets/Primitives.h"
 #include "assets/ProceduralTextures.h"
 #include "core/Log.h"
-#include "scenes/ModelTextures.h"
+#include "builders/ModelTextures.h"
 #include "render/Material.h"
-#include "render/Renderer.h"
+#include "scene/MeshRenderer.h"
 #include "scene/Camera.h"
 #include "scene/FrameTimeOverlay.h"
 #include "scene/GuiText.h"
@@ -35,7 +35,7 @@ GameObject& addShape(Scene& scene, const char* name, MeshShape shape,
                      std::shared_ptr<Material> material, const glm::vec3& position) {
   GameObject& o = scene.createObject(name);
   o.addComponent<Mesh>()->setData(primitives::single(std::move(shape)));
-  o.addComponent<Renderer>()->setMaterial(std::move(material));
+  o.addComponent<MeshRenderer>()->setMaterial(std::move(material));
   o.transform().setPosition(position);
   return o;
 }
@@ -244,7 +244,7 @@ void buildMeshScene(std::shared_ptr<const PackedMesh> data, Scene& scene) {
     perShape.push_back(s.materialIndex >= 0 ? fromFile[size_t(s.materialIndex)] : grey);
   GameObject& model = scene.createObject("model");
   model.addComponent<Mesh>()->setData(std::move(data));
-  model.addComponent<Renderer>()->setMaterials(std::move(perShape));
+  model.addComponent<MeshRenderer>()->setMaterials(std::move(perShape));
   addKeyAndFill(scene);
   addCamera(scene);
   frameCamera(scene, bounds);
