@@ -373,7 +373,7 @@ void compare(const DecodedGBuffer& g, const std::vector<ReferenceHit>& ref, Accu
 }
 
 EngineOptions optionsFor(const LayoutCase& c, RenderPath path, VisMode vis) {
-  EngineOptions o;
+  EngineOptions o = RenderJob{}.options;  // post AA off, as every section's
   o.renderPath = path;
   o.visMode = vis;
   o.gbufferLayout = c.layout;

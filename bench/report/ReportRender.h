@@ -13,7 +13,14 @@
 namespace td::report {
 
 struct RenderJob {
-  EngineOptions options;  // the API, frames and timing settings are filled from RunSettings
+  // The API, frames and timing settings are filled from RunSettings. Post anti-aliasing is
+  // off: each section measures its own approximation's error and cost, and FXAA, an
+  // approximation of its own, would blend into every picture compared.
+  EngineOptions options = [] {
+    EngineOptions o;
+    o.output.aa = EffectMode::Off;
+    return o;
+  }();
   int width = 0, height = 0;  // 0: the run's size
   std::function<bool(Engine&, std::string& error)> build;     // in setup()
   std::function<void(Engine&, int frame)> beforeFrame;         // optional: move the camera
