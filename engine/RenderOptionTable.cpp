@@ -52,7 +52,7 @@ const std::vector<RenderOption> kTable = {
      [](const std::string& v, EngineOptions& o) { return parseToneMap(v, o.output.toneMap); }},
     {"hdr", "auto, on or off", "keep the scene colour linear (RGBA16F) for the output pass",
      [](const std::string& v, EngineOptions& o) { return parseEffectMode(v, o.output.hdr); }},
-    {"aa", "auto, on or off", "post anti-aliasing (FXAA; auto: on for a lit picture)",
+    {"aa", "auto, on or off", "post anti-aliasing (FXAA; auto: on for a lit picture; default off: its cost)",
      [](const std::string& v, EngineOptions& o) { return parseEffectMode(v, o.output.aa); }},
     {"fxaa-threshold", "a number from 0 to 1", "FXAA's relative luma contrast below which a pixel is kept",
      [](const std::string& v, EngineOptions& o) { return toFloat(v, 0.0f, 1.0f, o.output.fxaaThreshold); }},

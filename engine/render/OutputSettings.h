@@ -25,7 +25,11 @@ struct OutputSettings {
   EffectMode hdr = EffectMode::Auto;
   // Post anti-aliasing (FXAA, passes/FxaaPass.h). Auto: on for a lit picture; never for the
   // deferred data views (normals, positions...) or a linear output (references, tests).
-  EffectMode aa = EffectMode::Auto;
+  // Off by default, as measured: on the city's far view at 1280x720 (llvmpipe) FXAA takes the
+  // frame to 2.3 times its time (its pass, and the scene drawn into a target of the graph
+  // instead of the output) for 17% less error against a 16-sample supersampled picture: no
+  // knee to sit at yet. `--aa auto` or `on` asks for it (docs/adding-a-pass.md).
+  EffectMode aa = EffectMode::Off;
   // FXAA's knobs: the relative luma contrast below which a pixel is left alone, and how much
   // of a small detail's contrast with its 3x3 neighbourhood is blended away (0: edges only).
   // The defaults are the lowest mean error against a 16-sample supersampled picture of the

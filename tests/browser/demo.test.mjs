@@ -57,13 +57,11 @@ function heldCapture(page) {
 
 // Tolerances against the native GLES context's goldens (llvmpipe), with reasons: channel 4/255 as for
 // the other browser tests (the rasterisers round the sRGB encode and interpolants a step or
-// two apart); 2.5% of pixels because the city at 320x180 is mostly edges (block outlines,
-// atlas texels), where the two rasterisers' coverage rules pick different texels, and FXAA
-// (on by default since it exists) spreads each such difference over the pixels it blends:
-// 2.0% measured, where it stayed under the old bound of 1.5% without it. A missing chunk,
-// wrong material or wrong camera changes far more.
+// two apart); 1.5% of pixels because the city at 320x180 is mostly edges (block outlines,
+// atlas texels), where the two rasterisers' coverage rules pick different texels. A missing
+// chunk, wrong material or wrong camera changes far more.
 const kMaxChannel = 4;
-const kMaxFraction = 0.025;
+const kMaxFraction = 0.015;
 
 for (const renderer of ["forward", "deferred", "ssao"]) {
   test(`the demo renders the city with ${renderer} and matches the GLES golden`, { timeout: 180000 }, async () => {
@@ -139,10 +137,10 @@ test("switching renderer changes the passes the viewer reports", { timeout: 1200
       return v.stats().passes;
     }, name);
     // The city's sun casts (scenes/demo-city.json): every path starts with its shadow pass.
-    assert.deepEqual(await passesAfter("deferred"), ["shadows", "gbuffer", "lighting", "fxaa"]);
+    assert.deepEqual(await passesAfter("deferred"), ["shadows", "gbuffer", "lighting"]);
     assert.deepEqual(await passesAfter("ssao"),
-                     ["shadows", "gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample", "lighting", "fxaa"]);
-    assert.deepEqual(await passesAfter("forward"), ["shadows", "forward", "fxaa"]);
+                     ["shadows", "gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample", "lighting"]);
+    assert.deepEqual(await passesAfter("forward"), ["shadows", "forward"]);
     // The panel drives the same calls: the path, and the shadows off.
     await page.selectOption("#renderer", "deferred");
     await page.waitForFunction(async () => {
@@ -193,7 +191,7 @@ test("two viewers on one page render independently, and one's destroy leaves the
     const dB = compare(result.shotB, golden("materials"), 4);
     assert.ok(dA.sameSize && dA.fraction <= 0.005, `viewer A: ${dA.fraction}`);
     assert.ok(dB.sameSize && dB.fraction <= 0.005, `viewer B: ${dB.fraction}`);
-    assert.deepEqual(result.passesA, ["forward", "fxaa"]);
+    assert.deepEqual(result.passesA, ["forward"]);
     assert.ok(result.framesLater > result.framesB, "B kept rendering after A was destroyed");
   } finally {
     await page.close();
@@ -399,8 +397,8 @@ test("<teardrop-view> loads its src, draws, and removing it destroys the viewer"
       return { triangles: report.triangles, passes, after, destroyed, nulled: el.viewer === null };
     }, kScale);
     assert.ok(result.triangles > 0);
-    assert.deepEqual(result.passes, ["gbuffer", "lighting", "fxaa"]);
-    assert.deepEqual(result.after, ["forward", "fxaa"]);
+    assert.deepEqual(result.passes, ["gbuffer", "lighting"]);
+    assert.deepEqual(result.after, ["forward"]);
     assert.ok(result.destroyed && result.nulled, "removing the element destroyed its viewer");
   } catch (e) {
     throw new Error(e.message + "\n" + logs.join("\n"));

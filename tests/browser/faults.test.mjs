@@ -263,6 +263,7 @@ test("create() options are the engine's render settings, checked by the engine",
       };
       return {
         aaOff: await attempt({ aa: "off" }),
+        aaOn: await attempt({ aa: "on" }),
         linear: await attempt({ hdr: "on", toneMap: "aces", exposure: 2 }),
         typo: await attempt({ shadowz: "on" }),
         badValue: await attempt({ toneMap: "filmic" }),
@@ -271,7 +272,8 @@ test("create() options are the engine's render settings, checked by the engine",
     }).catch((e) => assert.fail(e.message + "\n" + logs.slice(-20).join("\n")));
     assert.deepEqual(result.aaOff.passes, ["forward"], JSON.stringify(result.aaOff));
     assert.equal(result.aaOff.effects.aa.reason, "off (the setting)");
-    assert.deepEqual(result.linear.passes, ["forward", "output", "fxaa"], JSON.stringify(result.linear));
+    assert.deepEqual(result.aaOn.passes, ["forward", "fxaa"], JSON.stringify(result.aaOn));
+    assert.deepEqual(result.linear.passes, ["forward", "output"], JSON.stringify(result.linear));
     assert.match(result.typo.error, /unknown option --shadowz/);
     assert.match(result.badValue.error, /--tone-map filmic: expected none, neutral or aces/);
     assert.match(result.badNumber.error, /--fxaa-threshold 2: expected a number from 0 to 1/);

@@ -60,7 +60,7 @@ test("the page renders the primitives scene and its pixels match the GLES golden
 
     const stats = await page.evaluate(() => window.viewer.stats());
     assert.equal(stats.api, "webgl2");
-    assert.deepEqual(stats.passes, ["forward", "fxaa"]);
+    assert.deepEqual(stats.passes, ["forward"]);
     assert.equal(stats.draw_calls, 6);
     assert.equal(stats.width, 320);
     assert.equal(stats.height, 180);
@@ -148,9 +148,7 @@ for (const vis of ["lit", "ao"]) {
       await page.waitForFunction(() => window.teardropError || window.teardropFrames >= 4, null, { timeout: 60000 });
       assert.equal(await page.evaluate(() => window.teardropError), undefined, logs.join("\n"));
       const stats = await page.evaluate(() => window.viewer.stats());
-      // Auto AA smooths the lit picture, never the AO view's data.
-      const post = vis === "lit" ? ["fxaa"] : [];
-      assert.deepEqual(stats.passes, ["gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample", "lighting", ...post]);
+      assert.deepEqual(stats.passes, ["gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample", "lighting"]);
       const captured = await readCapture(page);
       mkdirSync(outDir, { recursive: true });
       writeFileSync(join(outDir, `ssao_${vis}_webgl2.png`), writePng(join(outDir, "s"), captured));

@@ -19,11 +19,10 @@ node -e '
   const want = ["api", "renderer", "passes", "draw_calls", "triangles", "gpu_bytes", "render_targets", "frame_ms"];
   for (const k of want) if (!(k in s)) throw new Error("stats lack " + k);
   if (s.api !== process.argv[2]) throw new Error("api " + s.api);
-  if (s.renderer !== "forward" || JSON.stringify(s.passes) !== "[\"forward\",\"fxaa\"]") throw new Error("passes");
+  if (s.renderer !== "forward" || JSON.stringify(s.passes) !== "[\"forward\"]") throw new Error("passes");
   if (s.draw_calls !== 6 || s.triangles <= 0 || s.gpu_bytes <= 0 || !(s.frame_ms > 0)) throw new Error("counts");
-  // The output and its depth, and the FXAA input (post.picture) with the forward pass depth.
-  if (s.render_targets.length !== 4 || s.render_targets[0].width !== 320) throw new Error("targets");
-  if (!s.effects.aa.ran || s.effects.output.ran) throw new Error("effects: " + JSON.stringify(s.effects));
+  if (s.render_targets.length !== 2 || s.render_targets[0].width !== 320) throw new Error("targets");
+  if (s.effects.aa.ran || s.effects.output.ran) throw new Error("effects: " + JSON.stringify(s.effects));
   if (s.capabilities.api !== process.argv[2]) throw new Error("capabilities");
 ' "$out/cli_primitives_$api.json" "$api" || fail "statistics JSON"
 

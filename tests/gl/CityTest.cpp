@@ -84,11 +84,9 @@ TEST_P(CityGolden, StreetViewMatchesItsGolden) {
   ASSERT_EQ(c.exitCode, 0) << c.error;
   EXPECT_GT(c.stats.lastFrame.triangles, 0);
   EXPECT_GT(c.stats.lastFrame.chunksCulled, 0);  // from inside the town, much is behind
-  // Golden tolerance as in GoldenTest.cpp (4/255; 0.75% here: the city is mostly edges, and
-  // FXAA's thresholds turn the fallbacks' small G-buffer differences (half-float positions)
-  // into moved blends on some of them: 0.50% of the ssao picture in the gles-nofloat run).
+  // Golden tolerance as in GoldenTest.cpp (4/255; 0.5% here: the city is mostly edges).
   EXPECT_TRUE(test::matchesGolden(c.image, "city_" + renderer,
-                                  ImageTolerance{4, 0.0075}));
+                                  ImageTolerance{4, 0.005}));
 }
 
 INSTANTIATE_TEST_SUITE_P(Renderers, CityGolden, ::testing::Values("forward", "deferred", "ssao"),

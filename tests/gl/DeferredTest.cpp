@@ -37,10 +37,7 @@ class DeferredVis : public ::testing::TestWithParam<VisMode> {};
 TEST_P(DeferredVis, PrimitivesMatchTheirGolden) {
   const test::Capture c = test::runHeadless(deferred(GetParam()), buildPrimitives);
   ASSERT_EQ(c.exitCode, 0) << c.error;
-  // Auto AA smooths the lit picture; the G-buffer views are data, shown as stored.
-  std::vector<std::string> passes{"gbuffer", "lighting"};
-  if (GetParam() == VisMode::Lit) passes.push_back("fxaa");
-  EXPECT_EQ(c.stats.lastFrame.passes, passes);
+  EXPECT_EQ(c.stats.lastFrame.passes, (std::vector<std::string>{"gbuffer", "lighting"}));
   EXPECT_TRUE(test::matchesGolden(c.image,
                                   std::string("deferred_") + visModeName(GetParam()),
                                   kGoldenTolerance));

@@ -25,7 +25,7 @@ TEST(Golden, PrimitivesScene) {
       },
       320, 180, 3);
   ASSERT_EQ(c.exitCode, 0);
-  EXPECT_EQ(c.stats.lastFrame.passes, (std::vector<std::string>{"forward", "fxaa"}));  // auto AA: a lit picture
+  EXPECT_EQ(c.stats.lastFrame.passes, std::vector<std::string>{"forward"});
   EXPECT_EQ(c.stats.lastFrame.drawCalls, 6);
   EXPECT_TRUE(test::matchesGolden(c.image, "primitives", kGoldenTolerance));
 }

@@ -115,9 +115,14 @@ TEST(PostAa, FxaaBringsEdgesCloserToTheSupersampledPicture) {
 }
 
 // Auto AA smooths lit pictures only: the deferred data views are shown as stored, and a
-// linear output (the references' float targets) is data too. Each says why.
+// linear output (the references' float targets) is data too. Each says why. (Off is the
+// default.)
 TEST(PostAa, AutoLeavesDataViewsAlone) {
   EngineOptions o = test::optionsUnderTest(64, 36, 1);
+  const test::Capture byDefault = test::runHeadless(o, buildPrimitives);  // off: its cost (OutputSettings)
+  ASSERT_EQ(byDefault.exitCode, 0) << byDefault.error;
+  EXPECT_FALSE(hasPass(byDefault.stats.lastFrame, "fxaa"));
+  o.output.aa = EffectMode::Auto;
   o.renderPath = RenderPath::Deferred;
   o.visMode = VisMode::Normals;
   const test::Capture normals = test::runHeadless(o, buildPrimitives);

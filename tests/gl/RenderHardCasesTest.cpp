@@ -56,9 +56,17 @@ TEST(HardCases, ZeroByZeroTargetRendersWithoutError) {
 TEST(HardCases, OneByOneTargetRenders) {
   const test::Capture c = test::renderHeadless(primitives, 1, 1);
   ASSERT_EQ(c.exitCode, 0);
-  EXPECT_EQ(c.stats.lastFrame.passes, (std::vector<std::string>{"forward", "fxaa"}));
+  EXPECT_EQ(c.stats.lastFrame.passes, std::vector<std::string>{"forward"});
   ASSERT_EQ(c.image.pixels.size(), 4u);
   EXPECT_EQ(c.image.pixels[3], 255);
+  // FXAA on a picture of one pixel: every neighbour it reads is that pixel (clamped).
+  EngineOptions o = test::optionsUnderTest(1, 1, 1);
+  o.output.aa = EffectMode::On;
+  const test::Capture aa = test::runHeadless(o, primitives);
+  ASSERT_EQ(aa.exitCode, 0) << aa.error;
+  EXPECT_EQ(aa.stats.lastFrame.passes, (std::vector<std::string>{"forward", "fxaa"}));
+  ASSERT_EQ(aa.image.pixels.size(), 4u);
+  EXPECT_EQ(aa.image.pixels[3], 255);
 }
 
 TEST(HardCases, EmptySceneIsTheBackgroundEverywhere) {
@@ -158,24 +166,40 @@ TEST(EngineLoop, StatisticsCountGpuMemoryAndTargets) {
   const FrameStats& f = c.stats.lastFrame;
   EXPECT_GT(f.memory.bufferBytes, 0);
   EXPECT_GT(f.memory.textureBytes, 0);
-  // The output's RGBA8 + DEPTH24 (stored as 32 bits), and FXAA's input with its depth: the
-  // forward pass draws the picture into them for the fxaa pass to read. The input holds the
-  // picture's light (RGBA16F) where half floats render, else the encoded picture (RGBA8).
+  EXPECT_EQ(f.memory.renderTargetBytes, 64 * 32 * 8);  // RGBA8 + DEPTH24 (stored as 32 bits)
+  ASSERT_EQ(f.renderTargets.size(), 2u);
+  EXPECT_EQ(f.renderTargets[0].format, "RGBA8");
+  EXPECT_EQ(f.renderTargets[0].width, 64);
+  // Only the variants the scene uses were compiled: the lit ones for its three lights (all
+  // reach every object, so they are read in frame order; the first is the point lamp: mask
+  // 1; the fill light has no specular: mask 3); basic has no light loop.
+  EXPECT_EQ(f.programs, (std::vector<std::string>{
+                            "basic", "basic+TD_DIFFUSE_MAP",
+                            "phong+TD_DIFFUSE_MAP+TD_LIGHT_COUNT=3+TD_LIGHT_POINT_MASK=1+TD_LIGHT_SPECULAR_MASK=3+TD_LIGHTS_IN_ORDER",
+                            "phong+TD_LIGHT_COUNT=3+TD_LIGHT_POINT_MASK=1+TD_LIGHT_SPECULAR_MASK=3+TD_LIGHTS_IN_ORDER"}));
+}
+
+// With post AA the forward pass draws the picture into FXAA's input and a depth target of its
+// own, and the material programs stop before the encode where that input holds light.
+TEST(EngineLoop, PostAaAddsItsTargetsAndPrograms) {
+  EngineOptions o = test::optionsUnderTest(64, 32, 1);
+  o.output.aa = EffectMode::On;
+  const test::Capture c = test::runHeadless(o, primitives);
+  ASSERT_EQ(c.exitCode, 0) << c.error;
+  const FrameStats& f = c.stats.lastFrame;
+  EXPECT_EQ(f.passes, (std::vector<std::string>{"forward", "fxaa"}));
+  // The output's RGBA8 + DEPTH24, FXAA's input (the picture's light, RGBA16F, where half
+  // floats render; else the encoded picture, RGBA8) and the forward pass's DEPTH24.
   const bool halfFloats = platform::renderable(platform::TextureFormat::RGBA16F, c.capabilities);
   EXPECT_EQ(f.memory.renderTargetBytes, 64 * 32 * (8 + (halfFloats ? 8 : 4) + 4));
   ASSERT_EQ(f.renderTargets.size(), 4u);
-  std::string pictureFormat;
-  for (const auto& t : f.renderTargets)
+  std::string pictureFormat, depthFormat;
+  for (const auto& t : f.renderTargets) {
     if (t.name == "post.picture") pictureFormat = t.format;
+    if (t.name == "scene.depth") depthFormat = t.format;
+  }
   EXPECT_EQ(pictureFormat, halfFloats ? "RGBA16F" : "RGBA8");
-  EXPECT_EQ(f.renderTargets[0].width, 64);
-  std::vector<std::string> names;
-  for (const auto& t : f.renderTargets) names.push_back(t.name);
-  EXPECT_NE(std::find(names.begin(), names.end(), "post.picture"), names.end());
-  EXPECT_NE(std::find(names.begin(), names.end(), "scene.depth"), names.end());
-  // Only the variants the scene uses were compiled: the lit ones for its three lights (all
-  // reach every object, so they are read in frame order; the first is the point lamp: mask
-  // 1; the fill light has no specular: mask 3); basic has no light loop; fxaa is post AA.
+  EXPECT_EQ(depthFormat, "DEPTH_COMPONENT24");
   const std::string out = halfFloats ? "+TD_OUTPUT_DISPLAY_LINEAR" : "";
   const std::string lights = "+TD_LIGHT_COUNT=3+TD_LIGHT_POINT_MASK=1+TD_LIGHT_SPECULAR_MASK=3+TD_LIGHTS_IN_ORDER";
   std::vector<std::string> programs{"basic" + out, "basic+TD_DIFFUSE_MAP" + out,

@@ -36,10 +36,8 @@ TEST(Ssao, LitAndAoViewsMatchTheirGoldens) {
   for (VisMode vis : {VisMode::Lit, VisMode::Ao}) {
     const test::Capture c = test::runHeadless(ssao(vis, 320, 180, 3), buildPrimitives);
     ASSERT_EQ(c.exitCode, 0) << c.error;
-    // Auto AA smooths the lit picture, never the AO view's data.
-    std::vector<std::string> passes{"gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample", "lighting"};
-    if (vis == VisMode::Lit) passes.push_back("fxaa");
-    EXPECT_EQ(c.stats.lastFrame.passes, passes);
+    EXPECT_EQ(c.stats.lastFrame.passes,
+              (std::vector<std::string>{"gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample", "lighting"}));
     EXPECT_EQ(c.stats.lastFrame.ssaoSamples, SsaoSettings{}.samples);
     EXPECT_TRUE(test::matchesGolden(c.image, std::string("ssao_") + visModeName(vis),
                                     kAoTolerance));
@@ -284,8 +282,8 @@ TEST(Ssao, EveryPassIsTimed) {
   const test::Capture c = test::runHeadless(ssao(VisMode::Lit, 64, 36, 3), buildPrimitives);
   ASSERT_EQ(c.exitCode, 0) << c.error;
   const auto& times = c.stats.lastFrame.passTimes;
-  ASSERT_EQ(times.size(), 7u);
-  const std::vector<std::string> expected = {"gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample", "lighting", "fxaa"};
+  ASSERT_EQ(times.size(), 6u);
+  const std::vector<std::string> expected = {"gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample", "lighting"};
   const bool gpu = c.capabilities.gpuTimerQuery.available;
   for (size_t i = 0; i < times.size(); ++i) {
     EXPECT_EQ(times[i].pass, expected[i]);
