@@ -14,6 +14,15 @@ float luminance(const glm::vec4& c) {
 
 }  // namespace
 
+bool lightReaches(const GpuLight& light, const Bounds& box) {
+  if (!isPointLight(light)) return true;
+  if (box.empty()) return false;
+  const glm::vec3 p(light.position);
+  const glm::vec3 closest = glm::clamp(p, box.min, box.max);
+  const float range = light.diffuse.a;
+  return glm::dot(closest - p, closest - p) <= range * range;
+}
+
 int chooseShadowLight(const std::vector<GpuLight>& lights, ShadowMode mode, std::string& reason) {
   if (mode == ShadowMode::Off) {
     reason = "off (the setting)";

@@ -36,6 +36,14 @@ void chooseFrameLights(const std::vector<GpuLight>& lights, const Frustum& view,
 inline constexpr float kSunShareForShadows = 0.5f;
 int chooseShadowLight(const std::vector<GpuLight>& lights, ShadowMode mode, std::string& reason);
 
+// Per light, as the shaders' variants and the draw list read it: a point light (else
+// directional); a specular colour that is not black (a black one adds exactly nothing, so its
+// variants leave the term out); whether a point light's sphere of influence touches a box
+// (its closest point; a directional light reaches everything, an empty box nothing).
+inline bool isPointLight(const GpuLight& l) { return l.position.w > 0.5f; }
+inline bool hasSpecular(const GpuLight& l) { return l.specular.r != 0.0f || l.specular.g != 0.0f || l.specular.b != 0.0f; }
+bool lightReaches(const GpuLight& light, const Bounds& box);
+
 // Whether a sphere lies wholly outside one of the frustum's planes (conservative: false when
 // unsure, e.g. non-finite input).
 bool sphereOutside(const Frustum& f, const glm::vec3& centre, float radius);

@@ -5,7 +5,7 @@
 
 #include <glm/glm.hpp>
 
-#include "assets/MeshData.h"
+#include "OcclusionSlot.h"
 #include "platform/Capabilities.h"
 
 namespace td {
@@ -24,33 +24,28 @@ class Shader;
 //   - a camera that moved more than `jumpFraction` of its far distance starts over.
 // A still camera converges in two frames to exactly the picture without culling; the error
 // while moving is measured in tests (OcclusionTest) and docs/occlusion.md.
-class OcclusionCuller {
+class OcclusionCuller final : public ChunkOcclusion {
  public:
   explicit OcclusionCuller(const platform::Capabilities& caps);
   ~OcclusionCuller();
   OcclusionCuller(const OcclusionCuller&) = delete;
   OcclusionCuller& operator=(const OcclusionCuller&) = delete;
 
-  struct Slot {
-    unsigned query = 0;
-    bool pending = false;           // a query is in flight; its result is not read yet
-    bool visible = true;            // the last result (true until one says otherwise)
-    uint64_t lastInFrustum = 0;     // the last frame it was inside the frustum
-  };
+  using Slot = OcclusionSlot;
 
   // Reads the results that have arrived; starts over after a camera jump. `far` is the
   // camera's far distance.
-  void beginFrame(const glm::vec3& eye, float far);
+  void beginFrame(const glm::vec3& eye, float far) override;
   // The chunk's state; `chunks` is the shape's chunk count (fixed for a mesh's lifetime).
-  Slot& slot(uint64_t meshSerial, size_t shape, size_t shapes, uint32_t chunk, size_t chunks);
+  Slot& slot(uint64_t meshSerial, size_t shape, size_t shapes, uint32_t chunk, size_t chunks) override;
   // Whether the chunk (inside the frustum this frame, `box` in world space) is drawn; false
   // means it is hidden and should be tested with queueBox().
-  bool shouldDraw(Slot& s, const Bounds& box, float near);
+  bool shouldDraw(Slot& s, const Bounds& box, float near) override;
   // Wrap one chunk's draw in a query when none is in flight for it.
   bool beginDrawQuery(Slot& s);
   void endDrawQuery();
   // A hidden chunk's box, tested by drawBoxes() when no query is in flight for it.
-  void queueBox(Slot& s, const Bounds& box);
+  void queueBox(Slot& s, const Bounds& box) override;
   // Tests the queued boxes against the current depth buffer with `program`
   // (occlusion_box: td_boxMin/td_boxMax uniforms, 36 vertices from gl_VertexID, drawn with
   // `vao` bound). Restores colour/depth writes, culling and depth function.
@@ -60,8 +55,8 @@ class OcclusionCuller {
   static constexpr uint64_t kForgetAfterFrames = 300;
 
   int queriesIssued() const { return issued_; }
-  int resultsRead() const { return read_; }
-  bool restarted() const { return restarted_; }  // this frame started over (jump or first)
+  int resultsRead() const override { return read_; }
+  bool restarted() const override { return restarted_; }  // this frame started over (jump or first)
 
   // Knob: a move beyond this fraction of the far distance in one frame is a camera cut.
   float jumpFraction = 0.01f;

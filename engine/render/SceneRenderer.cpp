@@ -9,6 +9,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "DrawTransforms.h"
+#include "DrawList.h"
 #include "Drawables.h"
 #include "OutputTransform.h"
 #include "Frustum.h"
@@ -29,20 +30,6 @@
 namespace td {
 
 namespace {
-
-// Whether a point light's sphere of influence touches a box (closest point on the box).
-bool reaches(const GpuLight& light, const Bounds& box) {
-  if (light.position.w < 0.5f) return true;  // directional: everywhere
-  if (box.empty()) return false;
-  const glm::vec3 p(light.position);
-  const glm::vec3 closest = glm::clamp(p, box.min, box.max);
-  const float range = light.diffuse.a;
-  return glm::dot(closest - p, closest - p) <= range * range;
-}
-
-bool isPoint(const GpuLight& l) { return l.position.w > 0.5f; }
-// A black specular colour adds exactly nothing: its variants leave the term out.
-bool hasSpecular(const GpuLight& l) { return l.specular.r != 0.0f || l.specular.g != 0.0f || l.specular.b != 0.0f; }
 
 GpuLight toGpu(const Light& l) {
   GpuLight g{};
@@ -92,21 +79,6 @@ void SceneRenderer::clearTo(Scene& scene, const RenderTarget& target) {
   glClearColor(c.r, c.g, c.b, 1.0f);
   glClearDepthf(1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-}
-
-std::vector<std::string> SceneRenderer::lightDefines(int count, bool inFrameOrder,
-                                                    unsigned pointMask, unsigned specularMask) {
-  // Constant-count variants for 0..kLightVariants lights; past that one general program
-  // serves all counts, so a scene with many point lights does not compile a program per
-  // count. No lights is the variant with no light loop at all: its compiler may drop the
-  // material's lighting uniforms, so a material that leaves one unset is reported when a
-  // light first reaches it (validation is per material and program).
-  if (count < 0 || count > kLightVariants) return {};
-  std::vector<std::string> d{"TD_LIGHT_COUNT=" + std::to_string(count),
-                             "TD_LIGHT_POINT_MASK=" + std::to_string(pointMask),
-                             "TD_LIGHT_SPECULAR_MASK=" + std::to_string(specularMask)};
-  if (inFrameOrder) d.push_back("TD_LIGHTS_IN_ORDER");
-  return d;
 }
 
 Shader* SceneRenderer::programFor(const Material& m, bool gbuffer,
@@ -350,44 +322,11 @@ std::vector<std::string> SceneRenderer::lightingDefines(bool withAo) const {
   for (const auto& d : outputDefines(linearOutput_ || frameLinear_)) defines.push_back(d);
   if (withAo) defines.push_back("TD_SSAO");
   // Every light of the frame, in order, each skipped per pixel out of its range.
-  for (const auto& d : lightDefines(frameLights_, true, framePointMask_, frameSpecularMask_))
+  for (const auto& d : lightVariantDefines(frameLights_, true, framePointMask_, frameSpecularMask_))
     defines.push_back(d);
   if (lightRangeCulling_) defines.push_back("TD_PER_PIXEL_RANGE");
   if (sunShadows_) for (const auto& d : shadowDefines(true)) defines.push_back(d);
   return defines;
-}
-
-void SceneRenderer::cullOccluded(const Camera& camera, const glm::vec3& eye, FrameStats& stats) {
-  auto& chunks = drawList_.chunks;
-  const bool active = occlusionMode_ == OcclusionMode::On ||
-                      (occlusionMode_ == OcclusionMode::Auto && int(chunks.size()) >= occlusionAutoChunks_);
-  stats.occlusion.active = active;
-  const std::string inView = std::to_string(chunks.size()) + " chunks in view";
-  if (occlusionMode_ != OcclusionMode::Auto) stats.decide("occlusion", active, active ? "on (the setting)" : "off (the setting)");
-  else stats.decide("occlusion", active, "auto: " + inView + (active ? " >= " : " < ") + std::to_string(occlusionAutoChunks_));
-  if (!active) return;
-  if (!occlusionCuller_) occlusionCuller_ = std::make_unique<OcclusionCuller>(caps_);
-  OcclusionCuller& culler = *occlusionCuller_;
-  culler.beginFrame(eye, camera.farPlane());
-  stats.occlusion.restarted = culler.restarted();
-  stats.occlusion.results = culler.resultsRead();
-  for (DrawList::Shape& shape : drawList_.shapes) {
-    const DrawList::Object& o = drawList_.objects[shape.object];
-    const size_t shapeCount = o.gpu->shapes().size();
-    const size_t chunkCount = o.packed->shapes[shape.shape].chunks.size();
-    // Drawn chunks first, the hidden ones after the shape's count: drawing stops at the count.
-    auto begin = chunks.begin() + long(shape.firstChunk), end = begin + long(shape.chunkCount);
-    for (auto it = begin; it != end; ++it) {
-      it->occlusion = &culler.slot(o.gpu->serial(), shape.shape, shapeCount, it->chunk, chunkCount);
-      it->hidden = !culler.shouldDraw(*it->occlusion, it->box, camera.nearPlane());
-      if (it->hidden) culler.queueBox(*it->occlusion, it->box);
-    }
-    const auto firstHidden = std::stable_partition(begin, end, [](const DrawList::Chunk& c) { return !c.hidden; });
-    const auto hidden = int(end - firstHidden);
-    shape.chunkCount -= size_t(hidden);
-    stats.occlusion.chunksHidden += hidden;
-    stats.chunksDrawn -= hidden;
-  }
 }
 
 void SceneRenderer::prepareFrame(Scene& scene, const RenderTarget& target, FrameStats& stats) {
@@ -428,7 +367,7 @@ void SceneRenderer::prepareFrame(Scene& scene, const RenderTarget& target, Frame
   frameLights_ = count;
   framePointMask_ = frameSpecularMask_ = 0;
   for (int i = 0; i < std::min(count, kLightVariants); ++i) {
-    framePointMask_ |= isPoint(block.lights[i]) ? 1u << i : 0u;
+    framePointMask_ |= isPointLight(block.lights[i]) ? 1u << i : 0u;
     frameSpecularMask_ |= hasSpecular(block.lights[i]) ? 1u << i : 0u;
   }
   {
@@ -533,181 +472,98 @@ bool SceneRenderer::drawMeshes(Scene& scene, const RenderTarget& target, FrameSt
   }
 
   Camera* camera = scene.currentCamera();
-  if (camera) {
-    const GpuFrameBlock& block = frameBlock_;
-    const int count = frameLights_;
-    if (!gbuffer && sunShadows_) {
-      // The sun's atlas on a unit of its own, above the materials' and the passes' inputs.
-      const unsigned atlas = targets_.texture(frameShadowMap_, error);
-      if (!atlas) return false;
-      glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
-      glBindTexture(GL_TEXTURE_2D, atlas);
-      glActiveTexture(GL_TEXTURE0);
-    }
-    std::vector<bool> lightUsed(size_t(count), false);
-    const Frustum frustum(block.viewProjection);
-    const glm::vec3 eye(block.cameraPosition);
-    // Squared distance from the eye to a box (0 inside): the drawing order.
-    auto distance2 = [&](const Bounds& b) {
-      const glm::vec3 d = glm::max(glm::max(b.min - eye, eye - b.max), glm::vec3(0.0f));
-      return glm::dot(d, d);
-    };
-    // First what is visible, per object and shape, with its distance; then the draws, front
-    // to back: shapes by their nearest visible chunk, chunks by distance within a shape. Near
-    // surfaces fill the depth buffer first, so the fragments they hide fail the depth test
-    // before shading (early-z) instead of being shaded and overwritten.
-    // Kept between frames (cleared, not freed): no allocation per frame once they have grown.
-    auto& objects = drawList_.objects;
-    auto& shapes = drawList_.shapes;
-    auto& visible = drawList_.chunks;
-    objects.clear();
-    shapes.clear();
-    visible.clear();
-    forEachDrawable(scene, [&](GameObject& object, Mesh& drawn, MeshRenderer& drawer) {
-      Mesh* mesh = &drawn;
-      MeshRenderer* renderer = &drawer;
-      DrawList::Object o{};
-      o.gpu = &mesh->gpu(memory_);
-      o.packed = mesh->data();
-      o.renderer = renderer;
-      o.model = object.transform().worldMatrix();
-      // Inverse-transpose keeps normals perpendicular under non-uniform scale.
-      const glm::mat3 normalMatrix = glm::transpose(glm::inverse(glm::mat3(o.model)));
-      const PackedMesh& packed = *o.packed;
-      o.drawModel = drawModelMatrix(o.model, packed);  // compact positions' grid joins it
-      o.drawNormalMatrix =
-          packed.encoding == VertexEncoding::Compact ? normalMatrix / packed.grid.step : normalMatrix;
-      const Bounds worldBounds = transformBounds(packed.bounds(), o.model);
-      // Only the lights whose range reaches the object are evaluated for it.
-      bool inFrameOrder = true;  // the object's lights are exactly the frame's first ones
-      unsigned pointMask = 0;    // bit k: the object's k-th light is a point light
-      unsigned specularMask = 0;  // ... has a specular colour
-      for (int i = 0; i < count; ++i) {
-        if (lightRangeCulling_ && !reaches(block.lights[i], worldBounds)) {
-          ++stats.lightObjectPairsCulled;
-          continue;
-        }
-        inFrameOrder = inFrameOrder && o.lights == i;
-        if (o.lights < kLightVariants) {
-          pointMask |= isPoint(block.lights[i]) ? 1u << o.lights : 0u;
-          specularMask |= hasSpecular(block.lights[i]) ? 1u << o.lights : 0u;
-        }
-        o.lightIndex[o.lights / 4][o.lights % 4] = i;
-        ++o.lights;
-        lightUsed[size_t(i)] = true;
-      }
-      o.lightVariant = lightDefines(o.lights, inFrameOrder, pointMask, specularMask);
-      ++stats.objectsDrawn;
-      for (size_t sh = 0; sh < o.gpu->shapes().size(); ++sh) {
-        if (o.gpu->shapes()[sh].indexCount == 0) continue;
-        const auto& chunks = packed.shapes[sh].chunks;
-        const size_t first = visible.size();
-        float nearest = INFINITY;
-        for (size_t c = 0; c < chunks.size(); ++c) {
-          const Bounds box = transformBounds(chunks[c].bounds, o.model);
-          if (!frustum.mayContain(box)) {
-            ++stats.chunksCulled;
-            continue;
-          }
-          ++stats.chunksDrawn;
-          visible.push_back({distance2(box), uint32_t(c), box, nullptr, false});
-          nearest = std::min(nearest, visible.back().distance2);
-        }
-        if (visible.size() > first)
-          shapes.push_back({objects.size(), sh, nearest, first, visible.size() - first});
-      }
-      objects.push_back(std::move(o));
-    });
-    std::stable_sort(shapes.begin(), shapes.end(),
-                     [](const DrawList::Shape& a, const DrawList::Shape& b) { return a.distance2 < b.distance2; });
-    cullOccluded(*camera, eye, stats);
-
-    for (const DrawList::Shape& d : shapes) {
-      if (d.chunkCount == 0) continue;  // every chunk hidden
-      const DrawList::Object& o = objects[d.object];
-      const auto& shape = o.gpu->shapes()[d.shape];
-      const Material* m = o.renderer->materialFor(d.shape);
-      if (!m) m = defaultMaterial_.get();
-      Shader* program = programFor(*m, gbuffer, o.lightVariant, error);
-      if (!program) return false;
-      auto key = std::make_tuple(m, m->revision(), static_cast<const Shader*>(program));
-      if (!validated_.count(key)) {
-        if (!m->validate(*program, error)) {
-          // A hot-reloaded program that compiles but no longer fits its material is a
-          // failing edit too: report it and go back to the last good program.
-          const std::string rejected = program->name();
-          if (!shaders_.revert(program)) return false;  // `program` is gone from here on
-          stats.shaderErrors.push_back(error + "\n(hot reload: keeping the last good program '" +
-                                       rejected + "')");
-          log::error() << stats.shaderErrors.back();
-          error.clear();
-          program = programFor(*m, gbuffer, o.lightVariant, error);
-          if (!program || !m->validate(*program, error)) return false;
-          key = std::make_tuple(m, m->revision(), static_cast<const Shader*>(program));
-        }
-        if (!m->uploadTextures(caps_, memoryOwner_, error, textureAnisotropy_)) return false;
-        validated_[key] = true;
-      }
-      glUseProgram(program->program());
-      glUniformMatrix4fv(program->uniform("td_model"), 1, GL_FALSE, glm::value_ptr(o.drawModel));
-      glUniformMatrix3fv(program->uniform("td_normalMatrix"), 1, GL_FALSE,
-                         glm::value_ptr(o.drawNormalMatrix));
-      glUniform1i(program->uniform("td_objectLightCount"), o.lights);
-      glUniform4iv(program->uniform("td_objectLights"), kMaxLights / 4, &o.lightIndex[0].x);
-      stats.uniformCalls += 4 + m->apply(*program, 0);
-      if (sunShadows_) {
-        glUniform1i(program->uniform("td_shadowMap"), kShadowTextureUnit);
-        glUniform1f(program->uniform("td_ignoresShadows"), o.renderer->receiveShadows ? 0.0f : 1.0f);
-        stats.uniformCalls += 2;
-      }
-      glBindVertexArray(shape.vao);
-      // Chunks near to far; a chunk that follows the previous one in the index buffer joins
-      // its draw.
-      auto begin = visible.begin() + long(d.firstChunk), end = begin + long(d.chunkCount);
-      std::stable_sort(begin, end,
-                       [](const DrawList::Chunk& a, const DrawList::Chunk& b) { return a.distance2 < b.distance2; });
-      const auto& chunks = o.packed->shapes[d.shape].chunks;
-      size_t runStart = 0, runCount = 0;
-      auto flush = [&] {
-        if (runCount == 0) return;
-        glDrawElements(GL_TRIANGLES, GLsizei(runCount), shape.indexType,
-                       reinterpret_cast<const void*>(runStart * shape.indexSize));
-        ++stats.drawCalls;
-        stats.triangles += int64_t(runCount / 3);
-        runCount = 0;
-      };
-      for (auto it = begin; it != end; ++it) {
-        const MeshChunk& c = chunks[it->chunk];
-        if (it->hidden) continue;  // the gap ends the run: the next chunk does not follow
-        if (it->occlusion && occlusionCuller_->beginDrawQuery(*it->occlusion)) {
-          // Drawn alone inside its query: the samples that pass say whether it is in view.
-          flush();
-          runStart = c.firstIndex;
-          runCount = c.indexCount;
-          flush();
-          occlusionCuller_->endDrawQuery();
-          continue;
-        }
-        if (runCount > 0 && runStart + runCount != c.firstIndex) flush();
-        if (runCount == 0) runStart = c.firstIndex;
-        runCount += c.indexCount;
-      }
-      flush();
-    }
-    if (stats.occlusion.active) {
-      // The hidden chunks' boxes against everything drawn: their answers arrive next frame.
-      Shader* box = shaders_.get("occlusion_box", {}, error);
-      if (!box) return false;
-      if (!emptyVao_) glGenVertexArrays(1, &emptyVao_);
-      stats.occlusion.boxes = occlusionCuller_->drawBoxes(*box, emptyVao_);
-      stats.drawCalls += stats.occlusion.boxes;
-      stats.occlusion.queries = occlusionCuller_->queriesIssued();
-      occlusionCuller_->endFrame();
-    }
-    for (bool used : lightUsed) stats.lightsSkipped += used ? 0 : 1;
-    glBindVertexArray(0);
-    glUseProgram(0);
+  if (!camera) return true;
+  const GpuFrameBlock& block = frameBlock_;
+  if (!gbuffer && sunShadows_) {
+    // The sun's atlas on a unit of its own, above the materials' and the passes' inputs.
+    const unsigned atlas = targets_.texture(frameShadowMap_, error);
+    if (!atlas) return false;
+    glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
+    glBindTexture(GL_TEXTURE_2D, atlas);
+    glActiveTexture(GL_TEXTURE0);
   }
+  // What to draw is decided on the CPU (DrawList); this function only binds and draws it.
+  drawSources_.clear();
+  forEachDrawable(scene, [&](GameObject& object, Mesh& mesh, MeshRenderer& renderer) {
+    const GpuMesh& gpu = mesh.gpu(memory_);
+    drawSources_.push_back({object.transform().worldMatrix(), mesh.data(), &renderer, &gpu, gpu.serial()});
+  });
+  DrawView view;
+  view.viewProjection = block.viewProjection;
+  view.eye = glm::vec3(block.cameraPosition);
+  view.nearPlane = camera->nearPlane();
+  view.farPlane = camera->farPlane();
+  view.lights = block.lights;
+  view.lightCount = frameLights_;
+  view.lightRangeCulling = lightRangeCulling_;
+  view.occlusion = occlusionMode_;
+  view.occlusionAutoChunks = occlusionAutoChunks_;
+  if (occlusionMode_ != OcclusionMode::Off && !occlusionCuller_)
+    occlusionCuller_ = std::make_unique<OcclusionCuller>(caps_);
+  drawList_.build(drawSources_, view, occlusionCuller_.get(), stats);
+
+  for (const DrawList::Shape& d : drawList_.shapes) {
+    if (d.runCount == 0) continue;  // every chunk hidden
+    const DrawList::Object& o = drawList_.objects[d.object];
+    const auto& shape = o.source.gpu->shapes()[d.shape];
+    const Material* m = o.source.renderer->materialFor(d.shape);
+    if (!m) m = defaultMaterial_.get();
+    Shader* program = programFor(*m, gbuffer, o.lightVariant, error);
+    if (!program) return false;
+    auto key = std::make_tuple(m, m->revision(), static_cast<const Shader*>(program));
+    if (!validated_.count(key)) {
+      if (!m->validate(*program, error)) {
+        // A hot-reloaded program that compiles but no longer fits its material is a
+        // failing edit too: report it and go back to the last good program.
+        const std::string rejected = program->name();
+        if (!shaders_.revert(program)) return false;  // `program` is gone from here on
+        stats.shaderErrors.push_back(error + "\n(hot reload: keeping the last good program '" +
+                                     rejected + "')");
+        log::error() << stats.shaderErrors.back();
+        error.clear();
+        program = programFor(*m, gbuffer, o.lightVariant, error);
+        if (!program || !m->validate(*program, error)) return false;
+        key = std::make_tuple(m, m->revision(), static_cast<const Shader*>(program));
+      }
+      if (!m->uploadTextures(caps_, memoryOwner_, error, textureAnisotropy_)) return false;
+      validated_[key] = true;
+    }
+    glUseProgram(program->program());
+    glUniformMatrix4fv(program->uniform("td_model"), 1, GL_FALSE, glm::value_ptr(o.drawModel));
+    glUniformMatrix3fv(program->uniform("td_normalMatrix"), 1, GL_FALSE, glm::value_ptr(o.drawNormalMatrix));
+    glUniform1i(program->uniform("td_objectLightCount"), o.lights);
+    glUniform4iv(program->uniform("td_objectLights"), kMaxLights / 4, &o.lightIndex[0].x);
+    stats.uniformCalls += 4 + m->apply(*program, 0);
+    if (sunShadows_) {
+      glUniform1i(program->uniform("td_shadowMap"), kShadowTextureUnit);
+      glUniform1f(program->uniform("td_ignoresShadows"), o.source.renderer->receiveShadows ? 0.0f : 1.0f);
+      stats.uniformCalls += 2;
+    }
+    glBindVertexArray(shape.vao);
+    for (size_t r = d.firstRun; r < d.firstRun + d.runCount; ++r) {
+      const DrawList::Run& run = drawList_.runs[r];
+      // A mesh drawn by several objects shares its chunks' queries: one in flight already
+      // leaves this run a plain draw.
+      const bool query = run.query && occlusionCuller_->beginDrawQuery(*run.query);
+      glDrawElements(GL_TRIANGLES, GLsizei(run.indexCount), shape.indexType,
+                     reinterpret_cast<const void*>(size_t(run.firstIndex) * shape.indexSize));
+      if (query) occlusionCuller_->endDrawQuery();
+      ++stats.drawCalls;
+      stats.triangles += int64_t(run.indexCount / 3);
+    }
+  }
+  if (drawList_.occlusionActive) {
+    // The hidden chunks' boxes against everything drawn: their answers arrive next frame.
+    Shader* box = shaders_.get("occlusion_box", {}, error);
+    if (!box) return false;
+    if (!emptyVao_) glGenVertexArrays(1, &emptyVao_);
+    stats.occlusion.boxes = occlusionCuller_->drawBoxes(*box, emptyVao_);
+    stats.drawCalls += stats.occlusion.boxes;
+    stats.occlusion.queries = occlusionCuller_->queriesIssued();
+    occlusionCuller_->endFrame();
+  }
+  glBindVertexArray(0);
+  glUseProgram(0);
   return true;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 #include <tuple>
 
+#include "DrawList.h"
 #include "FrameLights.h"
 #include "FrameStats.h"
 #include "FrameUniforms.h"
@@ -78,9 +79,6 @@ class SceneRenderer : private SceneDrawing {
   std::vector<std::string> gbufferReadDefines() const { return gbufferDefines(); }
 
  private:
-  // Forward programs come in variants by the number of lights an object receives (a constant
-  // loop bound; see td_shade in lighting.glsl), up to this many lights.
-  static constexpr int kLightVariants = 8;
   static bool hasDrawable(Scene& scene);  // a camera and at least one mesh it could draw
   // The frame's camera and lights into the frame block, the sun shadow's decision and
   // cascades with them, uploaded once: before any pass is set up, since the shadow pass
@@ -97,8 +95,6 @@ class SceneRenderer : private SceneDrawing {
   }
   void clearOutput(PassContext& ctx) override { clearTo(ctx.scene, ctx.output); }
   void clearTo(Scene& scene, const RenderTarget& target);
-  static std::vector<std::string> lightDefines(int count, bool inFrameOrder, unsigned pointMask,
-                                               unsigned specularMask);
   Shader* programFor(const Material& m, bool gbuffer, const std::vector<std::string>& lightVariant,
                      std::string& error);
   bool drawMeshes(Scene& scene, const RenderTarget& target, FrameStats& stats, std::string& error,
@@ -139,37 +135,10 @@ class SceneRenderer : private SceneDrawing {
   bool frameLinear_ = false;  // this frame's scene passes write linear colour (the output pass converts)
   bool frameDisplayLinear_ = false;  // ... or the picture's light, unencoded (FXAA encodes)
   float textureAnisotropy_ = 1.0f;
-  // What drawScene found visible this frame, then drew front to back: per object its
-  // transforms and light list, per shape its nearest visible chunk, per chunk its distance.
-  struct DrawList {
-    struct Object {
-      glm::mat4 model, drawModel;
-      glm::mat3 drawNormalMatrix;
-      glm::ivec4 lightIndex[kMaxLights / 4];
-      int lights = 0;
-      std::vector<std::string> lightVariant;
-      const MeshRenderer* renderer = nullptr;
-      const GpuMesh* gpu = nullptr;
-      const PackedMesh* packed = nullptr;
-    };
-    struct Shape {
-      size_t object, shape;
-      float distance2;
-      size_t firstChunk, chunkCount;  // in `chunks`
-    };
-    struct Chunk {
-      float distance2;
-      uint32_t chunk;
-      Bounds box;  // world space
-      OcclusionCuller::Slot* occlusion;  // null when occlusion culling is off this frame
-      bool hidden;  // occluded: not drawn, its box is tested instead
-    };
-    std::vector<Object> objects;
-    std::vector<Shape> shapes;
-    std::vector<Chunk> chunks;
-  } drawList_;
-  // Decides, after the frustum test, which chunks the occlusion culler hides this frame.
-  void cullOccluded(const Camera& camera, const glm::vec3& eye, FrameStats& stats);
+  // What the scene passes draw this frame (DrawList) and the objects it was built from: kept
+  // between frames (cleared, not freed), so no allocation per frame once they have grown.
+  std::vector<DrawSource> drawSources_;
+  DrawList drawList_;
   OcclusionMode occlusionMode_ = OcclusionMode::Auto;
   int occlusionAutoChunks_ = kAutoOcclusionChunks;
   std::unique_ptr<OcclusionCuller> occlusionCuller_;
