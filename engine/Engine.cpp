@@ -31,17 +31,21 @@ void Engine::createRenderer() {
       context_->capabilities(),
       options_.shaderDirectory.empty() ? platform::shaderDirectory() : options_.shaderDirectory);
   renderer_->setLinearOutput(context_->hasFloatOutput());
-  renderer_->setPath(options_.renderPath);
-  renderer_->setVisMode(options_.visMode);
-  renderer_->setSsao(options_.ssao);
-  renderer_->setGBufferLayout(options_.gbufferLayout);
-  renderer_->setExactSrgb(options_.exactSrgb);
-  renderer_->setOutput(options_.output);
-  renderer_->setTextureAnisotropy(options_.textureAnisotropy);
-  renderer_->setOcclusion(options_.occlusion);
-  renderer_->setOcclusionAutoChunks(options_.occlusionAutoChunks);
-  renderer_->setShadows(options_.shadows);
-  renderer_->setLightRangeCulling(options_.lightRangeCulling);
+  configureRenderer(*renderer_, options_);
+}
+
+void configureRenderer(SceneRenderer& renderer, const EngineOptions& o) {
+  renderer.setPath(o.renderPath);
+  renderer.setVisMode(o.visMode);
+  renderer.setSsao(o.ssao);
+  renderer.setGBufferLayout(o.gbufferLayout);
+  renderer.setExactSrgb(o.exactSrgb);
+  renderer.setOutput(o.output);
+  renderer.setTextureAnisotropy(o.textureAnisotropy);
+  renderer.setOcclusion(o.occlusion);
+  renderer.setOcclusionAutoChunks(o.occlusionAutoChunks);
+  renderer.setShadows(o.shadows);
+  renderer.setLightRangeCulling(o.lightRangeCulling);
 }
 
 void Engine::recreateGpuResources() {

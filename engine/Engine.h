@@ -52,6 +52,10 @@ struct EngineOptions {
   std::optional<InputLimits> inputLimits;
 };
 
+// Hands every render setting of `o` to `renderer`, which uses them from its next frame on: the
+// one place options reach a renderer (at start, and when a scene file's settings arrive).
+void configureRenderer(SceneRenderer& renderer, const EngineOptions& o);
+
 // The application: subclass it, build the scene in setup(), animate in update(), release in
 // clean(). run() is the Template Method that calls them:
 //   create context -> setup() -> every frame { scripts, update(), render, present } -> clean()

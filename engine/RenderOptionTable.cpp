@@ -86,6 +86,8 @@ const std::vector<RenderOption> kTable = {
      [](const std::string& v, EngineOptions& o) { return toInt(v, 1, kMaxAoSteps, o.ssao.steps); }},
     {"ao-radius", "a positive distance in world units", "the AO radius",
      [](const std::string& v, EngineOptions& o) { return toFloat(v, 1e-3f, 3.0e38f, o.ssao.radius); }},
+    {"ao-bias", "a fraction of the radius, from 0 to below 1", "depth differences AO ignores (acne on flat surfaces)",
+     [](const std::string& v, EngineOptions& o) { return toFloat(v, 0.0f, 0.99999f, o.ssao.bias); }},
     {"ao-intensity", "a number, 0 or more (0: no darkening)", "how strongly AO darkens",
      [](const std::string& v, EngineOptions& o) { return toFloat(v, 0.0f, 3.0e38f, o.ssao.intensity); }},
     {"ao-resolution", "full or half", "AO computed at full or half width and height",
@@ -121,6 +123,29 @@ bool applyRenderOption(const std::string& name, const std::string& value, Engine
   if (r->apply(value, o)) return true;
   error = "--" + name + " " + value + ": expected " + r->expected;
   return false;
+}
+
+const std::string* RenderOverlay::value(const std::string& option) const {
+  for (auto it = entries.rbegin(); it != entries.rend(); ++it)
+    if (it->option == option) return &it->value;
+  return nullptr;
+}
+
+void RenderOverlay::set(const std::string& option, const std::string& value, const std::string& where) {
+  entries.push_back({option, value, where});
+}
+
+bool applyRenderOverlay(const RenderOverlay& overlay, EngineOptions& o, std::string& error) {
+  // Into a copy first: a refused value leaves every setting as it was, not half applied.
+  EngineOptions merged = o;
+  for (const RenderOverlay::Entry& e : overlay.entries) {
+    if (applyRenderOption(e.option, e.value, merged, error)) continue;
+    if (error.empty()) error = "'" + e.option + "' is not a render setting";
+    error = (e.where.empty() ? e.option : e.where) + ": " + error;
+    return false;
+  }
+  o = std::move(merged);
+  return true;
 }
 
 }  // namespace td

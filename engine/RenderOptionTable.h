@@ -25,4 +25,24 @@ const RenderOption* findRenderOption(const std::string& name);  // name without 
 // expected ...") for a bad value; false with `error` empty when `name` is not a render setting.
 bool applyRenderOption(const std::string& name, const std::string& value, EngineOptions& o, std::string& error);
 
+// Render settings from another source than the command line, such as a scene file's
+// "renderer" block: table rows and their values, in the order given, each with where it came
+// from for messages ("renderer.ssao.radius"). Unset rows keep what the caller chose.
+struct RenderOverlay {
+  struct Entry {
+    std::string option;  // a table row's name: "ao-radius"
+    std::string value;   // as on the command line: "1.5"
+    std::string where;
+  };
+  std::vector<Entry> entries;
+  bool empty() const { return entries.empty(); }
+  // The last value given for `option`, or null.
+  const std::string* value(const std::string& option) const;
+  void set(const std::string& option, const std::string& value, const std::string& where);
+};
+
+// Merges an overlay into `o` through the table: the one place settings from a file meet the
+// engine's. False with `error` ("WHERE: --NAME VALUE: expected ...") leaves `o` unchanged.
+bool applyRenderOverlay(const RenderOverlay& overlay, EngineOptions& o, std::string& error);
+
 }  // namespace td

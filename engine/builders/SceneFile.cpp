@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstring>
 #include <cfloat>
 #include <cmath>
 #include <filesystem>
@@ -25,6 +26,7 @@
 #include "scene/FPSController.h"
 #include "builders/BuiltinScenes.h"
 #include "builders/ModelTextures.h"
+#include "core/Log.h"
 #include "core/PathConfinement.h"
 #include "core/QuotedText.h"
 
@@ -378,8 +380,13 @@ class SceneReader {
         .allows(resolved, why);
   }
 
-  bool renderer(const JsonValue& v, const std::string& path, bool engineLevel,
-                std::optional<RenderPath>& outPath, std::optional<VisMode>& outVis);
+  // A camera's "renderer": its own path and view.
+  bool renderer(const JsonValue& v, const std::string& path, std::optional<RenderPath>& outPath,
+                std::optional<VisMode>& outVis);
+  // The engine-level block, into settings_.render (a RenderOverlay); one value of it.
+  bool renderSettings(const JsonValue& v, const std::string& path);
+  bool renderSetting(const JsonValue& v, const std::string& path, const std::string& option);
+  bool visFitsPath(const JsonValue& at, const std::string& path, VisMode m, std::optional<RenderPath> effective);
   bool texture(const JsonValue& v, const std::string& path, ColorSpace space,
                std::shared_ptr<Texture>& out);
   bool object(const JsonValue& v, size_t index);
@@ -481,13 +488,11 @@ bool SceneReader::colorBytes(const JsonValue& v, const std::string& path, glm::u
   return true;
 }
 
-bool SceneReader::renderer(const JsonValue& v, const std::string& path, bool engineLevel,
-                           std::optional<RenderPath>& outPath, std::optional<VisMode>& outVis) {
+bool SceneReader::renderer(const JsonValue& v, const std::string& path, std::optional<RenderPath>& outPath,
+                           std::optional<VisMode>& outVis) {
   if (!section(v, path)) return false;
-  if (engineLevel)
-    checkKeys(v, path, {"path", "vis", "gbuffer", "occlusion", "ssao", "shadows"});
-  else
-    checkKeys(v, path, {"path", "vis"});
+  // A camera's own choice: its path and view (Camera::renderPath, visMode).
+  checkKeys(v, path, {"path", "vis"});
   std::string name;
   if (!string(v, "path", path, name)) return false;
   if (v.has("path")) {
@@ -504,104 +509,110 @@ bool SceneReader::renderer(const JsonValue& v, const std::string& path, bool eng
       return fail(
           v.get("vis"), path + ".vis",
           "unknown view " + quotedText(name) + " (expected lit, normals, positions, albedo, material or ao)");
-    // As on the command line: G-buffer views need a G-buffer, the AO view needs SSAO.
-    const std::optional<RenderPath> effective = outPath ? outPath : settings_.renderPath;
-    if (m != VisMode::Lit && (!effective || *effective == RenderPath::Forward))
-      return fail(v.get("vis"), path + ".vis",
-                  quotedText(name) + " shows G-buffer channels: it needs path deferred or ssao");
-    if (m == VisMode::Ao && *effective != RenderPath::DeferredSsao)
-      return fail(v.get("vis"), path + ".vis", "'ao' needs path ssao");
+    if (!visFitsPath(v.get("vis"), path + ".vis", m, outPath ? outPath : settings_.renderPath())) return false;
     outVis = m;
   }
-  if (!engineLevel) return true;
-  if (!string(v, "gbuffer", path, name)) return false;
-  if (v.has("gbuffer")) {
-    GBufferLayout l;
-    if (!parseGBufferLayout(name, l))
-      return fail(v.get("gbuffer"), path + ".gbuffer",
-                  "unknown G-buffer layout " + quotedText(name) + " (expected wide or compact)");
-    settings_.gbufferLayout = l;
-  }
-  if (const JsonValue* oc = v.find("occlusion")) {
-    // "auto" | "on" | "off", or {"mode", "auto_chunks"}: auto's threshold, chunks in view.
-    const std::string opath = path + ".occlusion";
-    std::string mode;
-    if (!modeOrObject(*oc, opath, {"mode", "auto_chunks"}, mode)) return false;
-    int chunks = kAutoOcclusionChunks;
-    if (oc->isObject()) {
-      if (!integer(*oc, "auto_chunks", opath, chunks, 1, kMaxAutoOcclusionChunks)) return false;
-      if (oc->has("auto_chunks")) settings_.occlusionAutoChunks = chunks;
+  return true;
+}
+
+bool SceneReader::visFitsPath(const JsonValue& at, const std::string& path, VisMode m,
+                              std::optional<RenderPath> effective) {
+  // As on the command line: G-buffer views need a G-buffer, the AO view needs SSAO.
+  if (m != VisMode::Lit && (!effective || *effective == RenderPath::Forward))
+    return fail(at, path, quotedText(visModeName(m)) + " shows G-buffer channels: it needs path deferred or ssao");
+  if (m == VisMode::Ao && *effective != RenderPath::DeferredSsao) return fail(at, path, "'ao' needs path ssao");
+  return true;
+}
+
+namespace {
+
+// The render settings' sections in a scene file's "renderer" block: a section's "mode" is the
+// row `mode`, its other keys the rows named `prefix` + key (with '-' for '_').
+struct SettingsSection {
+  const char* key;     // "ssao"
+  const char* mode;    // "ao"
+  const char* prefix;  // "ao-"
+};
+constexpr SettingsSection kSections[] = {
+    {"ssao", "ao", "ao-"}, {"shadows", "shadows", "shadow-"}, {"occlusion", "occlusion", "occlusion-"}};
+
+std::string jsonKey(std::string option) {
+  std::replace(option.begin(), option.end(), '-', '_');
+  return option;
+}
+
+bool startsWith(const std::string& s, const std::string& prefix) { return s.compare(0, prefix.size(), prefix) == 0; }
+
+// The section a table row belongs to, or null for the block's own keys.
+const SettingsSection* sectionOf(const std::string& option) {
+  for (const SettingsSection& s : kSections)
+    if (option == s.mode || startsWith(option, s.prefix)) return &s;
+  return nullptr;
+}
+
+}  // namespace
+
+bool SceneReader::renderSetting(const JsonValue& v, const std::string& path, const std::string& option) {
+  // Values as the command line would give them, checked by the same table row.
+  std::string text;
+  if (v.isString()) text = v.asString();
+  else if (v.isBool()) text = v.asBool() ? "1" : "0";
+  else if (v.isNumber()) text = jsonNumber(v);
+  else return typeError(v, path, "a string or a number");
+  const RenderOption* row = findRenderOption(option);
+  EngineOptions scratch;
+  if (!row || !row->apply(text, scratch))
+    return fail(v, path, "expected " + (row ? row->expected : std::string("a render setting")) + ", found " +
+                             (v.isString() ? quotedText(text) : text));
+  settings_.render.set(option, text, path);
+  return true;
+}
+
+bool SceneReader::renderSettings(const JsonValue& v, const std::string& path) {
+  // Every key is a row of the render option table (RenderOptionTable), so a setting added
+  // there is a scene-file key too: "path" is --renderer, others are the row's name with '_'
+  // ("tone_map"), and three sections group theirs (kSections).
+  std::vector<std::string> known{"path"};
+  for (const SettingsSection& s : kSections) known.push_back(s.key);
+  for (const RenderOption& row : renderOptionTable())
+    if (std::string(row.name) != "renderer" && !sectionOf(row.name)) known.push_back(jsonKey(row.name));
+  checkKeys(v, path, known);
+  // The path first, wherever it is written: the view's check reads it.
+  if (const JsonValue* p = v.find("path"))
+    if (!renderSetting(*p, child(path, "path"), "renderer")) return false;
+  for (const auto& [key, value] : v.members()) {
+    if (key == "path" || std::find(known.begin(), known.end(), key) == known.end()) continue;
+    const std::string at = child(path, key);
+    const SettingsSection* section = nullptr;
+    for (const SettingsSection& s : kSections)
+      if (key == s.key) section = &s;
+    if (!section) {
+      std::string option = key;
+      std::replace(option.begin(), option.end(), '_', '-');
+      if (!renderSetting(value, at, option)) return false;
+      if (option == "vis") {
+        VisMode m;
+        parseVisMode(value.asString(), m);  // the row accepted it
+        if (!visFitsPath(value, at, m, settings_.renderPath())) return false;
+      }
+      continue;
     }
-    if (!autoOnOff(*oc, opath, mode, "occlusion", parseOcclusionMode, settings_.occlusion)) return false;
-  }
-  if (const JsonValue* sh = v.find("shadows")) {
-    // "auto" | "on" | "off", or {"mode", "cascades", "resolution", "filter", "distance"}.
-    const std::string spath = path + ".shadows";
-    std::string mode;
-    if (!modeOrObject(*sh, spath, {"mode", "cascades", "resolution", "filter", "distance"}, mode)) return false;
-    if (sh->isObject()) {
-      int cascades = 0, resolution = 0, filter = 0;
-      float distance = 0.0f;
-      if (!integer(*sh, "cascades", spath, cascades, 1, kMaxShadowCascades) ||
-          !integer(*sh, "resolution", spath, resolution, 16, kMaxShadowResolution) ||
-          !integer(*sh, "filter", spath, filter, 1, kMaxShadowFilter) || !number(*sh, "distance", spath, distance))
-        return false;
-      if (sh->has("distance") && !(distance >= 0.0f))
-        return fail(sh->get("distance"), spath + ".distance", "must not be negative (0: the camera's far plane)");
-      if (sh->has("cascades")) settings_.shadowCascades = cascades;
-      if (sh->has("resolution")) settings_.shadowResolution = resolution;
-      if (sh->has("filter")) settings_.shadowFilter = filter;
-      if (sh->has("distance")) settings_.shadowDistance = distance;
+    // A section: its mode alone ("off"), or an object of its rows.
+    if (value.isString()) {
+      if (!renderSetting(value, at, section->mode)) return false;
+      continue;
     }
-    if (!autoOnOff(*sh, spath, mode, "shadow", parseShadowMode, settings_.shadowMode)) return false;
-  }
-  if (const JsonValue* s = v.find("ssao")) {
-    const std::string spath = path + ".ssao";
-    if (!section(*s, spath)) return false;
-    checkKeys(*s, spath, {"mode", "skip_steps", "estimator", "samples", "slices", "steps", "radius", "bias",
-                          "intensity", "resolution"});
-    std::string mode;
-    if (!string(*s, "mode", spath, mode) || !autoOnOff(*s, spath, mode, "AO", parseEffectMode, settings_.ssaoMode))
-      return false;
-    float skipSteps = 1.0f;
-    if (!number(*s, "skip_steps", spath, skipSteps)) return false;
-    if (s->has("skip_steps")) {
-      if (!(skipSteps >= 0.0f) || !std::isfinite(skipSteps))
-        return fail(s->get("skip_steps"), spath + ".skip_steps", "8-bit steps: a finite number, 0 or more");
-      settings_.ssaoSkipSteps = skipSteps;
+    if (!this->section(value, at)) return false;
+    std::vector<std::string> rows{"mode"};
+    for (const RenderOption& row : renderOptionTable())
+      if (startsWith(row.name, section->prefix)) rows.push_back(jsonKey(row.name + std::strlen(section->prefix)));
+    checkKeys(value, at, rows);
+    for (const auto& [rowKey, rowValue] : value.members()) {
+      if (std::find(rows.begin(), rows.end(), rowKey) == rows.end()) continue;
+      std::string option = rowKey == "mode" ? section->mode : section->prefix + rowKey;
+      std::replace(option.begin(), option.end(), '_', '-');
+      if (!renderSetting(rowValue, child(at, rowKey), option)) return false;
     }
-    std::string estimatorName;
-    AoEstimator estimator = AoEstimator::Hemisphere;
-    if (!string(*s, "estimator", spath, estimatorName)) return false;
-    if (s->has("estimator") && !parseAoEstimator(estimatorName, estimator))
-      return fail(s->get("estimator"), spath + ".estimator", "expected \"hemisphere\" or \"horizon\"");
-    int slices = 2, steps = 4;
-    if (!integer(*s, "slices", spath, slices, 1, kMaxAoSlices) || !integer(*s, "steps", spath, steps, 1, kMaxAoSteps))
-      return false;
-    if (s->has("estimator")) settings_.ssaoEstimator = estimator;
-    if (s->has("slices")) settings_.ssaoSlices = slices;
-    if (s->has("steps")) settings_.ssaoSteps = steps;
-    std::string resolution;
-    if (!string(*s, "resolution", spath, resolution)) return false;
-    if (s->has("resolution")) {
-      if (resolution != "full" && resolution != "half")
-        return fail(s->get("resolution"), spath + ".resolution", "expected \"full\" or \"half\"");
-      settings_.ssaoHalfResolution = resolution == "half";
-    }
-    int samples = SsaoSettings{}.samples;
-    float radius = 0.5f, bias = 0.02f, intensity = 1.0f;
-    if (!integer(*s, "samples", spath, samples, 1, kMaxSsaoSamples) ||
-        !positive(*s, "radius", spath, radius) || !number(*s, "bias", spath, bias) ||
-        !number(*s, "intensity", spath, intensity))
-      return false;
-    if (bias < 0.0f || bias >= 1.0f)
-      return fail(s->get("bias"), spath + ".bias", "a fraction of the radius: from 0 to below 1");
-    if (intensity < 0.0f)
-      return fail(s->get("intensity"), spath + ".intensity", "must not be negative");
-    if (s->has("samples")) settings_.ssaoSamples = samples;
-    if (s->has("radius")) settings_.ssaoRadius = radius;
-    if (s->has("bias")) settings_.ssaoBias = bias;
-    if (s->has("intensity")) settings_.ssaoIntensity = intensity;
   }
   return true;
 }
@@ -957,7 +968,7 @@ bool SceneReader::camera(const JsonValue& v, const std::string& path, ObjectSpec
   std::optional<RenderPath> renderPath;
   std::optional<VisMode> visMode;
   if (const JsonValue* r = v.find("renderer"))
-    if (!renderer(*r, child(path, "renderer"), false, renderPath, visMode)) return false;
+    if (!renderer(*r, child(path, "renderer"), renderPath, visMode)) return false;
   const bool planes = v.has("near") || v.has("far");
   spec.steps.push_back([=](GameObject& o) {
     Camera* c = o.addComponent<Camera>();
@@ -1200,7 +1211,7 @@ bool SceneReader::read(const JsonValue& root) {
   }
   // Before the objects: a camera's view is checked against the file's render path.
   if (const JsonValue* r = root.find("renderer"))
-    if (!renderer(*r, "renderer", true, settings_.renderPath, settings_.visMode)) return false;
+    if (!section(*r, "renderer") || !renderSettings(*r, "renderer")) return false;
   if (const JsonValue* objects = root.find("objects")) {
     if (!objects->isArray()) return typeError(*objects, "objects", "an array of objects");
     // Unknown script types first: they must not wait for a town's model to load.
@@ -1252,66 +1263,47 @@ bool SceneReader::build(Scene& scene) {
 
 }  // namespace
 
+std::optional<RenderPath> SceneFileSettings::renderPath() const {
+  RenderPath p;
+  const std::string* v = render.value("renderer");
+  if (v && parseRenderPath(*v, p)) return p;
+  return std::nullopt;
+}
+
+std::optional<VisMode> SceneFileSettings::visMode() const {
+  VisMode m;
+  const std::string* v = render.value("vis");
+  if (v && parseVisMode(*v, m)) return m;
+  return std::nullopt;
+}
+
 void applySceneFileSettings(const SceneFileSettings& s, EngineOptions& options) {
-  if (s.renderPath) options.renderPath = *s.renderPath;
-  if (s.visMode) options.visMode = *s.visMode;
-  if (s.gbufferLayout) options.gbufferLayout = *s.gbufferLayout;
-  if (s.occlusion) options.occlusion = *s.occlusion;
-  if (s.occlusionAutoChunks) options.occlusionAutoChunks = *s.occlusionAutoChunks;
-  if (s.ssaoMode) options.ssao.mode = *s.ssaoMode;
-  if (s.ssaoSkipSteps) options.ssao.skipSteps = *s.ssaoSkipSteps;
-  if (s.ssaoEstimator) options.ssao.estimator = *s.ssaoEstimator;
-  if (s.ssaoSlices) options.ssao.slices = *s.ssaoSlices;
-  if (s.ssaoSteps) options.ssao.steps = *s.ssaoSteps;
-  if (s.ssaoHalfResolution) options.ssao.halfResolution = *s.ssaoHalfResolution;
-  if (s.ssaoSamples) options.ssao.samples = *s.ssaoSamples;
-  if (s.ssaoRadius) options.ssao.radius = *s.ssaoRadius;
-  if (s.ssaoBias) options.ssao.bias = *s.ssaoBias;
-  if (s.ssaoIntensity) options.ssao.intensity = *s.ssaoIntensity;
-  if (s.shadowMode) options.shadows.mode = *s.shadowMode;
-  if (s.shadowCascades) options.shadows.cascades = *s.shadowCascades;
-  if (s.shadowResolution) options.shadows.resolution = *s.shadowResolution;
-  if (s.shadowFilter) options.shadows.filter = *s.shadowFilter;
-  if (s.shadowDistance) options.shadows.distance = *s.shadowDistance;
+  std::string error;
+  // The reader checked every value against its row: a refusal here is a bug, not input.
+  if (!applyRenderOverlay(s.render, options, error)) log::error() << "scene file settings: " << error;
 }
 
 void applySceneFileSettings(const SceneFileSettings& s, EngineOptions& options,
                             SceneRenderer& renderer) {
   applySceneFileSettings(s, options);
-  renderer.setPath(options.renderPath);
-  renderer.setVisMode(options.visMode);
-  renderer.setSsao(options.ssao);
-  renderer.setGBufferLayout(options.gbufferLayout);
-  renderer.setOcclusion(options.occlusion);
-  renderer.setOcclusionAutoChunks(options.occlusionAutoChunks);
-  renderer.setShadows(options.shadows);
+  configureRenderer(renderer, options);
 }
 
 std::vector<std::string> applySceneFileSettings(const SceneFileSettings& s, Scene& scene) {
   std::vector<std::string> late;
   Camera* cam = scene.currentCamera();
+  const std::optional<RenderPath> path = s.renderPath();
+  const std::optional<VisMode> vis = s.visMode();
   // A camera that chose its renderer keeps its whole choice: a file's G-buffer view means
   // nothing to a forward camera.
   if (cam && !cam->renderPath) {
-    cam->renderPath = s.renderPath;
-    if (!cam->visMode) cam->visMode = s.visMode;
-  } else if (!cam && (s.renderPath || s.visMode)) {
+    cam->renderPath = path;
+    if (!cam->visMode) cam->visMode = vis;
+  } else if (!cam && (path || vis)) {
     late.push_back("renderer.path/vis (no camera)");
   }
-  if (s.gbufferLayout) late.push_back("renderer.gbuffer");
-  if (s.occlusion || s.occlusionAutoChunks) late.push_back("renderer.occlusion");
-  if (s.ssaoMode) late.push_back("renderer.ssao.mode");
-  if (s.ssaoSkipSteps) late.push_back("renderer.ssao.skip_steps");
-  if (s.ssaoEstimator) late.push_back("renderer.ssao.estimator");
-  if (s.ssaoSlices) late.push_back("renderer.ssao.slices");
-  if (s.ssaoSteps) late.push_back("renderer.ssao.steps");
-  if (s.ssaoHalfResolution) late.push_back("renderer.ssao.resolution");
-  if (s.ssaoSamples) late.push_back("renderer.ssao.samples");
-  if (s.ssaoRadius) late.push_back("renderer.ssao.radius");
-  if (s.ssaoBias) late.push_back("renderer.ssao.bias");
-  if (s.ssaoIntensity) late.push_back("renderer.ssao.intensity");
-  if (s.shadowMode || s.shadowCascades || s.shadowResolution || s.shadowFilter || s.shadowDistance)
-    late.push_back("renderer.shadows");
+  for (const RenderOverlay::Entry& e : s.render.entries)
+    if (e.option != "renderer" && e.option != "vis") late.push_back(e.where);
   return late;
 }
 

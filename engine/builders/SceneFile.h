@@ -11,6 +11,7 @@
 #include "assets/ModelLoader.h"
 #include "core/InputLimits.h"
 #include "core/JsonReader.h"
+#include "RenderOptionTable.h"
 #include "render/RenderSettings.h"
 #include "render/ShadowCascades.h"
 #include "render/SsaoKernel.h"
@@ -27,21 +28,11 @@ class SceneRenderer;
 // What a scene file asks of the renderer. These are engine options rather than scene state,
 // so the loader returns them for the caller to apply; unset means "as the caller chose".
 struct SceneFileSettings {
-  std::optional<RenderPath> renderPath;
-  std::optional<VisMode> visMode;
-  std::optional<GBufferLayout> gbufferLayout;
-  std::optional<OcclusionMode> occlusion;
-  std::optional<int> occlusionAutoChunks;  // renderer.occlusion.auto_chunks
-  std::optional<int> ssaoSamples;
-  std::optional<float> ssaoRadius, ssaoBias, ssaoIntensity;
-  std::optional<ShadowMode> shadowMode;
-  std::optional<int> shadowCascades, shadowResolution, shadowFilter;
-  std::optional<float> shadowDistance;
-  std::optional<EffectMode> ssaoMode;          // renderer.ssao.mode: auto|on|off
-  std::optional<float> ssaoSkipSteps;    // renderer.ssao.skip_steps
-  std::optional<AoEstimator> ssaoEstimator;
-  std::optional<int> ssaoSlices, ssaoSteps;
-  std::optional<bool> ssaoHalfResolution;  // renderer.ssao.resolution: "half" or "full"
+  // The "renderer" block: rows of the render option table and their values, each with its
+  // place in the file (merged by applySceneFileSettings through applyRenderOverlay).
+  RenderOverlay render;
+  std::optional<RenderPath> renderPath() const;  // "path", when the file sets it
+  std::optional<VisMode> visMode() const;        // "vis"
   // Unknown keys, missing textures (shown as the placeholder) and the model loader's warnings,
   // each naming the file and where: "FILE:LINE:COL: objects[2].light: unknown key 'colour'".
   std::vector<std::string> warnings;
@@ -62,12 +53,12 @@ struct SceneFileLimits {
   int parentDepth = int(std::min<int64_t>(inputLimits().parentDepth, INT32_MAX));
 };
 
-// Before the engine starts: copies what the file set into `options`, as the command-line
-// flags --renderer, --vis, --gbuffer, --ao-samples and --ao-radius would.
+// Before the engine starts: copies what the file set into `options`, as the same command-line
+// flags would (the file's keys are the option table's rows).
 void applySceneFileSettings(const SceneFileSettings& settings, EngineOptions& options);
 
 // While the engine runs, with its renderer at hand: the same on `options` (the engine's), then
-// all of them handed to `renderer`, which uses them from the next frame on.
+// all of them handed to `renderer` (configureRenderer), which uses them from the next frame on.
 void applySceneFileSettings(const SceneFileSettings& settings, EngineOptions& options,
                             SceneRenderer& renderer);
 

@@ -5,6 +5,7 @@
 #include "scene/Input.h"
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -222,11 +223,11 @@ TEST(SceneFile, TheAoEstimatorIsASetting) {
   Scene other;
   const Loaded bad = load(R"({"renderer": {"ssao": {"estimator": "gtao"}}})", other);
   ASSERT_FALSE(bad.ok);
-  EXPECT_NE(bad.error.find("renderer.ssao.estimator: expected \"hemisphere\" or \"horizon\""), std::string::npos)
+  EXPECT_NE(bad.error.find("renderer.ssao.estimator: expected hemisphere or horizon, found 'gtao'"), std::string::npos)
       << bad.error;
   const Loaded many = load(R"({"renderer": {"ssao": {"slices": 9}}})", other);
   ASSERT_FALSE(many.ok);
-  EXPECT_NE(many.error.find("expected an integer from 1 to 8"), std::string::npos) << many.error;
+  EXPECT_NE(many.error.find("renderer.ssao.slices: expected 1 to 8, found 9"), std::string::npos) << many.error;
 }
 
 TEST(SceneFile, TheAoResolutionIsASetting) {
@@ -242,7 +243,7 @@ TEST(SceneFile, TheAoResolutionIsASetting) {
   Scene other;
   const Loaded bad = load(R"({"renderer": {"ssao": {"resolution": "quarter"}}})", other);
   ASSERT_FALSE(bad.ok);
-  EXPECT_NE(bad.error.find("renderer.ssao.resolution: expected \"full\" or \"half\""), std::string::npos)
+  EXPECT_NE(bad.error.find("renderer.ssao.resolution: expected full or half"), std::string::npos)
       << bad.error;
 }
 
@@ -254,8 +255,8 @@ TEST(SceneFile, RendererSettingsAreReturnedForTheCallerToApply) {
                             "objects": [{"name": "cam", "camera": {}}]})",
                         scene);
   ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.settings.renderPath, RenderPath::DeferredSsao);
-  EXPECT_EQ(r.settings.visMode, VisMode::Ao);
+  EXPECT_EQ(r.settings.renderPath(), RenderPath::DeferredSsao);
+  EXPECT_EQ(r.settings.visMode(), VisMode::Ao);
   // Before the engine starts: exactly what the command-line flags would set.
   EngineOptions options;
   applySceneFileSettings(r.settings, options);
@@ -286,6 +287,71 @@ TEST(SceneFile, RendererSettingsAreReturnedForTheCallerToApply) {
   EXPECT_FALSE(own.currentCamera()->visMode.has_value());
 }
 
+// The renderer block's keys are the option table's rows: a setting added there (the post
+// chain's, say) is a scene-file key with no code of its own, checked by the same row.
+TEST(SceneFile, EveryRenderOptionIsASceneFileKey) {
+  Scene scene;
+  const Loaded r = load(R"({"renderer": {"exposure": 1.5, "tone_map": "aces", "aa": "on", "fxaa_threshold": 0.25,
+                                        "hdr": "off", "srgb": "exact", "ssao": {"blur": false, "target": "r16f"},
+                                        "shadows": {"distance": 40}}})",
+                        scene);
+  ASSERT_TRUE(r.ok) << r.error;
+  for (const std::string& w : r.settings.warnings) EXPECT_EQ(w.find("unknown key"), std::string::npos) << w;
+  EngineOptions options;
+  applySceneFileSettings(r.settings, options);
+  EXPECT_FLOAT_EQ(options.output.exposure, 1.5f);
+  EXPECT_EQ(options.output.toneMap, ToneMap::Aces);
+  EXPECT_EQ(options.output.aa, EffectMode::On);
+  EXPECT_FLOAT_EQ(options.output.fxaaThreshold, 0.25f);
+  EXPECT_EQ(options.output.hdr, EffectMode::Off);
+  EXPECT_TRUE(options.exactSrgb);
+  EXPECT_FALSE(options.ssao.blur);
+  EXPECT_TRUE(options.ssao.halfFloatTarget);
+  EXPECT_FLOAT_EQ(options.shadows.distance, 40.0f);
+  // Every row is known, in its section or at the block's top level: none warns as unknown.
+  std::string json = R"({"renderer": {)";
+  std::string ssao, shadows, occlusion;
+  for (const RenderOption& row : renderOptionTable()) {
+    std::string name = row.name;
+    std::replace(name.begin(), name.end(), '-', '_');
+    std::string* section = name.rfind("ao_", 0) == 0 ? &ssao : name.rfind("shadow_", 0) == 0 ? &shadows
+                           : name.rfind("occlusion_", 0) == 0 ? &occlusion : nullptr;
+    if (name == "renderer" || name == "ao" || name == "shadows" || name == "occlusion") continue;
+    if (section) *section += (section->empty() ? "" : ", ") + ("\"" + name.substr(name.find('_') + 1) + "\": 0");
+    else json += "\"" + name + "\": 0, ";
+  }
+  json += R"("ssao": {)" + ssao + R"(}, "shadows": {)" + shadows + R"(}, "occlusion": {)" + occlusion + "}}}";
+  Scene any;
+  const Loaded all = load(json, any);  // values of 0 may be refused; keys must all be known
+  for (const std::string& w : all.settings.warnings) EXPECT_EQ(w.find("unknown key"), std::string::npos) << w;
+  // A value the row refuses is an error at its place, with the row's expectation.
+  const Loaded bad = load(R"({"renderer": {"tone_map": "filmic"}})", any);
+  ASSERT_FALSE(bad.ok);
+  EXPECT_NE(bad.error.find("test.json:1:27: renderer.tone_map: expected none, neutral or aces, found 'filmic'"),
+            std::string::npos)
+      << bad.error;
+  const Loaded wrongType = load(R"({"renderer": {"exposure": [1]}})", any);
+  ASSERT_FALSE(wrongType.ok);
+  EXPECT_NE(wrongType.error.find("renderer.exposure: expected a string or a number, found an array"), std::string::npos)
+      << wrongType.error;
+}
+
+// Merging an overlay is all or nothing: a refused value leaves the options as they were.
+TEST(SceneFile, ARefusedOverlayValueChangesNothing) {
+  RenderOverlay overlay;
+  overlay.set("exposure", "2", "renderer.exposure");
+  overlay.set("shadow-cascades", "99", "renderer.shadows.cascades");
+  EngineOptions options;
+  std::string error;
+  EXPECT_FALSE(applyRenderOverlay(overlay, options, error));
+  EXPECT_EQ(error, "renderer.shadows.cascades: --shadow-cascades 99: expected 1 to " + std::to_string(kMaxShadowCascades));
+  EXPECT_FLOAT_EQ(options.output.exposure, OutputSettings{}.exposure);
+  RenderOverlay unknown;
+  unknown.set("shadowz", "on", "");
+  EXPECT_FALSE(applyRenderOverlay(unknown, options, error));
+  EXPECT_EQ(error, "shadowz: 'shadowz' is not a render setting");
+}
+
 TEST(SceneFile, AnUnknownOcclusionModeIsAnErrorNamingIt) {
   Scene scene;
   const Loaded r = load(R"({"renderer": {"occlusion": "sometimes"}})", scene);
@@ -300,7 +366,10 @@ TEST(SceneFile, TheGBufferLayoutsOldNameStillReads) {
   Scene scene;
   const Loaded r = load(R"({"renderer": {"gbuffer": "thesis"}})", scene);
   ASSERT_TRUE(r.ok) << r.error;
-  EXPECT_EQ(r.settings.gbufferLayout, GBufferLayout::Wide);
+  EngineOptions wide;
+  wide.gbufferLayout = GBufferLayout::Compact;
+  applySceneFileSettings(r.settings, wide);
+  EXPECT_EQ(wide.gbufferLayout, GBufferLayout::Wide);
   GBufferLayout l = GBufferLayout::Compact;
   EXPECT_TRUE(parseGBufferLayout("wide", l));
   EXPECT_EQ(l, GBufferLayout::Wide);
@@ -320,8 +389,8 @@ TEST(SceneFile, OcclusionTakesAModeOrAModeAndAutosThreshold) {
   EXPECT_EQ(options.occlusionAutoChunks, 12);
   const Loaded shortForm = load(R"({"renderer": {"occlusion": "off"}})", scene);
   ASSERT_TRUE(shortForm.ok) << shortForm.error;
-  EXPECT_EQ(shortForm.settings.occlusion, OcclusionMode::Off);
-  EXPECT_FALSE(shortForm.settings.occlusionAutoChunks);
+  EXPECT_EQ(*shortForm.settings.render.value("occlusion"), "off");
+  EXPECT_EQ(shortForm.settings.render.value("occlusion-auto-chunks"), nullptr);
   const Loaded zero = load(R"({"renderer": {"occlusion": {"auto_chunks": 0}}})", scene);
   ASSERT_FALSE(zero.ok);
   EXPECT_NE(zero.error.find("renderer.occlusion.auto_chunks"), std::string::npos) << zero.error;
@@ -363,7 +432,7 @@ TEST(SceneFile, ShadowsComeFromTheRendererTheLightAndEachObject) {
   Scene other;
   const Loaded shortForm = load(R"({"renderer": {"shadows": "off"}})", other);
   ASSERT_TRUE(shortForm.ok) << shortForm.error;
-  EXPECT_EQ(shortForm.settings.shadowMode, ShadowMode::Off);
+  EXPECT_EQ(*shortForm.settings.render.value("shadows"), "off");
   const Loaded bad = load(R"({"renderer": {"shadows": "soft"}})", other);
   ASSERT_FALSE(bad.ok);
   EXPECT_NE(bad.error.find("renderer.shadows"), std::string::npos) << bad.error;
@@ -425,9 +494,9 @@ TEST(SceneFile, WrongTypesAreErrorsNamingThePathAndObject) {
        "objects[0].camera.renderer.vis (object 'x'): 'normals' shows G-buffer channels"},
       {R"({"renderer": {"path": "deferred", "vis": "ao"}})",
        "test.json:1:42: renderer.vis: 'ao' needs path ssao"},
-      {R"({"renderer": {"path": "raytraced"}})", "unknown render path 'raytraced'"},
+      {R"({"renderer": {"path": "raytraced"}})", "renderer.path: expected forward, deferred or ssao, found 'raytraced'"},
       {R"({"renderer": {"path": "ssao", "ssao": {"samples": 1000}}})",
-       "expected an integer from 1 to 256"},
+       "renderer.ssao.samples: expected 1 to 256, found 1000"},
       {R"({"objects": [{"name": "x", "parent": "nobody"}]})",
        "objects[0].parent (object 'x'): no object in this file is named 'nobody'"},
       {R"({"objects": [{"name": "x", "parent": "x"}]})", "an object cannot parent itself"},
@@ -698,7 +767,7 @@ TEST(SceneFile, CityJsonLoadsTheGeneratedCity) {
   SceneFileSettings settings;
   ASSERT_TRUE(loadSceneFile((dir / "city.json").string(), scene, settings, error, noCache()))
       << error;
-  EXPECT_EQ(settings.renderPath, RenderPath::DeferredSsao);
+  EXPECT_EQ(settings.renderPath(), RenderPath::DeferredSsao);
   ASSERT_EQ(settings.models.size(), 1u);
   EXPECT_EQ(settings.models[0].encoding, "compact");
   const Mesh* city = scene.find("city")->getComponent<Mesh>();
