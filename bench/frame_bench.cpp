@@ -122,7 +122,7 @@ int main(int argc, char** argv) {
     const FrameStats& f = c.last.lastFrame;
     std::string passes;
     j.beginObject().field("scene", c.scene).field("api", platform::apiName(c.api));
-    j.field("renderer", renderPathName(c.path)).field("median_ms", med).field("p90_ms", p90);
+    j.field("path", renderPathName(c.path)).field("median_ms", med).field("p90_ms", p90);
     j.field("gbuffer_bytes_per_pixel", f.gbufferBytesPerPixel).field("gpu_bytes", f.memory.total());
     j.key("pass_gpu_ms").beginObject();
     for (const auto& t : f.passTimes) {

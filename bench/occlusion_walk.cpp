@@ -144,7 +144,7 @@ int main(int argc, char** argv) {
       draws += double(c.stats[k].drawCalls) / double(n);
     }
     const double med = percentile(c.medians, 0.5);
-    j.beginObject().field("renderer", renderPathName(c.path)).field("occlusion", occlusionModeName(c.occlusion));
+    j.beginObject().field("path", renderPathName(c.path)).field("occlusion", occlusionModeName(c.occlusion));
     j.field("median_ms", med).field("mean_triangles", triangles).field("mean_draws", draws);
     j.field("mean_chunks_hidden", hidden).field("frames_differing", framesWrong);
     j.field("mean_pixels_differing", meanWrong).field("worst_pixels_differing", worstWrong).endObject();

@@ -78,7 +78,7 @@ int Engine::run() {
   log::info() << caps.describe();
   createRenderer();
   stats_.api = platform::apiName(caps.api);
-  stats_.renderer = renderPathName(options_.renderPath);
+  stats_.path = renderPathName(options_.renderPath);
   if (options_.renderPath != RenderPath::Forward) stats_.visMode = visModeName(options_.visMode);
   stats_.capabilitiesJson = capabilitiesJson(caps);
 
@@ -145,7 +145,7 @@ bool Engine::frame() {
   if (stats_.frameMs.size() == kFrameHistory) stats_.frameMs.erase(stats_.frameMs.begin());
   stats_.frameMs.push_back(double(monotonicNs() - start) * 1e-6);
   stats_.lastFrame = frameStats;
-  if (!frameStats.renderer.empty()) stats_.renderer = frameStats.renderer;
+  if (!frameStats.path.empty()) stats_.path = frameStats.path;
   stats_.width = target.width;
   stats_.height = target.height;
   frameRendered();

@@ -17,6 +17,14 @@ bool toInt(const std::string& s, int least, int most, int& out) {
   return true;
 }
 
+bool toInt64(const std::string& s, int64_t least, int64_t most, int64_t& out) {
+  char* end = nullptr;
+  const long long v = std::strtoll(s.c_str(), &end, 10);
+  if (s.empty() || *end || v < least || v > most) return false;
+  out = int64_t(v);
+  return true;
+}
+
 bool toFloat(const std::string& s, float least, float most, float& out) {
   char* end = nullptr;
   const float v = std::strtof(s.c_str(), &end);
@@ -34,8 +42,8 @@ bool toBool(const std::string& s, bool& out) {
 }
 
 const std::vector<RenderOption> kTable = {
-    {"renderer", "forward, deferred or ssao", "the render path",
-     [](const std::string& v, EngineOptions& o) { return parseRenderPath(v, o.renderPath); }},
+    {"path", "forward, deferred or ssao", "the render path (also --renderer, its older name)",
+     [](const std::string& v, EngineOptions& o) { return parseRenderPath(v, o.renderPath); }, "renderer"},
     {"vis", "lit, normals, positions, albedo, material or ao", "what a deferred path shows",
      [](const std::string& v, EngineOptions& o) { return parseVisMode(v, o.visMode); }},
     {"gbuffer", "wide or compact", "the G-buffer layout (docs/gbuffer.md)",
@@ -72,6 +80,14 @@ const std::vector<RenderOption> kTable = {
      [](const std::string& v, EngineOptions& o) { return toInt(v, 1, kMaxShadowFilter, o.shadows.filter); }},
     {"shadow-distance", "a distance in world units, 0 or more", "where shadows end (0: the last receiver or the far plane)",
      [](const std::string& v, EngineOptions& o) { return toFloat(v, 0.0f, 3.0e38f, o.shadows.distance); }},
+    {"shadow-budget", "a triangle count from 0 to 1000000000 (0: no budget)",
+     "auto shadows: the most triangles the caster pass may draw in a frame",
+     [](const std::string& v, EngineOptions& o) {
+       int64_t n = 0;
+       if (!toInt64(v, 0, kMaxShadowCasterBudget, n)) return false;
+       o.shadows.casterBudget = n;
+       return true;
+     }},
     {"ao", "auto, on or off", "ambient occlusion on the ssao path (auto: where it changes the picture)",
      [](const std::string& v, EngineOptions& o) { return parseEffectMode(v, o.ssao.mode); }},
     {"ao-skip-steps", "8-bit steps, 0 to 255", "auto AO: skipped when it can change an output by at most this",
@@ -112,7 +128,7 @@ const std::vector<RenderOption>& renderOptionTable() { return kTable; }
 
 const RenderOption* findRenderOption(const std::string& name) {
   for (const RenderOption& r : kTable)
-    if (name == r.name) return &r;
+    if (name == r.name || (r.alias && name == r.alias)) return &r;
   return nullptr;
 }
 

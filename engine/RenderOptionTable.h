@@ -16,10 +16,11 @@ struct RenderOption {
   const char* help;      // one line
   // Parses `value` into `o`; false when the value is not one `expected` allows.
   bool (*apply)(const std::string& value, EngineOptions& o);
+  const char* alias = nullptr;  // an older spelling still read ("renderer" for "path")
 };
 
 const std::vector<RenderOption>& renderOptionTable();
-const RenderOption* findRenderOption(const std::string& name);  // name without the dashes
+const RenderOption* findRenderOption(const std::string& name);  // name (or alias) without the dashes
 
 // Applies the render setting `name` (without dashes). False with `error` ("--NAME VALUE:
 // expected ...") for a bad value; false with `error` empty when `name` is not a render setting.

@@ -51,7 +51,6 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
     if (flag.rfind("--", 0) == 0 && findRenderOption(flag.substr(2))) {
       if (!next()) return false;
       if (!applyRenderOption(flag.substr(2), value, o.engine, error)) return false;
-      if (flag == "--renderer") o.renderer = value;
       if (flag == "--vis") visGiven = true;
       continue;
     }
@@ -117,11 +116,11 @@ bool parseRenderOptions(std::vector<std::string> args, RenderOptions& o, std::st
     }
   }
   if (visGiven && o.engine.renderPath == RenderPath::Forward) {
-    error = "--vis shows G-buffer channels: it needs --renderer deferred or ssao";
+    error = "--vis shows G-buffer channels: it needs --path deferred or ssao";
     return false;
   }
   if (o.engine.visMode == VisMode::Ao && o.engine.renderPath != RenderPath::DeferredSsao) {
-    error = "--vis ao needs --renderer ssao";
+    error = "--vis ao needs --path ssao";
     return false;
   }
   o.engine.context.width = o.width;
@@ -167,9 +166,9 @@ bool buildRequestedScene(const RenderOptions& o, Scene& scene, std::string& load
       loadJson += ']';
     }
     // The engine is running (this is its setup()), so the file's path and view go to the
-    // camera, which the renderer reads each frame. --renderer deferred|ssao or --vis on the
+    // camera, which the renderer reads each frame. --path deferred|ssao or --vis on the
     // command line win over the file; the default (forward, lit) cannot be told from an
-    // explicit "--renderer forward", so then the file decides.
+    // explicit "--path forward", so then the file decides.
     if (o.engine.renderPath == RenderPath::Forward && o.engine.visMode == VisMode::Lit && engine &&
         engine->renderer()) {
       applySceneFileSettings(settings, engine->options(), *engine->renderer());

@@ -16,7 +16,6 @@ struct RenderOptions {
   std::string model;                 // --model FILE.obj|FILE.tdmesh (wins over --scene)
   ModelLoadOptions load;             // --compact, --cache off|read|write
   std::optional<std::pair<glm::vec3, glm::vec3>> camera;  // eye, target
-  std::string renderer = "forward";
   int width = 1280, height = 720;
   int frames = 1;
   bool framesGiven = false;  // view runs until closed unless --frames is given

@@ -1,6 +1,6 @@
 // The demo page: the generated Rungholt-class city with an FPS camera and a panel. URL
 // options: ?scale=0.05 (a smaller city; the scales ./teardrop demo generated are listed in
-// city/scales.json), ?renderer=forward|deferred|ssao, ?vis=..., ?shadows=auto|on|off, ?model=URL&files=a,b (any
+// city/scales.json), ?path=forward|deferred|ssao (or its older name ?renderer=), ?vis=..., ?shadows=auto|on|off, ?model=URL&files=a,b (any
 // other model, e.g. the real Rungholt), ?size=WxH, ?capture=N (tests: fixed time steps).
 // Once the first frame is drawn the viewer is window.teardropDemo.
 import { create } from "./teardrop.js";
@@ -37,7 +37,8 @@ async function main() {
   const [w, h] = (params.get("size") ?? "1280x720").split("x").map(Number);
   canvas.width = w;
   canvas.height = h;
-  const renderer = params.get("renderer") ?? "ssao";  // the scene file's choice
+  const pathAsked = params.get("path") ?? params.get("renderer");
+  const path = pathAsked ?? "ssao";  // the scene file's choice
   const available = await scales();
   const scale = params.get("scale") ?? (available.includes("1") ? "1" : available[0] ?? "1");
   for (const s of available.length ? available : [scale]) {
@@ -46,10 +47,10 @@ async function main() {
     $("scale").append(o);
   }
   $("scale").value = scale;
-  $("renderer").value = renderer;
+  $("path").value = path;
   if (params.has("vis")) $("vis").value = params.get("vis");
 
-  const options = { renderer, overlay: false };
+  const options = { path, overlay: false };
   if (params.has("vis")) options.vis = params.get("vis");
   if (params.has("shadows")) options.shadows = $("shadows").value = params.get("shadows");
   if (params.has("capture")) options.capture = Number(params.get("capture"));
@@ -87,17 +88,17 @@ async function main() {
       return showError(`${e.message}\nThis city scale was not generated: run ./teardrop demo --scales ${scale}`);
     return showError(e.message);
   }
-  if (params.has("renderer")) viewer.setRenderer(renderer);
+  if (pathAsked) viewer.setPath(path);
   if (params.has("vis")) viewer.setVis(params.get("vis"));
   loading.hidden = true;
 
   const apply = () => {
-    viewer.setRenderer($("renderer").value);
+    viewer.setPath($("path").value);
     viewer.setVis($("vis").value);
     viewer.setSsao({ samples: Number($("ao-samples").value), radius: Number($("ao-radius").value) });
     viewer.setShadows($("shadows").value);
   };
-  for (const id of ["renderer", "vis", "ao-samples", "ao-radius", "shadows"]) $(id).addEventListener("input", apply);
+  for (const id of ["path", "vis", "ao-samples", "ao-radius", "shadows"]) $(id).addEventListener("input", apply);
   for (const i of [0, 1])
     $("light" + i).addEventListener("input", (e) => viewer.setLight(i, { color: hexToRgb(e.target.value) }));
   $("scale").addEventListener("change", (e) => {

@@ -7,7 +7,7 @@
 //                   pixels are kept for teardrop_capture_*()
 //   --overlay 0|1   the frame-time GuiText overlay (default on, off in test mode)
 //   --dt SECONDS    every frame advances this much (tests simulating a frame rate)
-//   --renderer forward|deferred|ssao, --vis lit|normals|positions|albedo|material|ao,
+//   --path forward|deferred|ssao, --vis lit|normals|positions|albedo|material|ao,
 //   --gbuffer wide|compact, --ao-samples N, --ao-radius R, --srgb fast|exact   as for
 //   `teardrop render`
 //   --ao-blur 1|0, --ao-target r8|r16f   the AO blur and the AO targets' format (C++
@@ -218,7 +218,7 @@ EMSCRIPTEN_KEEPALIVE int teardrop_load_scene(const char* text, const char* name,
   return 1;
 }
 
-EMSCRIPTEN_KEEPALIVE int teardrop_set_renderer(const char* name) {
+EMSCRIPTEN_KEEPALIVE int teardrop_set_path(const char* name) {
   td::RenderPath path;
   if (!web() || !td::parseRenderPath(name, path)) return 0;
   td::web::setRenderPath(*web(), path);

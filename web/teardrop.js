@@ -1,21 +1,21 @@
 // Teardrop for web pages: an ES module with one viewer per canvas.
 //
 //   import { create } from "./teardrop.js";
-//   const viewer = await create(canvas, { renderer: "ssao" });
+//   const viewer = await create(canvas, { path: "ssao" });
 //   viewer.addEventListener("progress", (e) => console.log(e.detail));
 //   await viewer.load("models/city.tdmesh", { files: ["city_atlas.png"] });
-//   viewer.setRenderer("deferred");
+//   viewer.setPath("deferred");
 //   console.log(viewer.stats());
 //   viewer.destroy();
 //
 // or, without code: <teardrop-view src="models/city.tdmesh" files="city_atlas.png"
-//                                  renderer="ssao" width="640" height="360"></teardrop-view>
+//                                  path="ssao" width="640" height="360"></teardrop-view>
 //
 // Each viewer is its own WebAssembly instance (own memory, own WebGL2 context), so several
 // viewers on a page are independent, and destroy() gives the context and the memory back.
 import createTeardropCore from "./teardrop-core.js";
 
-const RENDERERS = ["forward", "deferred", "ssao"];
+const PATHS = ["forward", "deferred", "ssao"];  // the render paths
 // The core's memory: INITIAL_MEMORY and MAXIMUM_MEMORY in web/CMakeLists.txt.
 const kInitialMemory = 16 * 1048576;
 const kMaxMemory = 4 * 1073741824;
@@ -313,12 +313,17 @@ export class Viewer extends EventTarget {
     return message;
   }
 
-  setRenderer(name, { vis } = {}) {
+  // The render path: forward, deferred or ssao (setRenderer is its older name).
+  setPath(name, { vis } = {}) {
     this._check();
-    if (!RENDERERS.includes(name)) throw new Error(`unknown renderer '${name}' (${RENDERERS.join(", ")})`);
-    this._withString(name, (p) => this._core._teardrop_set_renderer(p));
-    this._options.renderer = name;
+    if (!PATHS.includes(name)) throw new Error(`unknown render path '${name}' (${PATHS.join(", ")})`);
+    this._withString(name, (p) => this._core._teardrop_set_path(p));
+    delete this._options.renderer;  // the older spelling must not win over it at a restart
+    this._options.path = name;
     if (vis) this.setVis(vis);
+  }
+  setRenderer(name, options) {
+    this.setPath(name, options);
   }
   setVis(name) {
     this._check();
@@ -444,8 +449,8 @@ export class Viewer extends EventTarget {
 // the engine's WebAssembly memory may grow to; default and most 4 GiB, least 16 MiB), capture
 // (test mode: fixed 1/60 s steps; frame N is held) and dt (fixed seconds per frame).
 // Every other option is a render setting of the engine's one table (engine/RenderOptionTable.cpp,
-// the same as the native CLI's flags, README "Render settings"), in camelCase: renderer
-// (forward|deferred|ssao), vis, gbuffer, srgb, exposure, toneMap (none|neutral|aces), hdr, aa
+// the same as the native CLI's flags, README "Render settings"), in camelCase: path
+// (forward|deferred|ssao; its older name renderer still reads), vis, gbuffer, srgb, exposure, toneMap (none|neutral|aces), hdr, aa
 // (auto|on|off: FXAA), fxaaThreshold, fxaaSubpixel, occlusion, occlusionAutoChunks, shadows,
 // shadowCascades, shadowResolution, shadowFilter, shadowDistance, ao, aoSkipSteps, aoEstimator,
 // aoSamples, aoSlices, aoSteps, aoRadius, aoIntensity, aoResolution, aoBlur, aoTarget. An
@@ -583,12 +588,12 @@ function detachCore(core) {
     target.removeEventListener(type, listener, options);
 }
 
-// <teardrop-view src="model.tdmesh" files="a.png,b.mtl" renderer="ssao" width="640"
-// height="360">: a viewer without code. `viewer` is the element's Viewer once "ready" fires;
+// <teardrop-view src="model.tdmesh" files="a.png,b.mtl" path="ssao" width="640"
+// height="360">: a viewer without code (`renderer`, the path's older name, still reads). `viewer` is the element's Viewer once "ready" fires;
 // "progress" and "error" events bubble from it. Removing the element destroys the viewer.
 export class TeardropView extends HTMLElement {
   static get observedAttributes() {
-    return ["src", "renderer", "vis"];
+    return ["src", "path", "renderer", "vis"];
   }
   constructor() {
     super();
@@ -606,7 +611,7 @@ export class TeardropView extends HTMLElement {
     const forward = (type) => (e) =>
       this.dispatchEvent(new CustomEvent(type, { detail: e.detail, bubbles: true }));
     this._starting = create(canvas, {
-      renderer: this.getAttribute("renderer") ?? "forward",
+      path: this.getAttribute("path") ?? this.getAttribute("renderer") ?? "forward",
       vis: this.getAttribute("vis") ?? undefined,
     }).then(async (viewer) => {
       if (!this.isConnected) return viewer.destroy();
@@ -631,7 +636,7 @@ export class TeardropView extends HTMLElement {
   }
   attributeChangedCallback(name, old, value) {
     if (!this.viewer || old === value) return;
-    if (name === "renderer" && value) this.viewer.setRenderer(value);
+    if ((name === "path" || name === "renderer") && value) this.viewer.setPath(value);
     if (name === "vis" && value) this.viewer.setVis(value);
     if (name === "src" && value) this.viewer.load(value, { files: (this.getAttribute("files") ?? "").split(",").filter(Boolean) }).catch(() => {});
   }

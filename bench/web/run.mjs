@@ -51,9 +51,9 @@ const view = opt("view", "street");
 if (!["street", "corner", "detail"].includes(view)) throw new Error(`--view ${view}: expected street, corner or detail`);
 
 const CONFIGS = [
-  { id: "teardrop-forward", kind: "forward", page: "teardrop.html", q: { renderer: "forward" }, teardrop: true },
-  { id: "teardrop-deferred", kind: "deferred", page: "teardrop.html", q: { renderer: "deferred" }, teardrop: true },
-  { id: "teardrop-ssao", kind: "ao", page: "teardrop.html", q: { renderer: "ssao" }, teardrop: true },
+  { id: "teardrop-forward", kind: "forward", page: "teardrop.html", q: { path: "forward" }, teardrop: true },
+  { id: "teardrop-deferred", kind: "deferred", page: "teardrop.html", q: { path: "deferred" }, teardrop: true },
+  { id: "teardrop-ssao", kind: "ao", page: "teardrop.html", q: { path: "ssao" }, teardrop: true },
   { id: "three-forward", kind: "forward", page: "three.html", q: { mode: "forward" } },
   { id: "three-ssaopass", kind: "ao", page: "three.html", q: { mode: "ssao" } },
   { id: "three-n8ao", kind: "ao", page: "three.html", q: { mode: "n8ao" } },
@@ -63,11 +63,11 @@ const CONFIGS = [
   { id: "playcanvas-ssao", kind: "ao", page: "playcanvas.html", q: { mode: "ssao" } },
   { id: "raw-webgl2", kind: "baseline", page: "raw.html", q: {} },
   // --diagnostic: Teardrop's forward shader with the two lights indexed by constants (hot reload)
-  { id: "teardrop-forward-2lights", kind: "diagnostic", page: "teardrop.html", q: { renderer: "forward", shader: "2lights" }, teardrop: true, diagnostic: true },
+  { id: "teardrop-forward-2lights", kind: "diagnostic", page: "teardrop.html", q: { path: "forward", shader: "2lights" }, teardrop: true, diagnostic: true },
   // --diagnostic: Teardrop without occlusion culling (frustum culling only)
-  { id: "teardrop-forward-noocclusion", kind: "diagnostic", page: "teardrop.html", q: { renderer: "forward", occlusion: "off" }, teardrop: true, diagnostic: true },
-  { id: "teardrop-ssao-noocclusion", kind: "diagnostic", page: "teardrop.html", q: { renderer: "ssao", occlusion: "off" }, teardrop: true, diagnostic: true },
-  { id: "teardrop-ssao-nogeterror", kind: "diagnostic", page: "teardrop.html", q: { renderer: "ssao", noerr: 1 }, teardrop: true, diagnostic: true },
+  { id: "teardrop-forward-noocclusion", kind: "diagnostic", page: "teardrop.html", q: { path: "forward", occlusion: "off" }, teardrop: true, diagnostic: true },
+  { id: "teardrop-ssao-noocclusion", kind: "diagnostic", page: "teardrop.html", q: { path: "ssao", occlusion: "off" }, teardrop: true, diagnostic: true },
+  { id: "teardrop-ssao-nogeterror", kind: "diagnostic", page: "teardrop.html", q: { path: "ssao", noerr: 1 }, teardrop: true, diagnostic: true },
   // --pieces: the peers with Teardrop's ~600 pieces (Uint16 indices, bounds, frustum culling)
   { id: "three-forward-pieces", kind: "forward-pieces", page: "three.html", q: { mode: "forward", pieces: 1 }, pieces: true },
   { id: "babylon-forward-pieces", kind: "forward-pieces", page: "babylon.html", q: { mode: "forward", pieces: 1 }, pieces: true },
@@ -233,8 +233,8 @@ try {
     // Pictures for the AO comparison (not timed): a view down into the streets (?view=detail),
     // lit with AO and the AO term alone, per engine.
     const ao = [
-      { id: "teardrop-forward", page: "teardrop.html", q: { renderer: "forward" }, teardrop: true },
-      { id: "teardrop-ssao", page: "teardrop.html", q: { renderer: "ssao" }, teardrop: true, vis: { vis: "ao" } },
+      { id: "teardrop-forward", page: "teardrop.html", q: { path: "forward" }, teardrop: true },
+      { id: "teardrop-ssao", page: "teardrop.html", q: { path: "ssao" }, teardrop: true, vis: { vis: "ao" } },
       { id: "three-ssaopass", page: "three.html", q: { mode: "ssao" }, vis: { vis: "ao" } },
       { id: "three-n8ao", page: "three.html", q: { mode: "n8ao" }, vis: { vis: "ao" } },
       { id: "babylon-ssao2", page: "babylon.html", q: { mode: "ssao" }, vis: { vis: "ao" } },

@@ -4,7 +4,7 @@
 // the next 4 frame times from the page's harness. One page load for every variant, so the
 // drift between page loads does not enter; alternate variants (a, b, a, b) to see the noise.
 //
-//   node bench/web/shader-probe.mjs VARIANTS.json [--query "renderer=forward"] [--model city]
+//   node bench/web/shader-probe.mjs VARIANTS.json [--query "path=forward"] [--model city]
 //
 // VARIANTS.json: [{ "name": "...", "edits": { "file.glsl": [["find", "replace"], ...] },
 // "js": "optional page code" }, ...]; edits apply to the original sources, and files a variant
@@ -20,7 +20,7 @@ import { startServer } from "../../tools/serve.mjs";
 const argv = process.argv.slice(2);
 const opt = (name, def) => { const i = argv.indexOf("--" + name); return i >= 0 ? argv[i + 1] : def; };
 const variants = JSON.parse(readFileSync(argv[0], "utf8"));
-const query = opt("query", "renderer=forward");
+const query = opt("query", "path=forward");
 const model = opt("model", "city");
 const scale = opt("scale", "0.1");
 const dataRoot = resolve(opt("data", "/tmp/teardrop-web-peers"));

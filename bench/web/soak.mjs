@@ -87,7 +87,7 @@ export async function runSoak(options = {}) {
       else error("request", message);
     });
     const cdp = await page.context().newCDPSession(page);
-    await page.goto(`${url}index.html?scale=${o.scale}&size=${o.size}&renderer=forward`);
+    await page.goto(`${url}index.html?scale=${o.scale}&size=${o.size}&path=forward`);
     await page.waitForFunction(() => window.teardropError || window.teardropDemo, null,
                                { timeout: 15 * 60000, polling: 500 });
     const loadSeconds = elapsed();
@@ -119,7 +119,7 @@ export async function runSoak(options = {}) {
       const v = await page.evaluate(() => {
         const v = window.teardropDemo, s = v.stats();
         const pending = window.soakErrors.splice(0);
-        return { wasm: v.memoryBytes, gpu: s.gpu_bytes, renderer: s.renderer, frames: v.frames,
+        return { wasm: v.memoryBytes, gpu: s.gpu_bytes, renderer: s.path, frames: v.frames,
                  position: s.camera.position, forward: s.camera.forward,
                  engineError: v.error || window.teardropError || "", pending };
       });
@@ -151,7 +151,7 @@ export async function runSoak(options = {}) {
       const renderer = RENDERERS[i % RENDERERS.length];
       await page.evaluate((r) => {
         const v = window.teardropDemo;
-        v.setRenderer(r);
+        v.setPath(r);
         const { position: p, forward: f } = v.stats().camera;
         v.setCamera(p, [p[0] - f[2], p[1] + f[1], p[2] + f[0]]);  // forward turned -90° about +Y
       }, renderer);

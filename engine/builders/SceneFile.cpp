@@ -570,16 +570,16 @@ bool SceneReader::renderSetting(const JsonValue& v, const std::string& path, con
 
 bool SceneReader::renderSettings(const JsonValue& v, const std::string& path) {
   // Every key is a row of the render option table (RenderOptionTable), so a setting added
-  // there is a scene-file key too: "path" is --renderer, others are the row's name with '_'
-  // ("tone_map"), and three sections group theirs (kSections).
-  std::vector<std::string> known{"path"};
+  // there is a scene-file key too: the row's name with '_' ("path", "tone_map"), and three
+  // sections group theirs (kSections).
+  std::vector<std::string> known;
   for (const SettingsSection& s : kSections) known.push_back(s.key);
   for (const RenderOption& row : renderOptionTable())
-    if (std::string(row.name) != "renderer" && !sectionOf(row.name)) known.push_back(jsonKey(row.name));
+    if (!sectionOf(row.name)) known.push_back(jsonKey(row.name));
   checkKeys(v, path, known);
   // The path first, wherever it is written: the view's check reads it.
   if (const JsonValue* p = v.find("path"))
-    if (!renderSetting(*p, child(path, "path"), "renderer")) return false;
+    if (!renderSetting(*p, child(path, "path"), "path")) return false;
   for (const auto& [key, value] : v.members()) {
     if (key == "path" || std::find(known.begin(), known.end(), key) == known.end()) continue;
     const std::string at = child(path, key);
@@ -1265,7 +1265,7 @@ bool SceneReader::build(Scene& scene) {
 
 std::optional<RenderPath> SceneFileSettings::renderPath() const {
   RenderPath p;
-  const std::string* v = render.value("renderer");
+  const std::string* v = render.value("path");
   if (v && parseRenderPath(*v, p)) return p;
   return std::nullopt;
 }
@@ -1303,7 +1303,7 @@ std::vector<std::string> applySceneFileSettings(const SceneFileSettings& s, Scen
     late.push_back("renderer.path/vis (no camera)");
   }
   for (const RenderOverlay::Entry& e : s.render.entries)
-    if (e.option != "renderer" && e.option != "vis") late.push_back(e.where);
+    if (e.option != "path" && e.option != "vis") late.push_back(e.where);
   return late;
 }
 

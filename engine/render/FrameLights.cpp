@@ -100,3 +100,22 @@ void chooseFrameLights(const std::vector<GpuLight>& lights, const Frustum& view,
 }
 
 }  // namespace td
+
+namespace td {
+
+namespace {
+std::string millions(int64_t n) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, n >= 100000 ? "%.3g M" : "%.0f", n >= 100000 ? double(n) * 1e-6 : double(n));
+  return buf;
+}
+}  // namespace
+
+bool shadowBudgetFits(int64_t triangles, int64_t budget, std::string& reason) {
+  const bool fits = triangles <= budget;
+  reason += (fits ? "; its caster pass draws " : "; but its caster pass would draw ") + millions(triangles) +
+            " triangles, " + (fits ? "within" : "over") + " the budget of " + millions(budget) + " (shadow-budget)";
+  return fits;
+}
+
+}  // namespace td

@@ -3,6 +3,7 @@
 // shader variant is chosen: a light that cannot change a visible pixel is left out, so it
 // neither costs a loop iteration nor pushes the frame into a larger (or the general) light
 // variant. GL-free, unit-tested.
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,11 @@ void chooseFrameLights(const std::vector<GpuLight>& lights, const Frustum& view,
 // light, asked or not; off: none.
 inline constexpr float kSunShareForShadows = 0.5f;
 int chooseShadowLight(const std::vector<GpuLight>& lights, ShadowMode mode, std::string& reason);
+
+// Auto's cost rule, after the casters are collected: whether the caster pass's `triangles` fit
+// `budget` (ShadowSettings::casterBudget). Appends the count and the budget to `reason`, the
+// light's reason from chooseShadowLight.
+bool shadowBudgetFits(int64_t triangles, int64_t budget, std::string& reason);
 
 // Per light, as the shaders' variants and the draw list read it: a point light (else
 // directional); a specular colour that is not black (a black one adds exactly nothing, so its

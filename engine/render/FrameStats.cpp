@@ -17,7 +17,7 @@ std::string RunStats::toJson() const {
   JsonWriter j;
   const FrameStats& f = lastFrame;
   j.beginObject();
-  j.field("api", api).field("renderer", renderer).field("scene", scene);
+  j.field("api", api).field("path", path).field("scene", scene);
   j.field("width", width).field("height", height).field("frames", frames);
   j.key("passes").beginArray();
   for (const auto& p : f.passes) j.value(p);

@@ -21,7 +21,7 @@ struct RenderTargetStat {
 
 // What one frame did. The engine keeps the last frame's and the frame times of the run.
 struct FrameStats {
-  std::string renderer;                   // the path this frame used (a camera may choose)
+  std::string path;                       // the render path this frame used (a camera may choose)
   std::vector<std::string> passes;        // passes that ran, in order
   std::vector<std::string> culledPasses;  // passes set up but skipped (nothing reads them)
   std::vector<PassTime> passTimes;        // the latest complete timings, per pass
@@ -82,7 +82,7 @@ struct FrameStats {
 
 // Statistics of a run, as written by `teardrop render --stats`.
 struct RunStats {
-  std::string api, renderer, scene, visMode;
+  std::string api, path, scene, visMode;
   int width = 0, height = 0, frames = 0;
   FrameStats lastFrame;
   std::vector<double> frameMs;  // CPU time of each frame, including GPU completion when headless

@@ -78,14 +78,20 @@ std::vector<PassTime> PassTimer::latest() {
     }
     if (!ready) break;
     std::vector<PassTime> times;
+    bool saturated = false;
     for (size_t i = 0; i < n; ++i) {
-      GLuint ns = 0;  // 32 bits of nanoseconds: 4.2 s, far beyond any pass
+      // 32 bits of nanoseconds (GLES 3.0 has no 64-bit read): 4.29 s, far beyond any pass. The
+      // read clamps a larger value to the maximum, and llvmpipe returns such values for some
+      // passes (its shadow pass read 4294.97 ms in a 0.4 s frame): that frame's GPU times
+      // are not kept, so they never reach the statistics as a figure.
+      GLuint ns = 0;
       glGetQueryObjectuiv(pending_[i].id, GL_QUERY_RESULT, &ns);
+      saturated = saturated || ns == 0xffffffffu;
       times.push_back({pending_[i].pass, double(ns) * 1e-6, true});
       free_.push_back(pending_[i].id);
     }
     pending_.erase(pending_.begin(), pending_.begin() + long(n));
-    if (!disjoint) {
+    if (!disjoint && !saturated) {
       gpuLatest_ = std::move(times);
       gpuLatestFrame_ = frame;
     }

@@ -112,7 +112,7 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
     if (cam->renderPath) path_ = *cam->renderPath;
     if (cam->visMode) vis_ = *cam->visMode;
   }
-  stats.renderer = renderPathName(path_);
+  stats.path = renderPathName(path_);
   const bool drawable = hasDrawable(scene);
   // The frame's camera, lights and sun shadows, decided before any pass is set up: the sun
   // shadow's pass and atlas exist only when a light casts onto what the view shows.
@@ -389,6 +389,8 @@ void SceneRenderer::prepareFrame(Scene& scene, const RenderTarget& target, Frame
     std::string none;
     sunShadows_ = sun_.prepare(scene, memory_, *camera, shadows_, caps_.limits.maxTextureSize, block, none);
     if (!sunShadows_) shadowReason = none;
+    else if (shadows_.mode == ShadowMode::Auto && shadows_.casterBudget > 0)
+      sunShadows_ = shadowBudgetFits(sun_.casterTriangles(), shadows_.casterBudget, shadowReason);
   }
   if (sunShadows_) {
     stats.shadows.light = 0;

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <cmath>
 #include <string>
 
@@ -20,6 +21,8 @@ inline bool parseShadowMode(const std::string& name, ShadowMode& out) { return p
 inline constexpr int kMaxShadowCascades = 4;
 inline constexpr int kMaxShadowFilter = 7;       // PCF taps per side
 inline constexpr int kMaxShadowResolution = 4096;
+inline constexpr int64_t kDefaultShadowCasterBudget = 8'000'000;
+inline constexpr int64_t kMaxShadowCasterBudget = 1'000'000'000;
 
 // The defaults are the knee of the report's shadows section (docs/report/index.html#shadows):
 // the cheapest setting within 10% of the best mean error against ray-traced sun visibility.
@@ -32,6 +35,12 @@ struct ShadowSettings {
   // texel, each a hardware 2x2 comparison (1 = one bilinear tap: the narrowest edge).
   int filter = 1;
   float distance = 0.0f;   // shadows end this far from the eye (0: the camera's far plane)
+  // Auto's cost budget: the most triangles the caster pass may draw in one frame (summed over
+  // the cascades; 0: no budget). Over it, auto draws no shadow and says so; `on` ignores it.
+  // A triangle budget rather than a time one: a depth-only triangle costs two orders of
+  // magnitude more on llvmpipe than on a GPU, so a time measured here would bind nowhere else.
+  // docs/shadows.md has the city's counts.
+  int64_t casterBudget = kDefaultShadowCasterBudget;
   // Split placement: 0 = uniform in distance, 1 = logarithmic (equal texel density ratio).
   float splitLambda = 0.75f;
   // Receivers look up the map from a point moved along their normal by this many of the

@@ -35,6 +35,7 @@ bool SunShadows::prepare(Scene& scene, GpuMemory& memory, const Camera& camera,
                          const ShadowSettings& settings, int maxTextureSize, GpuFrameBlock& block,
                          std::string& reason) {
   draws_.clear();
+  casterTriangles_ = 0;
   settings_ = settings;
   cascades_ = std::clamp(settings.cascades, 1, kMaxShadowCascades);
   // The atlas is cascades x resolution wide: within the context's texture size, and within
@@ -120,6 +121,8 @@ bool SunShadows::prepare(Scene& scene, GpuMemory& memory, const Camera& camera,
     return false;
   }
   std::stable_sort(draws_.begin(), draws_.end(), [](const Draw& a, const Draw& b) { return a.cascade < b.cascade; });
+  casterTriangles_ = 0;
+  for (const Draw& d : draws_) casterTriangles_ += int64_t(d.indexCount / 3);
 
   // World to the atlas: clip [-1, 1] to [0, 1], then into cascade c's tile along x.
   for (int c = 0; c < kMaxShadowCascades; ++c) {

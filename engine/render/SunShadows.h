@@ -31,6 +31,7 @@ class SunShadows {
   int atlasWidth() const { return resolution_ * cascades_; }
   int atlasHeight() const { return resolution_; }
   int casterDraws() const { return int(draws_.size()); }
+  int64_t casterTriangles() const { return casterTriangles_; }  // what draw() will draw
 
  private:
   // A run of consecutive chunks of one shape, for one cascade.
@@ -45,6 +46,7 @@ class SunShadows {
   ShadowCascade cascade_[kMaxShadowCascades];
   ShadowSettings settings_;
   int cascades_ = 0, resolution_ = 0;
+  int64_t casterTriangles_ = 0;
 };
 
 }  // namespace td

@@ -66,14 +66,14 @@ const kMaxFraction = 0.015;
 for (const renderer of ["forward", "deferred", "ssao"]) {
   test(`the demo renders the city with ${renderer} and matches the GLES golden`, { timeout: 180000 }, async () => {
     const { page, logs } = await openPage(
-        `index.html?scale=${kScale}&size=320x180&capture=3&renderer=${renderer}`);
+        `index.html?scale=${kScale}&size=320x180&capture=3&path=${renderer}`);
     try {
       await waitForDemo(page, logs);
       const progress = await page.evaluate(() => window.teardropProgress ?? []);
       assert.ok(progress.some((p) => p.stage.startsWith("download") && p.done === p.total && p.total > 0),
                 "a download progress event reached 100%");
       const stats = await page.evaluate(() => window.teardropDemo.stats());
-      assert.equal(stats.renderer, renderer);
+      assert.equal(stats.path, renderer);
       assert.ok(stats.triangles > 0 && stats.chunks_drawn > 0, JSON.stringify(stats));
       assert.ok(Array.isArray(stats.camera.position), "stats() reports the camera");
       const actual = await heldCapture(page);
@@ -142,7 +142,7 @@ test("switching renderer changes the passes the viewer reports", { timeout: 1200
                      ["shadows", "gbuffer", "ssao", "ssao-blur-x", "ssao-blur-y", "ssao-upsample", "lighting"]);
     assert.deepEqual(await passesAfter("forward"), ["shadows", "forward"]);
     // The panel drives the same calls: the path, and the shadows off.
-    await page.selectOption("#renderer", "deferred");
+    await page.selectOption("#path", "deferred");
     await page.waitForFunction(async () => {
       await window.teardropDemo.capture();
       return window.teardropDemo.stats().passes.includes("gbuffer");
@@ -213,7 +213,7 @@ test("occlusion culling in WebGL2 hides the chunks behind the street's walls and
         c.width = 320;
         c.height = 180;
         document.body.append(c);
-        const v = await create(c, { renderer, occlusion, ...more });
+        const v = await create(c, { path: renderer, occlusion, ...more });
         await v.load(`city/${scale}/city.tdmesh`, { files: ["city_atlas.png"] });
         v.setCamera(view.eye, view.target);
         // A frame's query results arrive a frame or more later: let a few go by.
@@ -374,7 +374,7 @@ test("<teardrop-view> loads its src, draws, and removing it destroys the viewer"
       const el = document.createElement("teardrop-view");
       el.setAttribute("src", `city/${scale}/city.tdmesh`);
       el.setAttribute("files", "city_atlas.png");
-      el.setAttribute("renderer", "deferred");
+      el.setAttribute("path", "deferred");
       el.setAttribute("width", "160");
       el.setAttribute("height", "90");
       const loaded = new Promise((resolve, reject) => {
@@ -388,7 +388,7 @@ test("<teardrop-view> loads its src, draws, and removing it destroys the viewer"
       const first = viewer.frames;
       while (viewer.frames < first + 2) await new Promise((r) => requestAnimationFrame(r));
       const passes = viewer.stats().passes;
-      el.setAttribute("renderer", "forward");  // attributes stay live
+      el.setAttribute("path", "forward");  // attributes stay live
       await viewer.capture();
       const after = viewer.stats().passes;
       let destroyed = false;

@@ -104,7 +104,7 @@ const pageHelpers = () => {
     c.width = 160;
     c.height = 90;
     document.body.append(c);
-    return create(c, { renderer: "forward", ...options });
+    return create(c, { path: "forward", ...options });
   };
   window.shot = async (v) => {
     const c = await v.capture();

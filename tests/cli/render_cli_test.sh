@@ -16,10 +16,10 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 
 node -e '
   const s = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8"));
-  const want = ["api", "renderer", "passes", "draw_calls", "triangles", "gpu_bytes", "render_targets", "frame_ms"];
+  const want = ["api", "path", "passes", "draw_calls", "triangles", "gpu_bytes", "render_targets", "frame_ms"];
   for (const k of want) if (!(k in s)) throw new Error("stats lack " + k);
   if (s.api !== process.argv[2]) throw new Error("api " + s.api);
-  if (s.renderer !== "forward" || JSON.stringify(s.passes) !== "[\"forward\"]") throw new Error("passes");
+  if (s.path !== "forward" || JSON.stringify(s.passes) !== "[\"forward\"]") throw new Error("passes");
   if (s.draw_calls !== 6 || s.triangles <= 0 || s.gpu_bytes <= 0 || !(s.frame_ms > 0)) throw new Error("counts");
   if (s.render_targets.length !== 2 || s.render_targets[0].width !== 320) throw new Error("targets");
   if (s.effects.aa.ran || s.effects.output.ran) throw new Error("effects: " + JSON.stringify(s.effects));
@@ -87,7 +87,7 @@ grep -q "ao-intensity -1" "$out/err4_$api.txt" || fail "--ao-intensity error: $(
 if "$bin" render --ao-resolution quarter 2>"$out/err5_$api.txt"; then fail "bad --ao-resolution accepted"; fi
 grep -q "ao-resolution quarter: expected full or half" "$out/err5_$api.txt" || fail "--ao-resolution error: $(cat "$out/err5_$api.txt")"
 # Half-resolution AO: the stats say so and list the upsample pass.
-"$bin" render --api "$api" --scene primitives --renderer ssao --ao-resolution half --size 64x36 \
+"$bin" render --api "$api" --scene primitives --path ssao --ao-resolution half --size 64x36 \
   --out "$out/half_ao_$api.png" --stats "$out/half_ao_$api.json" 2>/dev/null || fail "--ao-resolution half render"
 node -e '
   const s = JSON.parse(require("fs").readFileSync(process.argv[1], "utf8"));

@@ -111,7 +111,7 @@ TEST(Deferred, GBufferFormatsFollowTheCapabilities) {
   // half floats either, the float bits in RGBA32UI.
   EXPECT_EQ(formats["gbuffer.position"], halfDisabled ? "RGBA32UI" : floatDisabled ? "RGBA16F" : "RGBA32F");
   EXPECT_EQ(f.gbufferBytesPerPixel, halfDisabled ? 16 + 16 + 4 : floatDisabled ? 16 + 8 + 4 : 16 + 16 + 4);
-  EXPECT_EQ(c.stats.renderer, "deferred");
+  EXPECT_EQ(c.stats.path, "deferred");
 }
 
 // Every light of the frame in one pass, at distance -> 0 and intensity 1e6: finite.
@@ -153,7 +153,7 @@ TEST(Deferred, TheCurrentCameraMayChooseTheRenderer) {
       },
       320, 180, 3);
   ASSERT_EQ(c.exitCode, 0) << c.error;
-  EXPECT_EQ(c.stats.renderer, "deferred");
+  EXPECT_EQ(c.stats.path, "deferred");
   EXPECT_EQ(c.stats.lastFrame.passes, (std::vector<std::string>{"gbuffer", "lighting"}));
   EXPECT_TRUE(test::matchesGolden(c.image, "deferred_normals", kGoldenTolerance));
 }

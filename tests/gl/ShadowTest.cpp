@@ -111,6 +111,45 @@ TEST(Shadows, AFaintSunAsksInVainUnderAuto) {
   EXPECT_NE(e->reason.find("< 0.50"), std::string::npos) << e->reason;
 }
 
+// Auto's cost rule: a caster pass over the triangle budget draws no shadow, and says so; `on`
+// ignores the budget. The scene's own count sets the budget just below and at it.
+TEST(Shadows, AutoDrawsNoShadowOverTheCasterBudget) {
+  const test::Capture within = test::runHeadless(options(RenderPath::Forward), shadowScene);
+  ASSERT_EQ(within.exitCode, 0) << within.error;
+  const int64_t triangles = within.stats.lastFrame.shadows.triangles;
+  ASSERT_GT(triangles, 0);
+  const FrameStats::Effect* fits = effect(within.stats.lastFrame, "shadows");
+  ASSERT_NE(fits, nullptr);
+  EXPECT_NE(fits->reason.find("its caster pass draws " + std::to_string(triangles) +
+                              " triangles, within the budget of 8 M (shadow-budget)"),
+            std::string::npos)
+      << fits->reason;
+  for (RenderPath path : {RenderPath::Forward, RenderPath::Deferred}) {
+    SCOPED_TRACE(renderPathName(path));
+    EngineOptions o = options(path);
+    o.shadows.casterBudget = triangles - 1;
+    const test::Capture over = test::runHeadless(o, shadowScene);
+    ASSERT_EQ(over.exitCode, 0) << over.error;
+    const FrameStats& f = over.stats.lastFrame;
+    EXPECT_EQ(std::count(f.passes.begin(), f.passes.end(), "shadows"), 0);
+    EXPECT_FALSE(hasTarget(f, "shadow.map"));
+    const FrameStats::Effect* e = effect(f, "shadows");
+    ASSERT_NE(e, nullptr);
+    EXPECT_FALSE(e->ran);
+    EXPECT_NE(e->reason.find("but its caster pass would draw " + std::to_string(triangles) + " triangles, over the budget of " +
+                             std::to_string(triangles - 1)),
+              std::string::npos)
+        << e->reason;
+    o.shadows.casterBudget = triangles;  // at the budget: drawn
+    const test::Capture at = test::runHeadless(o, shadowScene);
+    EXPECT_EQ(at.stats.lastFrame.passes.front(), "shadows");
+    o.shadows.casterBudget = 1;
+    o.shadows.mode = ShadowMode::On;  // on: the budget does not apply
+    const test::Capture on = test::runHeadless(o, shadowScene);
+    EXPECT_EQ(on.stats.lastFrame.passes.front(), "shadows");
+  }
+}
+
 // Whether the ray from `p` towards the sun meets the axis-aligned box [lo, hi] (slabs).
 bool rayHitsBox(const glm::vec3& p, const glm::vec3& d, const glm::vec3& lo, const glm::vec3& hi) {
   float t0 = 0.0f, t1 = 1e30f;

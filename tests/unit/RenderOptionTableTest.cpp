@@ -23,8 +23,13 @@ TEST(RenderOptionTable, EveryRowRefusesAnEmptyOrNonsenseValue) {
 TEST(RenderOptionTable, ValuesReachTheEngineOptions) {
   EngineOptions o;
   std::string error;
-  EXPECT_TRUE(applyRenderOption("renderer", "ssao", o, error)) << error;
+  EXPECT_TRUE(applyRenderOption("path", "ssao", o, error)) << error;
   EXPECT_EQ(o.renderPath, RenderPath::DeferredSsao);
+  // The path's older name still reads, and names itself in errors as written.
+  EXPECT_TRUE(applyRenderOption("renderer", "deferred", o, error)) << error;
+  EXPECT_EQ(o.renderPath, RenderPath::Deferred);
+  EXPECT_FALSE(applyRenderOption("renderer", "raytraced", o, error));
+  EXPECT_EQ(error, "--renderer raytraced: expected forward, deferred or ssao");
   EXPECT_TRUE(applyRenderOption("aa", "off", o, error)) << error;
   EXPECT_EQ(o.output.aa, EffectMode::Off);
   EXPECT_TRUE(applyRenderOption("exposure", "2.5", o, error)) << error;

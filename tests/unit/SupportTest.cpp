@@ -31,7 +31,7 @@ TEST(FrameStats, MedianOfOddEvenAndEmpty) {
 TEST(FrameStats, JsonHasTheDocumentedFields) {
   RunStats s;
   s.api = "gl";
-  s.renderer = "forward";
+  s.path = "forward";
   s.lastFrame.passes = {"forward"};
   s.lastFrame.drawCalls = 2;
   s.lastFrame.triangles = 12;
@@ -40,7 +40,7 @@ TEST(FrameStats, JsonHasTheDocumentedFields) {
   s.lastFrame.renderTargets = {{"output_color", "RGBA8", 2, 2, 16}};
   s.frameMs = {3, 1, 2};
   const std::string j = s.toJson();
-  for (const char* key : {"\"api\":\"gl\"", "\"renderer\":\"forward\"", "\"passes\":[\"forward\"]",
+  for (const char* key : {"\"api\":\"gl\"", "\"path\":\"forward\"", "\"passes\":[\"forward\"]",
                           "\"draw_calls\":2", "\"triangles\":12", "\"gpu_bytes\":128",
                           "\"render_targets\":[{\"name\":\"output_color\",\"format\":\"RGBA8\"",
                           "\"frame_ms\":2"})

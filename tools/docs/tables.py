@@ -77,9 +77,9 @@ def frame_forward(data):
     out = ["| scene | API | 1280×720 median / p90 ms | 320×180 median / p90 ms | GPU memory at 1280×720 |",
            "|---|---|---|---|---|"]
     for r in hi:
-        if r["renderer"] != "forward":
+        if r["path"] != "forward":
             continue
-        s = find(lo, scene=r["scene"], api=r["api"], renderer="forward")
+        s = find(lo, scene=r["scene"], api=r["api"], path="forward")
         out.append(f"| {r['scene']} | {API[r['api']]} | {num(r['median_ms'])} / {num(r['p90_ms'])} | "
                    f"{num(s['median_ms'])} / {num(s['p90_ms'])} | {mib(r['gpu_bytes'])} |")
     out += ["", measured_line(data.load(FRAME_HI)), "", measured_line(data.load(FRAME_LO))]
@@ -88,11 +88,11 @@ def frame_forward(data):
 
 def frame_passes(data):
     hi = frame_rows(data, FRAME_HI)
-    out = ["| scene | API | renderer | frame median / p90 ms | G-buffer B/px | GPU memory | GPU ms per pass |",
+    out = ["| scene | API | path | frame median / p90 ms | G-buffer B/px | GPU memory | GPU ms per pass |",
            "|---|---|---|---|---|---|---|"]
     for r in hi:
         passes = ", ".join(f"{k} {num(v)}" for k, v in r["pass_gpu_ms"].items())
-        out.append(f"| {r['scene']} | {API[r['api']]} | {RENDERER[r['renderer']]} | {num(r['median_ms'])} / "
+        out.append(f"| {r['scene']} | {API[r['api']]} | {RENDERER[r['path']]} | {num(r['median_ms'])} / "
                    f"{num(r['p90_ms'])} | {r['gbuffer_bytes_per_pixel']} | {mib(r['gpu_bytes'])} | {passes} |")
     out += ["", measured_line(data.load(FRAME_HI))]
     return "\n".join(out)
@@ -108,23 +108,23 @@ def spread(values, digits=2, unit=""):
 def frame_reading(data):
     hi, lo = frame_rows(data, FRAME_HI), frame_rows(data, FRAME_LO)
     scenes = sorted({r["scene"] for r in hi})
-    gles_vs_gl = [find(hi, scene=r["scene"], api="gles", renderer=r["renderer"])["median_ms"] / r["median_ms"]
+    gles_vs_gl = [find(hi, scene=r["scene"], api="gles", path=r["path"])["median_ms"] / r["median_ms"]
                   for r in hi if r["api"] == "gl"]
-    size = [r["median_ms"] / find(lo, scene=r["scene"], api=r["api"], renderer="forward")["median_ms"]
-            for r in hi if r["renderer"] == "forward"]
-    deferred = [find(hi, scene=s, api="gl", renderer="deferred")["median_ms"] /
-                find(hi, scene=s, api="gl", renderer="forward")["median_ms"] for s in scenes]
-    ssao = [find(hi, scene=s, api="gl", renderer="ssao")["median_ms"] /
-            find(hi, scene=s, api="gl", renderer="forward")["median_ms"] for s in scenes]
-    fwd = find(hi, scene=scenes[0], api="gl", renderer="forward")
+    size = [r["median_ms"] / find(lo, scene=r["scene"], api=r["api"], path="forward")["median_ms"]
+            for r in hi if r["path"] == "forward"]
+    deferred = [find(hi, scene=s, api="gl", path="deferred")["median_ms"] /
+                find(hi, scene=s, api="gl", path="forward")["median_ms"] for s in scenes]
+    ssao = [find(hi, scene=s, api="gl", path="ssao")["median_ms"] /
+            find(hi, scene=s, api="gl", path="forward")["median_ms"] for s in scenes]
+    fwd = find(hi, scene=scenes[0], api="gl", path="forward")
     fwd_pass = sum(fwd["pass_gpu_ms"].values())
-    d = find(hi, scene=scenes[0], api="gl", renderer="deferred")
-    s = find(hi, scene=scenes[0], api="gl", renderer="ssao")
+    d = find(hi, scene=scenes[0], api="gl", path="deferred")
+    s = find(hi, scene=scenes[0], api="gl", path="ssao")
     width, height = data.load(FRAME_HI)["results"]["width"], data.load(FRAME_HI)["results"]["height"]
     gbuffer = d["gbuffer_bytes_per_pixel"] * width * height
     ao_passes = {k: v for k, v in s["pass_gpu_ms"].items() if k.startswith("ssao") or k.startswith("ao")}
     return "\n".join([
-        f"- GLES costs {spread(gles_vs_gl)}× what GL does for the same scene and renderer: one shader "
+        f"- GLES costs {spread(gles_vs_gl)}× what GL does for the same scene and path: one shader "
         "source, one rasteriser.",
         f"- 1280×720 has 16× the pixels of 320×180 and costs {spread(size, 1)}× the time in forward: "
         "the time follows the pixels, and per-draw CPU work does not show at these draw counts.",
@@ -153,7 +153,7 @@ def walk_rows(data):
 def occlusion_walk(data):
     d = data.load(WALK)
     res = d["results"]
-    out = ["| renderer | occlusion | frame ms | triangles drawn | draws | chunks hidden | frames differing | "
+    out = ["| path | occlusion | frame ms | triangles drawn | draws | chunks hidden | frames differing | "
            "pixels differing: mean / worst frame |", "|---|---|---|---|---|---|---|---|"]
     for r in res["results"]:
         on = r["occlusion"] == "on"
@@ -163,7 +163,7 @@ def occlusion_walk(data):
         pixels = (f"{100 * r['mean_pixels_differing']:.4f}% / {100 * r['worst_pixels_differing']:.3f}%"
                   if on else "—")
         ms = f"**{num(r['median_ms'], 1)}**" if on else num(r["median_ms"], 1)
-        out.append(f"| {RENDERER[r['renderer']]} | {r['occlusion']} | {ms} | {r['mean_triangles']:,.0f} | "
+        out.append(f"| {RENDERER[r['path']]} | {r['occlusion']} | {ms} | {r['mean_triangles']:,.0f} | "
                    f"{r['mean_draws']:.0f} | {r['mean_chunks_hidden']:.0f} | {differing} | {pixels} |")
     out += ["", f"{res['width']}×{res['height']}, GL 4.2 core, {res['runs']} runs of {res['frames']} frames, "
             f"{res['step']:.2f} units a frame. " + measured_line(d)]
@@ -174,10 +174,10 @@ def occlusion_walk_reading(data):
     rows = walk_rows(data)
     res = data.load(WALK)["results"]
     pixels = res["width"] * res["height"]
-    f_off = find(rows, renderer="forward", occlusion="off")
-    f_on = find(rows, renderer="forward", occlusion="on")
-    s_off = find(rows, renderer="ssao", occlusion="off")
-    s_on = find(rows, renderer="ssao", occlusion="on")
+    f_off = find(rows, path="forward", occlusion="off")
+    f_on = find(rows, path="forward", occlusion="on")
+    s_off = find(rows, path="ssao", occlusion="off")
+    s_on = find(rows, path="ssao", occlusion="on")
     share = f_on["mean_triangles"] / f_off["mean_triangles"]
     return "\n".join([
         f"- Occlusion culling draws {100 * share:.0f}% of the triangles in the frustum (1 in "

@@ -41,7 +41,7 @@ export function browserPoints(points, defaultLabel) {
 }
 
 export function createOptions(p) {
-  const o = { renderer: "ssao", vis: "ao" };
+  const o = { path: "ssao", vis: "ao" };
   for (const [k, v] of Object.entries(p.params)) if (KNOBS[k]) Object.assign(o, KNOBS[k](v));
   return o;
 }
@@ -109,7 +109,7 @@ export async function measureAo(ctx) {
   const def = points.find((p) => p.label === native.default);
   const streetFrames = quick ? 2 : 6;  // AoSection.cpp: the walk's frames
   const page = await newPage(browser, log);
-  const bounds = (await openCity(page, { renderer: "ssao", vis: "ao", width: native.width, height: native.height })).bounds;
+  const bounds = (await openCity(page, { path: "ssao", vis: "ao", width: native.width, height: native.height })).bounds;
   const cameras = aoCameras(bounds, city.street, streetFrames);
   const reference = new AoReference({ tool, model: city.obj, width: native.width, height: native.height,
                                       radius: def.params.radius, cacheDir: join(ctx.data, "web", "ao-reference") });

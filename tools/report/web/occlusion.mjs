@@ -25,13 +25,13 @@ export async function measureOcclusion({ native, quick, browser, city, log }) {
   // The culling-off walk of each view first in the first round: the others are compared with it.
   const configs = [...settable].sort((a, b) => (a.params.mode === "off" ? 0 : 1) - (b.params.mode === "off" ? 0 : 1));
   const page = await newPage(browser, log);
-  const bounds = (await openCity(page, { renderer: "forward", width: native.width, height: native.height })).bounds;
+  const bounds = (await openCity(page, { path: "forward", width: native.width, height: native.height })).bounds;
   const views = Object.fromEntries(cityViews(bounds, city.street).map((v) => [v.name, v]));
   const results = configs.map(() => ({ late: [], drawn: [], hidden: [], active: 0, ms: [], wall: [] }));
   await interleave(runs, configs.length, async (i, r) => {
     const p = configs[i], view = p.params.view, off = p.params.mode === "off";
     const walk = cityWalk(views[view], walkFrames);
-    await openCity(page, { renderer: "forward", occlusion: p.params.mode, width: native.width, height: native.height });
+    await openCity(page, { path: "forward", occlusion: p.params.mode, width: native.width, height: native.height });
     const frameMs = [], wallMs = [];
     for (const [k, c] of walk.entries()) {
       const f = await page.evaluate(({ c, keep, compare }) => {

@@ -31,7 +31,7 @@ test("the browser measures the native points create() can set, by their labels",
                    ["s1", "s4", "s4 no blur", "horizon 1x2", "horizon 2x4", "horizon 2x4 no blur", "s4 half"]);
   // Quick: the default, the cheapest, the costliest blurred point of the other estimator.
   assert.deepEqual(chosenPoints(settable, "s4", true).map((p) => p.label), ["s4", "s1", "horizon 2x4"]);
-  assert.deepEqual(createOptions(AO_POINTS.find((p) => p.label === "horizon 2x4")), { renderer: "ssao", vis: "ao", aoSlices: 2, aoSteps: 4, aoRadius: 0.5,
+  assert.deepEqual(createOptions(AO_POINTS.find((p) => p.label === "horizon 2x4")), { path: "ssao", vis: "ao", aoSlices: 2, aoSteps: 4, aoRadius: 0.5,
                                                  aoIntensity: 2, aoBlur: true, aoEstimator: "horizon", aoTarget: "r16f" });
   assert.equal(createOptions(AO_POINTS.find((p) => p.label === "s4 half")).aoResolution, "half");
   assert.equal(createOptions(AO_POINTS[1]).aoResolution, undefined);

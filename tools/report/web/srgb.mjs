@@ -45,7 +45,7 @@ export async function measureSrgb({ native, quick, browser, log }) {
   const times = { fast: [], exact: [] }, walls = { fast: [], exact: [] };
   await interleave(runs, cases.length, async (i, r) => {
     const name = cases[i];
-    await openScene(page, { scene: "materials", renderer: "forward", srgb: name, width: native.width, height: native.height });
+    await openScene(page, { scene: "materials", path: "forward", srgb: name, width: native.width, height: native.height });
     for (let k = 0; k < 3; ++k) await page.evaluate(() => measure.frame());  // warm-up
     for (let k = 0; k <= frames; ++k) {  // one more: timer results arrive a frame late
       const last = k === frames;
