@@ -80,7 +80,7 @@ using SectionFunction = std::function<bool(const RunSettings&, Section&, std::st
 // The report's order is kSectionOrder; a registered name missing from it is an error.
 bool registerSection(const char* name, SectionFunction measure);
 inline constexpr const char* kSectionOrder[] = {"ao",     "aoskip",    "gbuffer", "depth",     "mesh",
-                                                "srgb",   "occlusion", "lights",  "filtering", "shadows"};
+                                                "srgb",   "occlusion", "lights",  "filtering", "shadows", "aa"};
 
 std::string sectionToJson(const Section& s, const RunSettings& run);
 

@@ -25,15 +25,15 @@ struct OutputSettings {
   EffectMode hdr = EffectMode::Auto;
   // Post anti-aliasing (FXAA, passes/FxaaPass.h). Auto: on for a lit picture; never for the
   // deferred data views (normals, positions...) or a linear output (references, tests).
-  // Off by default, as measured: on the city's far view at 1280x720 (llvmpipe) FXAA takes the
-  // frame to 2.3 times its time (its pass, and the scene drawn into a target of the graph
-  // instead of the output) for 17% less error against a 16-sample supersampled picture: no
-  // knee to sit at yet. `--aa auto` or `on` asks for it (docs/adding-a-pass.md).
+  // Off by default, as measured by the report's aa section (bench/report/AaSection.cpp): on the
+  // city's far view FXAA removes under a tenth of the error against a 16-sample supersampled
+  // picture for about 30% more frame time at 640x360 (2.3 times at 1280x720, llvmpipe), so the
+  // knee is off. `--aa auto` or `on` asks for it (docs/adding-a-pass.md).
   EffectMode aa = EffectMode::Off;
   // FXAA's knobs: the relative luma contrast below which a pixel is left alone, and how much
   // of a small detail's contrast with its 3x3 neighbourhood is blended away (0: edges only).
   // The defaults are the lowest mean error against a 16-sample supersampled picture of the
-  // city's far view among those tried (docs/adding-a-pass.md).
+  // city's far view among those the aa section tries.
   float fxaaThreshold = 0.125f;
   float fxaaSubpixel = 0.75f;
 };

@@ -39,7 +39,7 @@ class Camera;
 // the AO passes and lighting) with the shadow pass before and a "gui" pass after when those run.
 // Camera matrices and lights live in one uniform block uploaded once per frame; each draw sends
 // only its model matrices and the indices of the lights that reach its bounds.
-class SceneRenderer : private SceneDrawing {
+class SceneRenderer final : private SceneDrawing {
  public:
   SceneRenderer(const platform::Capabilities& caps, std::string shaderDirectory);
   ~SceneRenderer();
