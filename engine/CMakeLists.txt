@@ -45,6 +45,7 @@ add_library(teardrop_engine STATIC
   RenderOptionTable.cpp
   render/OutputTransform.cpp
   render/SceneRenderer.cpp
+  render/DepthMode.cpp
   render/DrawList.cpp
   render/FrameLights.cpp
   render/ShadowCascades.cpp

@@ -39,6 +39,7 @@ void configureRenderer(SceneRenderer& renderer, const EngineOptions& o) {
   renderer.setVisMode(o.visMode);
   renderer.setSsao(o.ssao);
   renderer.setGBufferLayout(o.gbufferLayout);
+  renderer.setDepth(o.depth);
   renderer.setExactSrgb(o.exactSrgb);
   renderer.setOutput(o.output);
   renderer.setTextureAnisotropy(o.textureAnisotropy);
@@ -124,7 +125,8 @@ bool Engine::frame() {
     renderer_->shaders().reloadChanged(reloadErrors);
   }
 
-  const RenderTarget target{context_->outputFramebuffer(), context_->width(), context_->height()};
+  const RenderTarget target{context_->outputFramebuffer(), context_->width(), context_->height(),
+                            context_->outputDepthFormat()};
   FrameStats frameStats;
   std::string error;
   if (!renderer_->render(*scene_, target, frameStats, error)) {

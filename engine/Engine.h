@@ -23,6 +23,8 @@ struct EngineOptions {
   VisMode visMode = VisMode::Lit;  // deferred only
   SsaoSettings ssao;               // ssao only
   GBufferLayout gbufferLayout = GBufferLayout::Wide;
+  // The scene's depth (--depth auto|reversed|standard; render/DepthMode.h, docs/depth.md).
+  DepthMode depth = DepthMode::Auto;
   // The sRGB encode of 8-bit outputs: a fit within 0.25/255 of the curve (default), or the
   // exact pow() (--srgb exact). docs/srgb.md has the error and the cost.
   bool exactSrgb = false;

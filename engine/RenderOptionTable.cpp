@@ -48,6 +48,8 @@ const std::vector<RenderOption> kTable = {
      [](const std::string& v, EngineOptions& o) { return parseVisMode(v, o.visMode); }},
     {"gbuffer", "wide or compact", "the G-buffer layout (docs/gbuffer.md)",
      [](const std::string& v, EngineOptions& o) { return parseGBufferLayout(v, o.gbufferLayout); }},
+    {"depth", "auto, reversed or standard", "the scene's depth: reversed-Z float depth where clip control exists (docs/depth.md)",
+     [](const std::string& v, EngineOptions& o) { return parseDepthMode(v, o.depth); }},
     {"srgb", "fast or exact", "the 8-bit output's sRGB encode (docs/srgb.md)",
      [](const std::string& v, EngineOptions& o) {
        if (v != "fast" && v != "exact") return false;

@@ -1,6 +1,6 @@
 # platform/: the only code that knows GL 4.2 core from GLES 3.0 / WebGL2.
 add_library(teardrop_platform STATIC
-  Api.cpp Capabilities.cpp Context.cpp ContextOptions.cpp GlfwContext.cpp ShaderSource.cpp
+  Api.cpp Capabilities.cpp ClipControl.cpp Context.cpp ContextOptions.cpp GlfwContext.cpp ShaderSource.cpp
   TextureFormat.cpp)
 target_include_directories(teardrop_platform PUBLIC ${CMAKE_SOURCE_DIR})
 # Staged third-party headers are SYSTEM: their warnings are not ours to fix.

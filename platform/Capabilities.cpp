@@ -104,6 +104,20 @@ void deriveFeatures(Capabilities& caps) {
     caps.textureS3tcSrgb = {false, "no sRGB S3TC extension"};
   }
 
+  // Clip control. Disabling ARB_clip_control (or EXT_clip_control) turns it off even where it
+  // is core, so the standard-depth fallback can be tested anywhere.
+  if (isDisabled(caps, "ARB_clip_control") || isDisabled(caps, "EXT_clip_control")) {
+    caps.clipControl = {false, "clip control disabled by option"};
+  } else if (core && (caps.versionMajor > 4 || (caps.versionMajor == 4 && caps.versionMinor >= 5))) {
+    caps.clipControl = {true, "core in OpenGL 4.5"};
+  } else if (core && caps.has("ARB_clip_control")) {
+    caps.clipControl = {true, "ARB_clip_control"};
+  } else if (!core && caps.has("EXT_clip_control")) {
+    caps.clipControl = {true, "EXT_clip_control"};
+  } else {
+    caps.clipControl = {false, core ? "ARB_clip_control missing (OpenGL before 4.5)" : "EXT_clip_control missing"};
+  }
+
   // RGBA32UI is colour-renderable in every GLES 3.0 context, so packed G-buffer data always
   // has a home; positions need float targets, else the 16-bit fallback.
   // Without even half floats, floats are stored as bits (floatBitsToUint).
@@ -202,6 +216,7 @@ const std::vector<FeatureEntry>& featureTable() {
       {"texture_s3tc", "BC1-3 textures", &C::textureS3tc, "yes", "no"},
       {"texture_s3tc_srgb", "sRGB BC1-3 textures", &C::textureS3tcSrgb, "yes", "no"},
       {"frame_error_checks", "gl errors checked every frame", &C::frameErrorChecks, "yes", "no"},
+      {"clip_control", "clip control", &C::clipControl, "yes", "no"},
   };
   return table;
 }
@@ -211,6 +226,7 @@ const std::vector<FormatEntry>& formatTable() {
   static const std::vector<FormatEntry> table = {
       {"output_color", "output", &F::outputColor},
       {"depth", "depth", &F::depth},
+      {"scene_depth", "scene depth", &F::sceneDepth},
       {"gbuffer_packed", "gbuffer packed", &F::gbufferPacked},
       {"gbuffer_position", "gbuffer position", &F::gbufferPosition},
   };

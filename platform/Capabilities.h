@@ -47,6 +47,9 @@ struct Capabilities {
   Feature textureFilterAnisotropic;
   Feature textureS3tc;      // BC1-3 (DXT1/3/5) compressed textures
   Feature textureS3tcSrgb;  // their sRGB variants
+  // glClipControl: clip-space depth in [0, 1] (reversed-Z's precision with a float depth
+  // buffer). Core in GL 4.5, ARB_clip_control before it, EXT_clip_control in GLES and WebGL2.
+  Feature clipControl;
   // Whether the renderer calls glGetError() after every frame. Natively it reads driver
   // state; in a browser it is a synchronous round trip to the GPU process that waits for
   // every queued command (at the city's scale, seconds per frame under SwiftShader). Where
@@ -57,7 +60,10 @@ struct Capabilities {
   // Formats chosen for render targets (deriveFeatures(), TextureFormat.h's table).
   struct Formats {
     TextureFormat outputColor = TextureFormat::RGBA8;
-    TextureFormat depth = TextureFormat::Depth24;
+    TextureFormat depth = TextureFormat::Depth24;  // the sun's shadow atlas
+    // The scene's depth buffers (the offscreen output's, the graph's scene.depth and
+    // gbuffer.depth): 32-bit float, the format reversed-Z needs, core in GLES 3.0.
+    TextureFormat sceneDepth = TextureFormat::Depth32F;
     TextureFormat gbufferPacked = TextureFormat::RGBA32UI;  // renderable in every GLES 3.0 context
     // RGBA32F; RGBA16F without float targets; RGBA32UI (float bits) without half floats either.
     TextureFormat gbufferPosition = TextureFormat::RGBA32F;

@@ -85,6 +85,9 @@ class Context {
   // Reads a float output as RGBA floats, top row first (false for 8-bit outputs).
   bool readOutputFloat(std::vector<float>& rgba) const;
   virtual bool hasFloatOutput() const { return false; }
+  // The output's depth buffer: 24-bit for a window or a canvas (what their default framebuffers
+  // hold), the offscreen output's own when headless (32-bit float).
+  virtual TextureFormat outputDepthFormat() const { return TextureFormat::Depth24; }
 
   // Moves the input events gathered since the last call (by pollEvents, or between frames in a
   // browser) to the end of `out`. Headless contexts have none.

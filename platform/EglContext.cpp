@@ -92,6 +92,7 @@ class EglContext final : public Context {
   }
 
   bool hasFloatOutput() const override { return output_->colorFormat() != TextureFormat::RGBA8; }
+  TextureFormat outputDepthFormat() const override { return OffscreenOutput::kDepthFormat; }
 
   int width() const override { return output_->width(); }
   int height() const override { return output_->height(); }

@@ -40,7 +40,7 @@ bool OffscreenOutput::allocate(int width, int height, TextureFormat colorFormat,
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
     glGenRenderbuffers(1, &depth_);
     glBindRenderbuffer(GL_RENDERBUFFER, depth_);
-    glRenderbufferStorage(GL_RENDERBUFFER, GLenum(formatInfo(TextureFormat::Depth24).internalFormat), width, height);
+    glRenderbufferStorage(GL_RENDERBUFFER, GLenum(formatInfo(kDepthFormat).internalFormat), width, height);
     glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
@@ -55,7 +55,7 @@ bool OffscreenOutput::allocate(int width, int height, TextureFormat colorFormat,
 
 std::vector<OwnedTarget> OffscreenOutput::targets() const {
   const uint64_t pixels = static_cast<uint64_t>(width_) * static_cast<uint64_t>(height_);
-  const TextureFormatInfo& depth = formatInfo(TextureFormat::Depth24);
+  const TextureFormatInfo& depth = formatInfo(kDepthFormat);
   return {{"output_color", formatName(format_), width_, height_, pixels * uint64_t(formatInfo(format_).bytes)},
           {"output_depth", depth.name, width_, height_, pixels * uint64_t(depth.bytes)}};
 }

@@ -6,8 +6,8 @@
 
 namespace td::platform {
 
-// The output image of a headless context: an FBO with an RGBA8 colour and a 24-bit depth
-// renderbuffer, both formats renderable in GL 4.2 core and GLES 3.0 alike.
+// The output image of a headless context: an FBO with an RGBA8 colour and a 32-bit float depth
+// renderbuffer (Capabilities::formats.sceneDepth), both renderable in GL 4.2 core and GLES 3.0.
 class OffscreenOutput {
  public:
   ~OffscreenOutput();
@@ -21,6 +21,8 @@ class OffscreenOutput {
   int width() const { return width_; }
   int height() const { return height_; }
   std::vector<OwnedTarget> targets() const;
+
+ static constexpr TextureFormat kDepthFormat = TextureFormat::Depth32F;
 
  private:
   void release();

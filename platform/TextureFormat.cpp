@@ -18,6 +18,9 @@ const TextureFormatInfo kFormats[] = {
     {TextureFormat::RGBA32UI, "RGBA32UI", GL_RGBA32UI, GL_RGBA_INTEGER, GL_UNSIGNED_INT, 16, false, N::Nothing},
     {TextureFormat::Depth24, "DEPTH_COMPONENT24", GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, 4,
      true, N::Nothing},
+    // Depth-renderable in every GLES 3.0 / WebGL2 context, as in GL 3.0+.
+    {TextureFormat::Depth32F, "DEPTH_COMPONENT32F", GL_DEPTH_COMPONENT32F, GL_DEPTH_COMPONENT, GL_FLOAT, 4, true,
+     N::Nothing},
 };
 }  // namespace
 

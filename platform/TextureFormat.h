@@ -8,7 +8,7 @@ struct Capabilities;
 // The formats the engine's render targets use. One table (TextureFormat.cpp) holds each one's
 // spec name, its GL/GLES/WebGL2 upload triple and size, and what the context must have for it
 // to be colour-renderable; renderers name formats by this enum, never by string.
-enum class TextureFormat { RGBA8, R8, R16F, RGBA16F, RGBA32F, RGBA32UI, Depth24 };
+enum class TextureFormat { RGBA8, R8, R16F, RGBA16F, RGBA32F, RGBA32UI, Depth24, Depth32F };
 
 struct TextureFormatInfo {
   TextureFormat format;

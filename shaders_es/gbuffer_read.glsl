@@ -9,6 +9,27 @@ uniform highp usampler2D td_gbufferPosition;
 uniform highp sampler2D td_gbufferPosition;
 #endif
 
+#ifdef TD_GBUFFER_COMPACT
+// A pixel's centre and its stored depth back to clip space (for the inverse view-projection).
+// Reversed depth (TD_DEPTH_REVERSED, DepthMode) is clip depth in [0, 1] as stored, near at 1
+// and the background cleared to 0; standard depth maps [0, 1] to [-1, 1], background at 1.
+vec4 td_clipFromDepth(ivec2 p, vec2 size, float depth) {
+#ifdef TD_DEPTH_REVERSED
+  float z = depth;
+#else
+  float z = depth * 2.0 - 1.0;
+#endif
+  return vec4((vec2(p) + 0.5) / size * 2.0 - 1.0, z, 1.0);
+}
+bool td_depthIsSurface(float depth) {
+#ifdef TD_DEPTH_REVERSED
+  return depth > 0.0;
+#else
+  return depth < 1.0;
+#endif
+}
+#endif
+
 struct TdGSample {
   uint model;
   float receivesShadows;  // 0 where the surface's object does not receive shadows
@@ -36,8 +57,7 @@ TdGSample td_readGBuffer(ivec2 p) {
   // Pixel centre and stored depth back to clip space, then through the inverse projection.
   vec2 size = vec2(textureSize(td_gbufferPacked, 0));
   float depth = texelFetch(td_gbufferDepth, p, 0).r;
-  vec4 clip = vec4((vec2(p) + 0.5) / size * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
-  vec4 world = td_inverseViewProjection * clip;
+  vec4 world = td_inverseViewProjection * td_clipFromDepth(p, size, depth);
   s.position = vec4(world.xyz / world.w, b.y);
 #elif defined(TD_GBUFFER_POSITION_BITS)
   s.position = uintBitsToFloat(texelFetch(td_gbufferPosition, p, 0));
@@ -50,14 +70,13 @@ TdGSample td_readGBuffer(ivec2 p) {
 // Only the position (world xyz, w >= 0: shininess) or, where no surface was drawn, w < 0: one
 // fetch where td_readGBuffer makes two, for passes that need nothing else (SSAO's samples).
 // The renderer clears the position target's w to -1; compact positions come from depth, whose
-// clear value 1 marks the background.
+// clear value (1, or 0 when reversed) marks the background.
 vec4 td_readPosition(ivec2 p) {
 #ifdef TD_GBUFFER_COMPACT
   vec2 size = vec2(textureSize(td_gbufferDepth, 0));
   float depth = texelFetch(td_gbufferDepth, p, 0).r;
-  vec4 clip = vec4((vec2(p) + 0.5) / size * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
-  vec4 world = td_inverseViewProjection * clip;
-  return vec4(world.xyz / world.w, depth < 1.0 ? 0.0 : -1.0);
+  vec4 world = td_inverseViewProjection * td_clipFromDepth(p, size, depth);
+  return vec4(world.xyz / world.w, td_depthIsSurface(depth) ? 0.0 : -1.0);
 #elif defined(TD_GBUFFER_POSITION_BITS)
   return uintBitsToFloat(texelFetch(td_gbufferPosition, p, 0));
 #else

@@ -50,6 +50,7 @@ gtest_discover_tests(teardrop_unit_tests DISCOVERY_TIMEOUT 60)
 add_executable(teardrop_gl_tests
   gl/GlTestSupport.cpp
   gl/DeferredTest.cpp
+  gl/DepthTest.cpp
   gl/FrameWorkTest.cpp
   gl/OcclusionTest.cpp
   gl/GoldenTest.cpp
@@ -110,14 +111,14 @@ endif()
 # first variable, which left these runs with every extension on.
 #   gles-nofloat: float colour targets off (RGBA16F positions);
 #   gles-fallbacks: float and half-float targets (RGBA32UI position bits), timer queries (CPU
-#   pass times) and S3TC (DDS decoded on the CPU) all off.
+#   pass times), S3TC (DDS decoded on the CPU) and clip control (standard depth) all off.
 gtest_discover_tests(teardrop_gl_tests TEST_PREFIX "gles-nofloat."
                      PROPERTIES ENVIRONMENT "TEARDROP_API=gles"
                      ENVIRONMENT_MODIFICATION "TEARDROP_DISABLE_EXTENSIONS=set:EXT_color_buffer_float"
                      LABELS "fallback" DISCOVERY_TIMEOUT 60)
 gtest_discover_tests(teardrop_gl_tests TEST_PREFIX "gles-fallbacks."
                      PROPERTIES ENVIRONMENT "TEARDROP_API=gles"
-                     ENVIRONMENT_MODIFICATION "TEARDROP_DISABLE_EXTENSIONS=set:EXT_color_buffer_float,EXT_color_buffer_half_float,EXT_disjoint_timer_query,EXT_texture_compression_s3tc,EXT_texture_compression_s3tc_srgb"
+                     ENVIRONMENT_MODIFICATION "TEARDROP_DISABLE_EXTENSIONS=set:EXT_color_buffer_float,EXT_color_buffer_half_float,EXT_disjoint_timer_query,EXT_texture_compression_s3tc,EXT_texture_compression_s3tc_srgb,EXT_clip_control"
                      LABELS "fallback" DISCOVERY_TIMEOUT 60)
 
 # The command-line renderer end to end (PNG vs golden, statistics JSON, bad input).

@@ -20,18 +20,19 @@
 namespace td::report {
 namespace {
 
-// The engine's depth modes: how clip space reaches the depth buffer and in what format. Today
-// one: GL's [-1, 1] clip depth into Capabilities::formats.depth (DEPTH_COMPONENT24),
-// glm::perspective, GL_LESS. A new mode (reversed-Z into a float buffer) is one more entry
-// naming what it sets in EngineOptions; the scenes and measures below stay as they are, and
-// the default becomes the entry matching EngineOptions{}.
+// The engine's depth modes (render/DepthMode.h): how clip space reaches the depth buffer. Both
+// write the headless output's 32-bit float depth (the frame's statistics name the format). The
+// default is the mode EngineOptions{}'s auto picks: reversed where the context has clip control.
 struct DepthMode {
   const char* name;
   const char* text;
   void (*apply)(EngineOptions&);
 };
 const DepthMode kDepthModes[] = {
-    {"gl24", "GL [-1, 1] clip depth, 24-bit buffer, GL_LESS", [](EngineOptions&) {}},
+    {"standard", "GL [-1, 1] clip depth, GL_LESS (glm::perspective)",
+     [](EngineOptions& o) { o.depth = td::DepthMode::Standard; }},
+    {"reversed", "[0, 1] clip depth through clip control, near at 1 and far at 0, GL_GREATER",
+     [](EngineOptions& o) { o.depth = td::DepthMode::Reversed; }},
 };
 
 constexpr double kFar = 2500;  // the farthest strip (2000, tilted) lies within it
@@ -242,10 +243,13 @@ bool measurePairs(const RunSettings& run, const DepthMode& mode, const Setup& se
   View view;
   job.build = [&](Engine& e, std::string&) {
     strips = buildStrips(e, setup, view);
-    depthFormat = platform::formatName(e.context()->capabilities().formats.depth);
     return true;
   };
   if (!renderJob(run, job, frames, res, error)) return false;
+  depthFormat = res.last.depth.format;
+  if (std::string(mode.name) != res.last.depth.mode)
+    return error = std::string("depth mode ") + mode.name + " ran as " + res.last.depth.mode + ": " + res.last.depth.reason,
+           false;
   const Image& img = res.picture;
   const int n = int(setup.distances.size());
   fixedGap.assign(size_t(n), {});
@@ -483,12 +487,25 @@ bool measureDepth(const RunSettings& run, Section& s, std::string& error) {
                {"depth_err_1000", at(c.r.errorMean, 1000)}};
     p.ms = frameMs(c.r.timed);
     s.points.push_back(p);
+    // The standard mode's rounding model (a step of 2^-24 near 1, a 24-bit buffer's or a float's
+    // in [0.5, 1)), beside the measured errors.
     if (c.mode == &kDepthModes[0] && c.exponent == shippedExponent) {
-      s.defaultLabel = label;
-      Curve::Series model{"24-bit rounding alone, " + ratioText(c.exponent), {}, {}};
+      Curve::Series model{"standard depth's rounding alone, " + ratioText(c.exponent), {}, {}};
       for (double d : distances)
         model.x.push_back(d), model.y.push_back(roundingModel(d, c.r.nearPlane, kFar));
       errorCurve.series.push_back(model);
+      char note[400];
+      std::snprintf(note, sizeof note,
+                    "At 1000 units the standard mode's rebuilt positions are off by %.3g units on average at the "
+                    "shipped placement, %.1f times its depth step's own rounding (%.3g): the rest is float32 "
+                    "arithmetic before and after the buffer (clip-space depth, rasterisation, reconstruction).",
+                    at(c.r.errorMean, 1000), at(c.r.errorMean, 1000) / roundingModel(1000, c.r.nearPlane, kFar),
+                    roundingModel(1000, c.r.nearPlane, kFar));
+      s.notes.push_back(note);
+    }
+    // The default: auto's choice where the context has clip control, as here (both APIs).
+    if (c.mode == &kDepthModes[1] && c.exponent == shippedExponent) {
+      s.defaultLabel = label;
       // Where the shipped placement starts to show the city's 1/16-unit details fighting.
       double firstFight = -1;
       for (int i = 0; i < n && firstFight < 0; ++i)
@@ -497,25 +514,14 @@ bool measureDepth(const RunSettings& run, Section& s, std::string& error) {
       char note[400];
       if (firstFight > 0)
         std::snprintf(note, sizeof note,
-                      "At the shipped near = far/%.0f (fitClipPlanes), planes 1/16 unit apart "
-                      "z-fight on 1%% or more of their pixels from %.0f units on (far %.0f): "
-                      "fitClipPlanes' comment (BuiltinScenes.h) that 24-bit depth keeps this ratio "
-                      "artefact-free holds for such details only nearer than that.",
+                      "With reversed depth at the shipped near = far/%.0f (fitClipPlanes), planes 1/16 unit "
+                      "apart z-fight on 1%% or more of their pixels from %.0f units on (far %.0f).",
                       shippedRatio, firstFight, kFar);
       else
         std::snprintf(note, sizeof note,
-                      "At the shipped near = far/%.0f (fitClipPlanes), planes 1/16 unit apart "
-                      "z-fight on less than 1%% of their pixels at every distance measured.",
+                      "With reversed depth at the shipped near = far/%.0f (fitClipPlanes), planes 1/16 unit "
+                      "apart z-fight on less than 1%% of their pixels at every distance measured.",
                       shippedRatio);
-      s.notes.push_back(note);
-      std::snprintf(note, sizeof note,
-                    "At 1000 units the shipped placement's rebuilt positions are off by %.3g units "
-                    "on average, %.1f times the 24-bit step's own rounding (%.3g): the rest is "
-                    "float32 arithmetic before and after the buffer (clip-space depth, "
-                    "rasterisation, reconstruction), not measured apart.",
-                    at(c.r.errorMean, 1000),
-                    at(c.r.errorMean, 1000) / roundingModel(1000, c.r.nearPlane, kFar),
-                    roundingModel(1000, c.r.nearPlane, kFar));
       s.notes.push_back(note);
     }
   }

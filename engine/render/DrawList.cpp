@@ -29,7 +29,7 @@ void DrawList::build(const std::vector<DrawSource>& sources, const DrawView& vie
   shapes.clear();
   chunks.clear();
   runs.clear();
-  const Frustum frustum(view.viewProjection);
+  const Frustum frustum(view.viewProjection, view.zeroToOneDepth);
   const glm::vec3 eye = view.eye;
   // Squared distance from the eye to a box (0 inside): the drawing order.
   auto distance2 = [&](const Bounds& b) {

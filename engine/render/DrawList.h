@@ -45,6 +45,7 @@ struct DrawSource {
 // The frame as the list needs it.
 struct DrawView {
   glm::mat4 viewProjection{1.0f};
+  bool zeroToOneDepth = false;  // its clip depth is [0, 1] (reversed depth: Frustum)
   glm::vec3 eye{0.0f};
   float nearPlane = 0.1f, farPlane = 100.0f;
   const GpuLight* lights = nullptr;  // the frame block's lights

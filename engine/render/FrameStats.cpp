@@ -32,6 +32,8 @@ std::string RunStats::toJson() const {
   j.field("draw_calls", f.drawCalls).field("triangles", f.triangles);
   j.field("objects_drawn", f.objectsDrawn);
   j.field("chunks_drawn", f.chunksDrawn).field("chunks_culled", f.chunksCulled);
+  j.key("depth").beginObject().field("mode", f.depth.mode).field("format", f.depth.format);
+  j.field("reason", f.depth.reason).endObject();
   j.key("occlusion").beginObject().field("active", f.occlusion.active);
   j.field("chunks_hidden", f.occlusion.chunksHidden).field("queries", f.occlusion.queries);
   j.field("boxes", f.occlusion.boxes).field("results", f.occlusion.results);

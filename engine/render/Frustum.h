@@ -6,16 +6,18 @@
 namespace td {
 
 // The six planes of a view-projection's clip volume (Gribb & Hartmann: rows of the matrix
-// added and subtracted), each as (normal, d) with inside = dot(n, p) + d >= 0.
+// added and subtracted), each as (normal, d) with inside = dot(n, p) + d >= 0. Clip depth is
+// GL's -w <= z <= w, or 0 <= z <= w with `zeroToOneDepth` (clip control: reversed depth,
+// DepthMode), whose far plane z >= 0 the standard rows would miss.
 struct Frustum {
   glm::vec4 planes[6];
-  explicit Frustum(const glm::mat4& viewProjection) {
+  explicit Frustum(const glm::mat4& viewProjection, bool zeroToOneDepth = false) {
     const glm::mat4 m = glm::transpose(viewProjection);  // rows of viewProjection
     planes[0] = m[3] + m[0];
     planes[1] = m[3] - m[0];
     planes[2] = m[3] + m[1];
     planes[3] = m[3] - m[1];
-    planes[4] = m[3] + m[2];
+    planes[4] = zeroToOneDepth ? m[2] : m[3] + m[2];
     planes[5] = m[3] - m[2];
   }
   // Conservative: false only when the box is wholly outside one plane. Empty or non-finite

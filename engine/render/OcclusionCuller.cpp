@@ -81,14 +81,14 @@ void OcclusionCuller::queueBox(Slot& s, const Bounds& box) {
   if (!s.pending) boxes_.push_back({&s, box});
 }
 
-int OcclusionCuller::drawBoxes(const Shader& program, unsigned vao) {
+int OcclusionCuller::drawBoxes(const Shader& program, unsigned vao, bool reversedDepth) {
   if (boxes_.empty()) return 0;
   glUseProgram(program.program());
   glBindVertexArray(vao);
   glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
   glDepthMask(GL_FALSE);
   glDisable(GL_CULL_FACE);  // a box seen from inside or clipped still shows its far faces
-  glDepthFunc(GL_LEQUAL);   // a box flush with the surface in front of it counts as visible
+  glDepthFunc(reversedDepth ? GL_GEQUAL : GL_LEQUAL);  // a box flush with the surface in front of it counts as visible
   const GLint minLocation = program.uniform("td_boxMin"), maxLocation = program.uniform("td_boxMax");
   for (const Box& b : boxes_) {
     // Grown a little so that rounding never hides a box that touches a visible surface.
@@ -104,7 +104,7 @@ int OcclusionCuller::drawBoxes(const Shader& program, unsigned vao) {
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   glDepthMask(GL_TRUE);
   glEnable(GL_CULL_FACE);
-  glDepthFunc(GL_LESS);
+  glDepthFunc(reversedDepth ? GL_GREATER : GL_LESS);
   glBindVertexArray(0);
   glUseProgram(0);
   return int(boxes_.size());

@@ -49,7 +49,8 @@ class OcclusionCuller final : public ChunkOcclusion {
   // Tests the queued boxes against the current depth buffer with `program`
   // (occlusion_box: td_boxMin/td_boxMax uniforms, 36 vertices from gl_VertexID, drawn with
   // `vao` bound). Restores colour/depth writes, culling and depth function.
-  int drawBoxes(const Shader& program, unsigned vao);
+  // `reversedDepth`: the frame's depth is reversed (DepthMode), nearer is greater.
+  int drawBoxes(const Shader& program, unsigned vao, bool reversedDepth);
   // Drops the state of meshes not drawn for a while (their queries are deleted).
   void endFrame();
   static constexpr uint64_t kForgetAfterFrames = 300;

@@ -21,6 +21,7 @@
 #include "passes/RenderPaths.h"
 #include "passes/ScenePasses.h"
 #include "core/Log.h"
+#include "platform/ClipControl.h"
 #include "platform/gl.h"
 #include "scene/Camera.h"
 #include "scene/Light.h"
@@ -77,7 +78,7 @@ void SceneRenderer::clearTo(Scene& scene, const RenderTarget& target) {
   glViewport(0, 0, target.width, target.height);
   glDepthMask(GL_TRUE);
   glClearColor(c.r, c.g, c.b, 1.0f);
-  glClearDepthf(1.0f);
+  glClearDepthf(frameReversed_ ? 0.0f : 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 }
 
@@ -114,6 +115,10 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
   }
   stats.path = renderPathName(path_);
   const bool drawable = hasDrawable(scene);
+  frameReversed_ = depthReversed(depth_, caps_, stats.depth.reason);
+  stats.depth.mode = frameReversed_ ? "reversed" : "standard";
+  // The depth buffer the scene's passes test against: the output's when forward draws straight
+  // into it, else the graph's (scene.depth, gbuffer.depth).
   // The frame's camera, lights and sun shadows, decided before any pass is set up: the sun
   // shadow's pass and atlas exist only when a light casts onto what the view shows.
   const bool sized = target.width > 0 && target.height > 0;
@@ -152,6 +157,8 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
   }
   if (frameLinear_) sceneInto = sceneColor = frame.createTexture("scene.color", {platform::TextureFormat::RGBA16F});
   SceneDrawing& drawing = *this;
+  stats.depth.format = platform::formatName(
+      drawable && (path_ != RenderPath::Forward || sceneInto != output) ? caps_.formats.sceneDepth : target.depthFormat);
   if (!drawable) {
     // Nothing to draw (an empty scene, one still loading its model): the frame is a clear.
     // No G-buffer, no AO, no targets: they exist only while there is something to shade.
@@ -280,6 +287,8 @@ bool SceneRenderer::checkGlErrors(std::string& error) {
 }
 
 std::vector<std::string> SceneRenderer::gbufferDefines() const {
+  // Compact positions come back from depth, which reversed depth stores as near / distance.
+  if (layout_ == GBufferLayout::Compact && frameReversed_) return {"TD_GBUFFER_COMPACT", "TD_DEPTH_REVERSED"};
   if (layout_ == GBufferLayout::Compact) return {"TD_GBUFFER_COMPACT"};
   if (caps_.formats.gbufferPosition == platform::TextureFormat::RGBA32UI) return {"TD_GBUFFER_POSITION_BITS"};
   return {};
@@ -335,7 +344,7 @@ void SceneRenderer::prepareFrame(Scene& scene, const RenderTarget& target, Frame
   camera->setAspectFromSize(target.width, target.height);
   GpuFrameBlock& block = frameBlock_;
   block.view = camera->viewMatrix();
-  block.projection = camera->projectionMatrix();
+  block.projection = camera->projectionMatrix(frameReversed_);
   block.viewProjection = block.projection * block.view;
   block.inverseViewProjection = glm::inverse(block.viewProjection);
   block.cameraPosition = glm::vec4(camera->owner().transform().worldPosition(), 1.0f);
@@ -344,7 +353,7 @@ void SceneRenderer::prepareFrame(Scene& scene, const RenderTarget& target, Frame
   sceneLights.clear();
   for (Light* l : scene.lights()) sceneLights.push_back(toGpu(*l));
   FrameLightChoice& chosen = frameLightChoice_;
-  chooseFrameLights(sceneLights, Frustum(block.viewProjection), lightRangeCulling_, chosen);
+  chooseFrameLights(sceneLights, Frustum(block.viewProjection, frameReversed_), lightRangeCulling_, chosen);
   // The sun whose shadow is drawn goes first: the shaders shadow light 0.
   std::string shadowReason;
   int sun = -1;
@@ -387,7 +396,7 @@ void SceneRenderer::prepareFrame(Scene& scene, const RenderTarget& target, Frame
   sunShadows_ = false;
   if (sun >= 0) {
     std::string none;
-    sunShadows_ = sun_.prepare(scene, memory_, *camera, shadows_, caps_.limits.maxTextureSize, block, none);
+    sunShadows_ = sun_.prepare(scene, memory_, *camera, shadows_, caps_.limits.maxTextureSize, frameReversed_, block, none);
     if (!sunShadows_) shadowReason = none;
     else if (shadows_.mode == ShadowMode::Auto && shadows_.casterBudget > 0)
       sunShadows_ = shadowBudgetFits(sun_.casterTriangles(), shadows_.casterBudget, shadowReason);
@@ -440,7 +449,14 @@ bool SceneRenderer::drawMeshes(Scene& scene, const RenderTarget& target, FrameSt
   glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
   glViewport(0, 0, target.width, target.height);
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
+  // Reversed depth: clip depth in [0, 1] for these draws (restored below), the far plane at 0,
+  // nearer is greater.
+  if (frameReversed_ && !platform::setClipDepthZeroToOne(caps_, true)) {
+    error = "the context refused clip control, which it reported (" + caps_.clipControl.reason + ")";
+    return false;
+  }
+  glDepthFunc(frameReversed_ ? GL_GREATER : GL_LESS);
+  const float farDepth = frameReversed_ ? 0.0f : 1.0f;
   glDepthMask(GL_TRUE);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
@@ -454,7 +470,7 @@ bool SceneRenderer::drawMeshes(Scene& scene, const RenderTarget& target, FrameSt
     const GLuint zeros[4] = {0, 0, 0, 0};
     // Positions' w (shininess, >= 0 on surfaces) is -1 where nothing is drawn: SSAO tells the
     // background from the position alone (td_readPosition).
-    const GLfloat noPosition[4] = {0, 0, 0, -1.0f}, far = 1.0f;
+    const GLfloat noPosition[4] = {0, 0, 0, -1.0f};
     const GLuint noPositionBits[4] = {0, 0, 0, 0xbf800000u};  // -1.0f as bits
     glClearBufferuiv(GL_COLOR, 0, zeros);
     if (layout_ == GBufferLayout::Compact) {
@@ -463,15 +479,23 @@ bool SceneRenderer::drawMeshes(Scene& scene, const RenderTarget& target, FrameSt
     } else {
       glClearBufferfv(GL_COLOR, 1, noPosition);
     }
-    glClearBufferfv(GL_DEPTH, 0, &far);
+    glClearBufferfv(GL_DEPTH, 0, &farDepth);
   } else {
     const glm::vec3 c = linearOutput_ || frameLinear_ ? bg
                         : frameDisplayLinear_           ? displayLight(bg, output_)
                                                         : outputTransform(bg, output_);
     glClearColor(c.r, c.g, c.b, 1.0f);
-    glClearDepthf(1.0f);
+    glClearDepthf(farDepth);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }
+  // Whatever happens below, the passes after this one see GL's default clip depth again.
+  struct ClipDepthRestore {
+    const platform::Capabilities& caps;
+    bool on;
+    ~ClipDepthRestore() {
+      if (on) platform::setClipDepthZeroToOne(caps, false);
+    }
+  } restoreClipDepth{caps_, frameReversed_};
 
   Camera* camera = scene.currentCamera();
   if (!camera) return true;
@@ -492,6 +516,7 @@ bool SceneRenderer::drawMeshes(Scene& scene, const RenderTarget& target, FrameSt
   });
   DrawView view;
   view.viewProjection = block.viewProjection;
+  view.zeroToOneDepth = frameReversed_;
   view.eye = glm::vec3(block.cameraPosition);
   view.nearPlane = camera->nearPlane();
   view.farPlane = camera->farPlane();
@@ -559,7 +584,7 @@ bool SceneRenderer::drawMeshes(Scene& scene, const RenderTarget& target, FrameSt
     Shader* box = shaders_.get("occlusion_box", {}, error);
     if (!box) return false;
     if (!emptyVao_) glGenVertexArrays(1, &emptyVao_);
-    stats.occlusion.boxes = occlusionCuller_->drawBoxes(*box, emptyVao_);
+    stats.occlusion.boxes = occlusionCuller_->drawBoxes(*box, emptyVao_, frameReversed_);
     stats.drawCalls += stats.occlusion.boxes;
     stats.occlusion.queries = occlusionCuller_->queriesIssued();
     occlusionCuller_->endFrame();

@@ -5,6 +5,7 @@
 #include <string>
 #include <tuple>
 
+#include "DepthMode.h"
 #include "DrawList.h"
 #include "FrameLights.h"
 #include "FrameStats.h"
@@ -55,6 +56,7 @@ class SceneRenderer final : private SceneDrawing {
   void setVisMode(VisMode v) { vis_ = v; }
   void setSsao(const SsaoSettings& s) { ssao_ = s; }
   void setGBufferLayout(GBufferLayout l) { layout_ = l; }
+  void setDepth(DepthMode m) { depth_ = m; }
   void setExactSrgb(bool on) { exactSrgb_ = on; }
   // Exposure, tone map, the linear scene colour and post anti-aliasing (OutputSettings).
   void setOutput(const OutputSettings& o) { output_ = o; }
@@ -124,6 +126,8 @@ class SceneRenderer final : private SceneDrawing {
   VisMode vis_ = VisMode::Lit;
   SsaoSettings ssao_;
   GBufferLayout layout_ = GBufferLayout::Wide;
+  DepthMode depth_ = DepthMode::Auto;
+  bool frameReversed_ = false;  // this frame's depth is reversed (depth_, the context)
   std::unique_ptr<SsaoKernelBuffer> ssaoKernel_;
   std::shared_ptr<Material> defaultMaterial_;
   // (material, its revision, program) pairs already validated.

@@ -32,8 +32,8 @@ void forEachCaster(Scene& scene, F&& f) {
 }  // namespace
 
 bool SunShadows::prepare(Scene& scene, GpuMemory& memory, const Camera& camera,
-                         const ShadowSettings& settings, int maxTextureSize, GpuFrameBlock& block,
-                         std::string& reason) {
+                         const ShadowSettings& settings, int maxTextureSize, bool reversedDepth,
+                         GpuFrameBlock& block, std::string& reason) {
   draws_.clear();
   casterTriangles_ = 0;
   settings_ = settings;
@@ -52,7 +52,7 @@ bool SunShadows::prepare(Scene& scene, GpuMemory& memory, const Camera& camera,
   view.aspect = camera.aspect();
   view.nearPlane = camera.nearPlane();
   view.farPlane = camera.farPlane();
-  const Frustum inView(block.viewProjection);
+  const Frustum inView(block.viewProjection, reversedDepth);
   Bounds casters;
   ReceiverDepths receivers;
   bool anyReceiver = false;

@@ -20,9 +20,10 @@ class SunShadows {
  public:
   // Fits the cascades to `camera` for `block.lights[0]`, collects the casters they reach and
   // fills the block's shadow fields. False, with `reason`, when no caster reaches a cascade
-  // (the frame then has no shadow pass). `maxTextureSize` bounds the atlas.
+  // (the frame then has no shadow pass). `maxTextureSize` bounds the atlas; `reversedDepth`: the
+  // block's view-projection has [0, 1] clip depth (DepthMode).
   bool prepare(Scene& scene, GpuMemory& memory, const Camera& camera, const ShadowSettings& settings,
-               int maxTextureSize, GpuFrameBlock& block, std::string& reason);
+               int maxTextureSize, bool reversedDepth, GpuFrameBlock& block, std::string& reason);
   // Draws the casters into the atlas bound as `framebuffer`'s depth (depth only).
   bool draw(ShaderLibrary& shaders, unsigned framebuffer, FrameStats& stats, std::string& error);
 

@@ -19,8 +19,13 @@ void Camera::setAspectFromSize(int width, int height) {
   if (width > 0 && height > 0) aspect_ = float(width) / float(height);
 }
 
-glm::mat4 Camera::projectionMatrix() const {
+glm::mat4 Camera::projectionMatrix() const { return projectionMatrix(false); }
+
+glm::mat4 Camera::projectionMatrix(bool reversedDepth) const {
   const float fov = std::clamp(fovDegrees_, 1e-3f, 179.0f);
+  // Reversed: the [0, 1] projection with near and far swapped, so depth = near / distance
+  // scaled to reach 0 at the far plane.
+  if (reversedDepth) return glm::perspectiveRH_ZO(glm::radians(fov), aspect_, far_, near_);
   return glm::perspective(glm::radians(fov), aspect_, near_, far_);
 }
 

@@ -28,7 +28,11 @@ class Camera final : public Component {
   std::optional<RenderPath> renderPath;
   std::optional<VisMode> visMode;
 
+  // GL's standard projection: clip depth in [-1, 1], the near plane at -1.
   glm::mat4 projectionMatrix() const;
+  // With `reversedDepth`: clip depth in [0, 1] (clip control), the near plane at 1 and the far
+  // plane at 0 (DepthMode). x and y are those of the standard projection.
+  glm::mat4 projectionMatrix(bool reversedDepth) const;
   glm::mat4 viewMatrix() const;  // inverse of the owner's world matrix (without scale)
 
  private:

@@ -74,6 +74,11 @@ for (const renderer of ["forward", "deferred", "ssao"]) {
                 "a download progress event reached 100%");
       const stats = await page.evaluate(() => window.teardropDemo.stats());
       assert.equal(stats.path, renderer);
+      // Headless Chromium's WebGL2 has EXT_clip_control: reversed depth, into the canvas's own
+      // 24-bit depth when forward draws straight into it, else the graph's float depth.
+      assert.equal(stats.depth.mode, "reversed", JSON.stringify(stats.depth));
+      assert.equal(stats.depth.format, renderer === "forward" ? "DEPTH_COMPONENT24" : "DEPTH_COMPONENT32F",
+                   JSON.stringify(stats.depth));
       assert.ok(stats.triangles > 0 && stats.chunks_drawn > 0, JSON.stringify(stats));
       assert.ok(Array.isArray(stats.camera.position), "stats() reports the camera");
       const actual = await heldCapture(page);

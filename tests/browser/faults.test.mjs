@@ -254,9 +254,9 @@ test("create() options are the engine's render settings, checked by the engine",
         try {
           const v = await window.makeViewer({ scene: "primitives", ...options });
           await v.capture();
-          const passes = v.stats().passes, effects = v.stats().effects;
+          const passes = v.stats().passes, effects = v.stats().effects, depth = v.stats().depth;
           v.destroy();
-          return { passes, effects };
+          return { passes, effects, depth };
         } catch (e) {
           return { error: e.message };
         }
@@ -268,6 +268,7 @@ test("create() options are the engine's render settings, checked by the engine",
         typo: await attempt({ shadowz: "on" }),
         badValue: await attempt({ toneMap: "filmic" }),
         badNumber: await attempt({ fxaaThreshold: 2 }),
+        standardDepth: await attempt({ depth: "standard" }),
       };
     }).catch((e) => assert.fail(e.message + "\n" + logs.slice(-20).join("\n")));
     assert.deepEqual(result.aaOff.passes, ["forward"], JSON.stringify(result.aaOff));
@@ -277,6 +278,9 @@ test("create() options are the engine's render settings, checked by the engine",
     assert.match(result.typo.error, /unknown option --shadowz/);
     assert.match(result.badValue.error, /--tone-map filmic: expected none, neutral or aces/);
     assert.match(result.badNumber.error, /--fxaa-threshold 2: expected a number from 0 to 1/);
+    assert.equal(result.aaOff.depth.mode, "reversed", JSON.stringify(result.aaOff.depth));
+    assert.deepEqual(result.standardDepth.depth,
+                     { mode: "standard", format: "DEPTH_COMPONENT24", reason: "standard (the setting)" });
   } finally {
     await page.close();
   }

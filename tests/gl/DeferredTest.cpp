@@ -104,7 +104,7 @@ TEST(Deferred, GBufferFormatsFollowTheCapabilities) {
   std::map<std::string, std::string> formats;
   for (const auto& t : f.renderTargets) formats[t.name] = t.format;
   EXPECT_EQ(formats["gbuffer.packed"], "RGBA32UI");
-  EXPECT_EQ(formats["gbuffer.depth"], "DEPTH_COMPONENT24");
+  EXPECT_EQ(formats["gbuffer.depth"], "DEPTH_COMPONENT32F");  // Capabilities::formats.sceneDepth
   const bool floatDisabled = test::disabledUnderTest("EXT_color_buffer_float");
   const bool halfDisabled = floatDisabled && test::disabledUnderTest("EXT_color_buffer_half_float");
   // GL core and GLES with float targets: RGBA32F; without them the RGBA16F fallback; without

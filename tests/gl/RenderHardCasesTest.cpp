@@ -199,7 +199,7 @@ TEST(EngineLoop, PostAaAddsItsTargetsAndPrograms) {
     if (t.name == "scene.depth") depthFormat = t.format;
   }
   EXPECT_EQ(pictureFormat, halfFloats ? "RGBA16F" : "RGBA8");
-  EXPECT_EQ(depthFormat, "DEPTH_COMPONENT24");
+  EXPECT_EQ(depthFormat, "DEPTH_COMPONENT32F");
   const std::string out = halfFloats ? "+TD_OUTPUT_DISPLAY_LINEAR" : "";
   const std::string lights = "+TD_LIGHT_COUNT=3+TD_LIGHT_POINT_MASK=1+TD_LIGHT_SPECULAR_MASK=3+TD_LIGHTS_IN_ORDER";
   std::vector<std::string> programs{"basic" + out, "basic+TD_DIFFUSE_MAP" + out,

@@ -1,5 +1,7 @@
 #include <cmath>
 
+#include <cstring>
+
 #include <gtest/gtest.h>
 
 #include "scene/Camera.h"
@@ -29,6 +31,35 @@ TEST(Camera, AspectFollowsTargetAndIgnoresEmptyTargets) {
   const glm::mat4 p = c->projectionMatrix();
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) EXPECT_TRUE(std::isfinite(p[i][j]));
+}
+
+// Reversed depth: the near plane at clip depth 1, the far plane at 0, x and y as standard; and
+// its float precision: two surfaces 10^-4 of 2000 units apart stay apart in a 32-bit float,
+// where the standard mapping's window depths round to the same float.
+TEST(Camera, ReversedProjectionPutsNearAtOneAndFarAtZero) {
+  GameObject o;
+  Camera* c = o.addComponent<Camera>();
+  c->setClipPlanes(0.05f, 5000.0f);
+  const glm::mat4 r = c->projectionMatrix(true), p = c->projectionMatrix(false);
+  const glm::vec4 n = r * glm::vec4(0, 0, -0.05f, 1), f = r * glm::vec4(0, 0, -5000.0f, 1);
+  EXPECT_NEAR(n.z / n.w, 1.0f, 1e-6f);
+  EXPECT_NEAR(f.z / f.w, 0.0f, 1e-6f);
+  const glm::vec4 a = r * glm::vec4(3, -2, -7, 1), b = p * glm::vec4(3, -2, -7, 1);
+  EXPECT_NEAR(a.x / a.w, b.x / b.w, 1e-6f);
+  EXPECT_NEAR(a.y / a.w, b.y / b.w, 1e-6f);
+  auto windowDepth = [](const glm::mat4& m, float distance, bool reversed) {
+    const glm::vec4 q = m * glm::vec4(0, 0, -distance, 1);
+    return reversed ? q.z / q.w : 0.5f * (q.z / q.w) + 0.5f;
+  };
+  // Floats between the two depths (the bits of positive floats order as the floats do).
+  auto ulps = [](float x, float y) {
+    int32_t a = 0, b = 0;
+    std::memcpy(&a, &x, 4);
+    std::memcpy(&b, &y, 4);
+    return std::abs(int64_t(a) - int64_t(b));
+  };
+  EXPECT_GE(ulps(windowDepth(r, 2000.0f, true), windowDepth(r, 2000.2f, true)), 100);
+  EXPECT_LE(ulps(windowDepth(p, 2000.0f, false), windowDepth(p, 2000.2f, false)), 2);
 }
 
 // Points on the near and far planes map to NDC depth -1 and +1.

@@ -111,6 +111,25 @@ TEST(DrawList, ChunksOutsideTheFrustumAreCulledAndCounted) {
   EXPECT_EQ(list.runs[0].indexCount, 6u);
 }
 
+// Reversed depth's clip depth is [0, 1]: its far plane is z >= 0, which GL's -w <= z rows would
+// miss (with the reversed projection they put the far plane at infinity).
+TEST(DrawList, TheFarPlaneCullsWithReversedDepthToo) {
+  PackedMesh mesh;
+  mesh.shapes.push_back(shapeOf({{0, 0, -5}, {0, 0, -150}}));  // before and beyond the far plane (100)
+  DrawView v = view();
+  v.viewProjection = glm::perspectiveRH_ZO(glm::radians(90.0f), 1.0f, 100.0f, 0.1f);  // far and near swapped
+  v.zeroToOneDepth = true;
+  DrawList list;
+  FrameStats stats;
+  list.build({source(mesh)}, v, nullptr, stats);
+  EXPECT_EQ(stats.chunksDrawn, 1);
+  EXPECT_EQ(stats.chunksCulled, 1);
+  v.zeroToOneDepth = false;  // read as [-1, 1]: the far chunk is kept
+  FrameStats loose;
+  list.build({source(mesh)}, v, nullptr, loose);
+  EXPECT_EQ(loose.chunksDrawn, 2);
+}
+
 TEST(DrawList, ShapesAndChunksGoNearToFar) {
   PackedMesh far, near;
   far.shapes.push_back(shapeOf({{0, 0, -30}, {0, 0, -20}}));

@@ -138,6 +138,42 @@ TEST(Capabilities, FloatTargetsAreCoreOnDesktopAndAnExtensionOnEs) {
   EXPECT_TRUE(web.gpuTimerQuery.available);
 }
 
+// Clip control (reversed depth): core from GL 4.5, ARB_clip_control before it, EXT_clip_control
+// on GLES and WebGL2; disabling either name turns it off, core or not.
+TEST(Capabilities, ClipControlIsCoreInGl45AndAnExtensionElsewhere) {
+  Capabilities gl;
+  gl.api = Api::GL;
+  gl.versionMajor = 4, gl.versionMinor = 5;
+  deriveFeatures(gl);
+  EXPECT_TRUE(gl.clipControl.available);
+  EXPECT_EQ(gl.formats.sceneDepth, TextureFormat::Depth32F);
+  gl.versionMinor = 2;
+  deriveFeatures(gl);
+  EXPECT_FALSE(gl.clipControl.available);
+  gl.extensions = {"ARB_clip_control"};
+  deriveFeatures(gl);
+  EXPECT_TRUE(gl.clipControl.available);
+  gl.versionMinor = 6;
+  gl.disabledExtensions = {"ARB_clip_control"};
+  deriveFeatures(gl);
+  EXPECT_FALSE(gl.clipControl.available);
+  EXPECT_EQ(gl.clipControl.reason, "clip control disabled by option");
+
+  Capabilities es;
+  es.api = Api::GLES;
+  deriveFeatures(es);
+  EXPECT_FALSE(es.clipControl.available);
+  EXPECT_EQ(es.clipControl.reason, "EXT_clip_control missing");
+  es.extensions = {"EXT_clip_control"};
+  deriveFeatures(es);
+  EXPECT_TRUE(es.clipControl.available);
+  Capabilities web;
+  web.api = Api::WebGL2;
+  web.extensions = {"EXT_clip_control"};
+  deriveFeatures(web);
+  EXPECT_TRUE(web.clipControl.available);
+}
+
 // Disabling an extension forces its fallback even where the feature is core.
 TEST(Capabilities, DisablingColorBufferFloatForcesTheFallbackEverywhere) {
   Capabilities gl;
@@ -192,7 +228,7 @@ TEST(Capabilities, TheLogAndTheJsonListEveryEntryOfTheTables) {
     EXPECT_EQ(v.get("formats").get(f.key).asString(), formatName(c.formats.*f.format)) << f.key;
     EXPECT_NE(log.find(std::string(f.label) + " " + formatName(c.formats.*f.format)), std::string::npos) << f.label;
   }
-  EXPECT_EQ(featureTable().size(), 8u);  // a Feature member added to Capabilities must be added to the table
+  EXPECT_EQ(featureTable().size(), 9u);  // a Feature member added to Capabilities must be added to the table
 }
 
 // One table of render-target formats: every format has its own row and name, and the fallback
@@ -200,14 +236,17 @@ TEST(Capabilities, TheLogAndTheJsonListEveryEntryOfTheTables) {
 TEST(TextureFormats, EveryFormatHasItsRowAndTheFallbacksFollowTheContext) {
   std::set<std::string> names;
   for (TextureFormat f : {TextureFormat::RGBA8, TextureFormat::R8, TextureFormat::R16F, TextureFormat::RGBA16F,
-                          TextureFormat::RGBA32F, TextureFormat::RGBA32UI, TextureFormat::Depth24}) {
+                          TextureFormat::RGBA32F, TextureFormat::RGBA32UI, TextureFormat::Depth24,
+                          TextureFormat::Depth32F}) {
     EXPECT_EQ(formatInfo(f).format, f) << formatName(f);
     EXPECT_GT(formatInfo(f).bytes, 0) << formatName(f);
     names.insert(formatName(f));
   }
-  EXPECT_EQ(names.size(), 7u);
+  EXPECT_EQ(names.size(), 8u);
   EXPECT_STREQ(formatName(TextureFormat::Depth24), "DEPTH_COMPONENT24");
   EXPECT_TRUE(formatInfo(TextureFormat::Depth24).depth);
+  EXPECT_STREQ(formatName(TextureFormat::Depth32F), "DEPTH_COMPONENT32F");
+  EXPECT_TRUE(formatInfo(TextureFormat::Depth32F).depth);
   Capabilities none;  // GLES without float or half-float targets
   none.api = Api::GLES;
   deriveFeatures(none);

@@ -75,7 +75,7 @@ RenderGraph::Resource addAoPasses(FrameGraph& frame, const FrameSetup& setup, co
 
 void addForwardPath(FrameGraph& frame, const FrameSetup& setup, RenderGraph::Resource color) {
   // Into a target of the graph (a post effect follows): a depth buffer of its own.
-  const auto depth = color == frame.output() ? -1 : frame.createTexture("scene.depth", {setup.caps.formats.depth});
+  const auto depth = color == frame.output() ? -1 : frame.createTexture("scene.depth", {setup.caps.formats.sceneDepth});
   frame.add(std::make_unique<ForwardPass>(setup.drawing, color, depth, setup.shadowMap));
 }
 
@@ -83,7 +83,7 @@ void addDeferredPath(FrameGraph& frame, const FrameSetup& setup, RenderGraph::Re
   // G-buffer formats come from the capabilities (RGBA32F positions, or the fallbacks).
   const bool compact = setup.layout == GBufferLayout::Compact;
   const auto packed = frame.createTexture("gbuffer.packed", {setup.caps.formats.gbufferPacked});
-  const auto depth = frame.createTexture("gbuffer.depth", {setup.caps.formats.depth});
+  const auto depth = frame.createTexture("gbuffer.depth", {setup.caps.formats.sceneDepth});
   // Compact: depth stands in for the position target in every read below.
   const auto position = compact ? -1 : frame.createTexture("gbuffer.position", {setup.caps.formats.gbufferPosition});
   frame.add(std::make_unique<GBufferPass>(setup.drawing, packed, position, depth));

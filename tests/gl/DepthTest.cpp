@@ -1,0 +1,162 @@
+// The scene's depth (render/DepthMode.h, docs/depth.md): reversed-Z float depth where the
+// context has clip control, GL's standard depth where it has not or where asked, both through
+// every path that tests or reads depth.
+#include <glm/gtc/quaternion.hpp>
+
+#include "GlTestSupport.h"
+#include "assets/Primitives.h"
+#include "builders/BuiltinScenes.h"
+#include "render/CapabilitiesJson.h"
+#include "render/Material.h"
+#include "scene/Camera.h"
+#include "scene/Mesh.h"
+#include "scene/MeshRenderer.h"
+
+namespace td {
+namespace {
+
+constexpr int kColumns = 6;
+constexpr float kDistances[kColumns] = {10, 50, 200, 500, 1000, 2000};
+// The back quad's distance beyond the front one's, relative to the distance.
+constexpr float kSeparation = 1e-4f;
+
+// Pairs of facing quads, a green one in front and a red one kSeparation of its distance behind
+// it, at each of kDistances, each pair in its own column of the picture. The camera sits at the
+// origin looking down -z with the city's near plane (0.05) and a far plane beyond the last pair.
+void stackedPlanes(Scene& s) {
+  // Facing the camera (+Y to +Z), then turned 45 degrees about the vertical like a wall seen at
+  // an angle: each quad spans a range of depths, so its depths round pixel by pixel (a quad
+  // facing the camera has one depth, one rounding, and ties go to the quad drawn first).
+  const glm::quat facing = glm::angleAxis(glm::radians(45.0f), glm::vec3(0, 1, 0)) *
+                           glm::angleAxis(glm::radians(90.0f), glm::vec3(1, 0, 0));
+  const float halfWidth = std::tan(glm::radians(30.0f)) * kColumns;  // per unit of distance, aspect 6
+  for (int i = 0; i < kColumns; ++i) {
+    const float d = kDistances[i];
+    const float x = (float(i) + 0.5f - kColumns / 2.0f) * 2.0f * halfWidth / kColumns * d;
+    for (int back = 0; back < 2; ++back) {
+      GameObject& o = s.createObject(back ? "back" : "front");
+      o.addComponent<Mesh>()->setData(primitives::single(primitives::plane(0.6f * d, 0.8f * d)));
+      o.addComponent<MeshRenderer>()->setMaterial(
+          Material::basic(back ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
+      o.transform().setRotation(facing);
+      o.transform().setPosition(x, 0.0f, -d * (back ? 1.0f + kSeparation : 1.0f));
+    }
+  }
+  s.background = glm::vec3(0.0f);
+  GameObject& cam = s.createObject("camera");
+  Camera* c = cam.addComponent<Camera>();
+  c->setFieldOfView(60.0f);
+  c->setClipPlanes(0.05f, 5000.0f);
+}
+
+struct Fighting {
+  double share = 0;  // of the quads' pixels, those where the back quad shows through
+  int covered = 0;
+  std::string mode, format, reason;
+};
+
+Fighting render(DepthMode mode, RenderPath path) {
+  EngineOptions o = test::optionsUnderTest(240, 40, 1);
+  o.depth = mode;
+  o.renderPath = path;
+  const test::Capture c = test::runHeadless(o, stackedPlanes);
+  EXPECT_EQ(c.exitCode, 0) << c.error;
+  Fighting f;
+  int wrong = 0;
+  for (size_t i = 0; i + 3 < c.image.pixels.size(); i += 4) {
+    const int r = c.image.pixels[i], g = c.image.pixels[i + 1];
+    if (r < 64 && g < 64) continue;  // background
+    ++f.covered;
+    wrong += r > g;
+  }
+  f.share = f.covered ? double(wrong) / f.covered : 1.0;
+  f.mode = c.stats.lastFrame.depth.mode;
+  f.format = c.stats.lastFrame.depth.format;
+  f.reason = c.stats.lastFrame.depth.reason;
+  return f;
+}
+
+// Quads 10^-4 of their distance apart, from 10 to 2000 units: reversed float depth keeps them
+// apart everywhere; standard depth cannot past a few hundred units (its share is measured and
+// printed, and must be far worse, which shows the check sees z-fighting at all).
+TEST(Depth, ReversedFloatDepthSeparatesStackedPlanesToTwoThousandUnits) {
+  for (RenderPath path : {RenderPath::Forward, RenderPath::Deferred}) {
+    SCOPED_TRACE(renderPathName(path));
+    const Fighting reversed = render(DepthMode::Auto, path);
+    const Fighting standard = render(DepthMode::Standard, path);
+    EXPECT_GT(reversed.covered, 240 * 40 / 10);
+    EXPECT_EQ(standard.mode, "standard");
+    EXPECT_EQ(standard.reason, "standard (the setting)");
+    std::printf("stacked planes, %s: standard depth %.2f%% of pixels wrong, %s %.2f%% (%s)\n",
+                renderPathName(path), 100 * standard.share, reversed.mode.c_str(), 100 * reversed.share,
+                reversed.format.c_str());
+    if (test::disabledUnderTest("EXT_clip_control")) {
+      // The fallback: no clip control, so auto is the standard mode, saying why.
+      EXPECT_EQ(reversed.mode, "standard");
+      EXPECT_NE(reversed.reason.find("no clip control"), std::string::npos) << reversed.reason;
+      continue;
+    }
+    EXPECT_EQ(reversed.mode, "reversed") << reversed.reason;
+    EXPECT_EQ(reversed.format, "DEPTH_COMPONENT32F");
+    EXPECT_LE(reversed.share, 0.001);
+    EXPECT_GE(standard.share, 0.05);
+  }
+}
+
+// --disable-extensions GL_ARB_clip_control (GL) / EXT_clip_control (GLES) forces the standard
+// mode even where clip control is core, and the stats say why.
+TEST(Depth, DisablingClipControlFallsBackToStandardDepth) {
+  EngineOptions o = test::optionsUnderTest(32, 32, 1);
+  o.context.disabledExtensions.push_back(test::apiUnderTest() == "gl" ? "GL_ARB_clip_control" : "GL_EXT_clip_control");
+  o.depth = DepthMode::Reversed;
+  const test::Capture c = test::runHeadless(o, [](Scene& s) {
+    std::string error;
+    ASSERT_TRUE(buildBuiltinScene("primitives", s, error)) << error;
+  });
+  ASSERT_EQ(c.exitCode, 0) << c.error;
+  EXPECT_FALSE(c.capabilities.clipControl.available) << capabilitiesJson(c.capabilities);
+  EXPECT_EQ(c.stats.lastFrame.depth.mode, "standard");
+  EXPECT_NE(c.stats.lastFrame.depth.reason.find("reversed (the setting), but no clip control"), std::string::npos)
+      << c.stats.lastFrame.depth.reason;
+  EXPECT_EQ(c.stats.lastFrame.depth.format, "DEPTH_COMPONENT32F");  // the headless output's
+}
+
+// Every path draws the same picture in both modes: the primitives scene through forward,
+// deferred (wide and compact: positions rebuilt from depth) and SSAO, and the occlusion culler.
+// (Not the positions view: it shows fract(position / 4), which jumps from 0 to 1 where the
+// floor's y = 0 comes back a rounding below 0 in one mode and above it in the other.)
+TEST(Depth, BothModesDrawTheSamePictureOnEveryPath) {
+  struct Case {
+    RenderPath path;
+    GBufferLayout layout;
+    VisMode vis;
+  };
+  for (const Case& k : {Case{RenderPath::Forward, GBufferLayout::Wide, VisMode::Lit},
+                        Case{RenderPath::Deferred, GBufferLayout::Wide, VisMode::Lit},
+                        Case{RenderPath::Deferred, GBufferLayout::Compact, VisMode::Lit},
+                        Case{RenderPath::DeferredSsao, GBufferLayout::Compact, VisMode::Lit}}) {
+    SCOPED_TRACE(std::string(renderPathName(k.path)) + " " + gbufferLayoutName(k.layout) + " " + visModeName(k.vis));
+    test::Capture both[2];
+    for (int reversed = 0; reversed < 2; ++reversed) {
+      EngineOptions o = test::optionsUnderTest(160, 90, 2);
+      o.renderPath = k.path;
+      o.gbufferLayout = k.layout;
+      o.visMode = k.vis;
+      o.ssao.mode = EffectMode::On;
+      o.occlusion = OcclusionMode::On;
+      o.depth = reversed ? DepthMode::Reversed : DepthMode::Standard;
+      both[reversed] = test::runHeadless(o, [](Scene& s) {
+        std::string error;
+        ASSERT_TRUE(buildBuiltinScene("primitives", s, error)) << error;
+      });
+      ASSERT_EQ(both[reversed].exitCode, 0) << both[reversed].error;
+    }
+    // Silhouettes may move by a rasterised pixel where depth ties break the other way.
+    const ImageTolerance tolerance{4, 0.01};
+    const ImageComparison d = compareImages(both[0].image, both[1].image, tolerance);
+    EXPECT_TRUE(d.passes(tolerance)) << d.describe();
+  }
+}
+
+}  // namespace
+}  // namespace td
