@@ -19,13 +19,14 @@
 namespace td::platform {
 
 #if defined(__EMSCRIPTEN__)
-// Emscripten's GL layer predates EXT_clip_control: the extension is asked for here, once per
-// WebGL context (a restored context is a new one), and called directly.
+// Emscripten's GL layer predates EXT_clip_control: the extension is asked for here, at every
+// call. Not cached: a restored context keeps its JavaScript object but needs its extensions
+// asked for again (the old extension object no longer acts), and getExtension of an enabled one
+// is a lookup.
 EM_JS(int, tdWebClipControl, (int zeroToOne), {
   var gl = GL.currentContext && GL.currentContext.GLctx;
   if (!gl) return 0;
-  if (gl.tdClipControl === undefined) gl.tdClipControl = gl.getExtension("EXT_clip_control");
-  var ext = gl.tdClipControl;
+  var ext = gl.getExtension("EXT_clip_control");
   if (!ext) return 0;
   ext.clipControlEXT(ext.LOWER_LEFT_EXT, zeroToOne ? ext.ZERO_TO_ONE_EXT : ext.NEGATIVE_ONE_TO_ONE_EXT);
   return 1;
