@@ -538,8 +538,13 @@ bool measureDepth(const RunSettings& run, Section& s, std::string& error) {
   s.notes.push_back(
       "Positions are rebuilt the way the compact G-buffer does it (pixel centre and "
       "depth through the inverse view-projection), so the error includes float32 "
-      "reconstruction and rasterisation, not only the buffer's 24 bits; the "
-      "'rounding alone' line is the 24-bit step's mean error for comparison.");
+      "reconstruction and rasterisation, not only the buffer's rounding; the "
+      "'rounding alone' line is the standard mode's depth step's mean error for comparison.");
+  s.notes.push_back(
+      "Both modes write the same 32-bit float depth buffer: what differs is the mapping. "
+      "Standard depth crowds every distance towards 1, where a float has a 24-bit step; "
+      "reversed depth puts the far plane at 0, where a float's exponent follows the 1/z of "
+      "perspective depth.");
   s.notes.push_back(
       "Frame time hardly depends on the ratio: what the ratio buys is precision, "
       "paid for by cutting away what is nearer than the near plane.");
