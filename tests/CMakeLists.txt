@@ -51,6 +51,7 @@ add_executable(teardrop_gl_tests
   gl/GlTestSupport.cpp
   gl/DeferredTest.cpp
   gl/DepthTest.cpp
+  gl/NumericHardCasesTest.cpp
   gl/FrameWorkTest.cpp
   gl/OcclusionTest.cpp
   gl/GoldenTest.cpp

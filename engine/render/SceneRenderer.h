@@ -54,7 +54,10 @@ class SceneRenderer final : private SceneDrawing {
   void setPath(RenderPath p) { path_ = p; }
   RenderPath path() const { return path_; }
   void setVisMode(VisMode v) { vis_ = v; }
-  void setSsao(const SsaoSettings& s) { ssao_ = s; }
+  void setSsao(const SsaoSettings& s) {
+    ssao_ = s;
+    ssao_.radius = safeAoRadius(s.radius);
+  }
   void setGBufferLayout(GBufferLayout l) { layout_ = l; }
   void setDepth(DepthMode m) { depth_ = m; }
   void setExactSrgb(bool on) { exactSrgb_ = on; }

@@ -21,6 +21,12 @@ const char* aoEstimatorName(AoEstimator e);  // "hemisphere", "horizon"
 bool parseAoEstimator(const std::string& name, AoEstimator& out);
 inline constexpr int kMaxAoSlices = 8, kMaxAoSteps = 16;
 
+// The AO radius a frame uses: NaN (no distance at all) gives the default 0.5; anything else is
+// clamped to [kMinAoRadius, kMaxAoRadius] (0 or less the smallest, infinity the largest), so
+// neither the kernel's scale nor the horizon march's step count becomes NaN or infinite.
+inline constexpr float kMinAoRadius = 1e-3f, kMaxAoRadius = 1e6f;
+inline float safeAoRadius(float r) { return r != r ? 0.5f : r < kMinAoRadius ? kMinAoRadius : r > kMaxAoRadius ? kMaxAoRadius : r; }
+
 // The knobs of screen-space ambient occlusion: more samples cost time linearly and lower the
 // noise; the radius is in world units (how far occluders count).
 struct SsaoSettings {

@@ -10,6 +10,7 @@
 namespace td {
 
 void Camera::setClipPlanes(float n, float f) {
+  if (!std::isfinite(n) || !std::isfinite(f)) return;
   // Keep 0 < near < far, else depth is inverted or divides by zero.
   near_ = std::max(n, 1e-6f);
   far_ = std::max(f, near_ * 1.0001f);

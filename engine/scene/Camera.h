@@ -1,4 +1,5 @@
 #pragma once
+#include <cmath>
 #include <optional>
 
 #include <glm/glm.hpp>
@@ -18,7 +19,11 @@ class Camera final : public Component {
   float aspect() const { return aspect_; }
   float nearPlane() const { return near_; }
   float farPlane() const { return far_; }
-  void setFieldOfView(float degrees) { fovDegrees_ = degrees; }
+  // Vertical, degrees; drawn clamped to (0, 180). NaN or infinity is ignored.
+  void setFieldOfView(float degrees) {
+    if (std::isfinite(degrees)) fovDegrees_ = degrees;
+  }
+  // Kept 0 < near < far (near >= 1e-6, far > near); a NaN or infinite plane is ignored.
   void setClipPlanes(float nearPlane, float farPlane);
   // A 0-height target keeps the previous aspect: 0 or infinity would poison the projection.
   void setAspectFromSize(int width, int height);

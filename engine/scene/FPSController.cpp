@@ -101,7 +101,11 @@ void FPSController::move(double dt, Transform& t) {
   const double decay = std::exp(-rate * dt);
   const double span = rate > 1e-9 ? -std::expm1(-rate * dt) / rate : dt;
   const glm::dvec3 offset = velocity_ - target;
-  t.translate(glm::vec3(target * dt + offset * span));
+  if (!positionKnown_ || t.position() != positionWritten_) position_ = glm::dvec3(t.position());
+  position_ += target * dt + offset * span;
+  positionWritten_ = glm::vec3(position_);
+  positionKnown_ = true;
+  t.setPosition(positionWritten_);
   velocity_ = target + offset * decay;
   if (glm::length(target) == 0.0 && glm::length(velocity_) < kRestSpeed)
     velocity_ = glm::dvec3(0.0);

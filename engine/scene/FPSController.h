@@ -61,6 +61,13 @@ class FPSController final : public Script {
   double targetYaw_ = 0.0, targetPitch_ = 0.0;  // where the mouse has put them
   glm::dvec3 velocity_{0.0};
   glm::quat written_{1.0f, 0.0f, 0.0f, 0.0f};   // the rotation this controller last set
+  // The position integrated in double precision, and the float it last wrote. A float
+  // position gains a frame's step only to its own rounding: at 10^5 units a 0.02-unit step
+  // rounds to a multiple of 1/128, so a long walk in float fell 3.5% short (the ten-million
+  // frame test). A position set by someone else (a teleport) is adopted.
+  glm::dvec3 position_{0.0};
+  glm::vec3 positionWritten_{0.0f};
+  bool positionKnown_ = false;
 };
 
 }  // namespace td

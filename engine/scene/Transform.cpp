@@ -5,6 +5,9 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "GameObject.h"
+#include "core/Log.h"
+
 namespace td {
 
 namespace {
@@ -19,6 +22,28 @@ glm::quat normalised(const glm::quat& q, const glm::quat& fallback) {
   return q / len;
 }
 }  // namespace
+
+bool Transform::acceptFinite(const glm::vec3& v, const char* what) {
+  if (std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z)) return true;
+  if (!warnedNonFinite_) {
+    warnedNonFinite_ = true;
+    log::warning() << "object '" << owner().name() << "': a " << what << " of (" << v.x << ", " << v.y << ", "
+                   << v.z << ") is not finite; kept the previous one (this warning is not repeated)";
+  }
+  return false;
+}
+
+void Transform::setPosition(const glm::vec3& p) {
+  if (!acceptFinite(p, "position")) return;
+  position_ = p;
+  markDirty();
+}
+
+void Transform::setScale(const glm::vec3& s) {
+  if (!acceptFinite(s, "scale")) return;
+  scale_ = s;
+  markDirty();
+}
 
 Transform::~Transform() {
   setParent(nullptr);

@@ -23,16 +23,14 @@ class Transform final : public Component {
   const glm::vec3& position() const { return position_; }
   const glm::quat& rotation() const { return rotation_; }
   const glm::vec3& scale() const { return scale_; }
-  void setPosition(const glm::vec3& p) {
-    position_ = p;
-    markDirty();
-  }
+  // A position or scale with a NaN or infinite component is refused: the transform keeps what
+  // it had, and the first refusal logs a warning naming the object (a NaN would reach every
+  // matrix below it and every pixel it covers). A scale of 0 is kept: its object draws flat
+  // or not at all, never NaN.
+  void setPosition(const glm::vec3& p);
   void setPosition(float x, float y, float z) { setPosition({x, y, z}); }
   void setRotation(const glm::quat& q);  // normalised; a zero or non-finite quaternion is ignored
-  void setScale(const glm::vec3& s) {
-    scale_ = s;
-    markDirty();
-  }
+  void setScale(const glm::vec3& s);
   void setScale(float uniform) { setScale(glm::vec3(uniform)); }
 
   // Moves by `delta` in the parent's space.
@@ -73,6 +71,8 @@ class Transform final : public Component {
   glm::vec3 position_{0.0f};
   glm::quat rotation_{1.0f, 0.0f, 0.0f, 0.0f};
   glm::vec3 scale_{1.0f};
+  bool warnedNonFinite_ = false;  // a refused value was logged once
+  bool acceptFinite(const glm::vec3& v, const char* what);
   Transform* parent_ = nullptr;
   std::vector<Transform*> children_;
   // Invariant: a dirty transform's descendants are all dirty, so marking stops at one that is.

@@ -216,6 +216,34 @@ TEST(FPSController, YawWrapsWithoutDrift) {
   EXPECT_NEAR(glm::distance(rig.forward(), start), 0.0f, 1e-5f);
 }
 
+// 10^7 frames (11.6 hours at 240 fps) of turning and walking: yaw stays wrapped and exactly
+// what the mouse asked for, and the distance walked is the held-key law's.
+TEST(FPSController, TenMillionFramesKeepYawAndPositionExact) {
+  Rig rig;
+  rig.lock();
+  const double dt = 1.0 / 240;
+  const int frames = 10000000;
+  double x = 0;
+  // Turning: a pixel a frame for the first half.
+  for (int i = 0; i < frames / 2; ++i) {
+    x += 1.0;
+    rig.frame(dt, {InputEvent::cursorMoved(x, 0)});
+  }
+  ASSERT_LE(std::abs(rig.fps.yaw()), 180.0);
+  rig.run(1.0, 240);  // the smoothing settles
+  const double asked = std::remainder(-x * double(rig.fps.mouseSensitivity), 360.0);
+  EXPECT_NEAR(rig.fps.yaw(), asked, 1e-6);
+  // Walking: W held for the second half.
+  const glm::vec3 start = rig.position();
+  rig.frame(dt, {InputEvent::keyDown(Key::W)});
+  for (int i = 1; i < frames / 2; ++i) rig.frame(dt);
+  const double walked = glm::distance(glm::dvec3(rig.position()), glm::dvec3(start));
+  const double expected = heldDistance(rig.fps, (frames / 2) * dt);
+  std::printf("10^7 frames: walked %.3f of %.3f units (error %.3g), yaw %.9f asked %.9f\n", walked, expected,
+              walked - expected, rig.fps.yaw(), asked);
+  EXPECT_NEAR(walked, expected, 0.01);  // within 0.01 units after 104 km (float32 position: 3.6 km short)
+}
+
 TEST(FPSController, LookSmoothingIsTheSameAtAnyFrameRate) {
   double reference = 0;
   for (int fps : {30, 60, 144, 240}) {
