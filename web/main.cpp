@@ -258,9 +258,13 @@ EMSCRIPTEN_KEEPALIVE void teardrop_set_camera(float ex, float ey, float ez, floa
   if (!web()) return;
   td::placeCamera(web()->scene(), {ex, ey, ez}, {tx, ty, tz});
   td::fitClipPlanes(web()->scene(), td::sceneBounds(web()->scene()));
+  // The user walks and turns from here: the planes follow (Camera::clipPlanesFollowView).
+  if (td::Camera* cam = web()->scene().currentCamera()) cam->clipPlanesFollowView = true;
 }
 EMSCRIPTEN_KEEPALIVE void teardrop_street_view() {
-  if (web()) td::placeStreetCamera(web()->scene(), td::sceneBounds(web()->scene()));
+  if (!web()) return;
+  td::placeStreetCamera(web()->scene(), td::sceneBounds(web()->scene()));
+  if (td::Camera* cam = web()->scene().currentCamera()) cam->clipPlanesFollowView = true;
 }
 // Test mode: runs exactly `frames` more frames (fixed steps), then holds time again.
 EMSCRIPTEN_KEEPALIVE void teardrop_advance(int frames) {

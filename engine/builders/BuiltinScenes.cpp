@@ -295,17 +295,7 @@ Bounds sceneBounds(Scene& scene) {
 }
 
 void fitClipPlanes(Scene& scene, const Bounds& bounds) {
-  Camera* cam = scene.currentCamera();
-  if (!cam || bounds.empty()) return;
-  const glm::vec3 eye = cam->owner().transform().worldPosition();
-  float farthest = 0.0f;
-  for (int i = 0; i < 8; ++i) {
-    const glm::vec3 corner(i & 1 ? bounds.max.x : bounds.min.x, i & 2 ? bounds.max.y : bounds.min.y,
-                           i & 4 ? bounds.max.z : bounds.min.z);
-    farthest = std::max(farthest, glm::length(corner - eye));
-  }
-  const float far = std::max(farthest * 1.01f, 1e-3f);
-  cam->setClipPlanes(far * 1e-4f, far);
+  if (Camera* cam = scene.currentCamera()) cam->fitClipPlanes(bounds);
 }
 
 void frameCamera(Scene& scene, const Bounds& bounds) {

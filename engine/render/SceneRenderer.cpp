@@ -342,6 +342,13 @@ void SceneRenderer::prepareFrame(Scene& scene, const RenderTarget& target, Frame
   if (!frameUniforms_) frameUniforms_ = std::make_unique<FrameUniforms>(memory_);
   Camera* camera = scene.currentCamera();
   camera->setAspectFromSize(target.width, target.height);
+  if (camera->clipPlanesFollowView) {
+    Bounds drawn;
+    forEachDrawable(scene, [&](GameObject& object, Mesh& mesh, MeshRenderer&) {
+      drawn.expand(transformBounds(mesh.data()->bounds(), object.transform().worldMatrix()));
+    });
+    camera->fitClipPlanes(drawn);
+  }
   GpuFrameBlock& block = frameBlock_;
   block.view = camera->viewMatrix();
   block.projection = camera->projectionMatrix(frameReversed_);

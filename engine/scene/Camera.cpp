@@ -16,6 +16,19 @@ void Camera::setClipPlanes(float n, float f) {
   far_ = std::max(f, near_ * 1.0001f);
 }
 
+void Camera::fitClipPlanes(const Bounds& bounds) {
+  if (bounds.empty()) return;
+  const glm::vec3 eye = owner().transform().worldPosition();
+  float farthest = 0.0f;
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 corner(i & 1 ? bounds.max.x : bounds.min.x, i & 2 ? bounds.max.y : bounds.min.y,
+                           i & 4 ? bounds.max.z : bounds.min.z);
+    farthest = std::max(farthest, glm::length(corner - eye));
+  }
+  const float far = std::max(farthest * 1.01f, 1e-3f);
+  setClipPlanes(far * kFitNearRatio, far);
+}
+
 void Camera::setAspectFromSize(int width, int height) {
   if (width > 0 && height > 0) aspect_ = float(width) / float(height);
 }

@@ -5,6 +5,7 @@
 #include <glm/glm.hpp>
 
 #include "Component.h"
+#include "assets/MeshData.h"
 #include "render/RenderSettings.h"
 
 namespace td {
@@ -25,6 +26,15 @@ class Camera final : public Component {
   }
   // Kept 0 < near < far (near >= 1e-6, far > near); a NaN or infinite plane is ignored.
   void setClipPlanes(float nearPlane, float farPlane);
+  // Near and far fitted to `bounds` (world space) from where the camera stands: far just past
+  // the farthest corner, near kFitNearRatio of it (10^-4: the report's depth section finds no
+  // z-fighting there in either depth mode). Empty bounds change nothing.
+  static constexpr float kFitNearRatio = 1e-4f;
+  void fitClipPlanes(const Bounds& bounds);
+  // Refit every frame to what the scene draws (the renderer calls fitClipPlanes before the
+  // frame's projection), so walking to the edge of a scene and turning back never clips it.
+  // The web viewer's cameras do (setCamera, streetView); a camera placed by hand keeps its planes.
+  bool clipPlanesFollowView = false;
   // A 0-height target keeps the previous aspect: 0 or infinity would poison the projection.
   void setAspectFromSize(int width, int height);
 

@@ -158,5 +158,57 @@ TEST(Depth, BothModesDrawTheSamePictureOnEveryPath) {
   }
 }
 
+// A town of boxes 200 units across; the camera starts in its middle.
+void boxTown(Scene& s) {
+  for (int i = -5; i <= 5; ++i)
+    for (int j = -5; j <= 5; ++j) {
+      GameObject& o = s.createObject("box");
+      o.addComponent<Mesh>()->setData(primitives::single(primitives::cube()));
+      o.addComponent<MeshRenderer>()->setMaterial(Material::basic(glm::vec3(0.2f + 0.06f * float(i + 5), 0.5f, 0.8f)));
+      o.transform().setPosition(18.0f * float(i), 2.0f, 18.0f * float(j));
+      o.transform().setScale(glm::vec3(4.0f));
+    }
+  s.background = glm::vec3(0.0f);
+  s.createObject("camera").addComponent<Camera>();
+  placeCamera(s, {0, 5, 0}, {10, 5, 0});
+  fitClipPlanes(s, sceneBounds(s));
+}
+
+// Clip planes that follow the view (Camera::clipPlanesFollowView, as the web viewer's cameras
+// have): walked to the town's edge and turned back, the camera still draws the whole town,
+// the picture of a camera that fitted its planes there. Fitted once in the middle (the
+// demo's behaviour before), the far side of the town is cut away.
+TEST(ClipPlanes, FollowTheViewWalkingToTheEdgeAndTurningBack) {
+  auto walk = [](bool follow, std::vector<float>& fars) {
+    return test::runHeadless(test::optionsUnderTest(160, 90, 3), [&](Scene& s) {
+      boxTown(s);
+      s.currentCamera()->clipPlanesFollowView = follow;
+    }, [&](Engine& e, int frame) {
+      fars.push_back(e.scene().currentCamera()->farPlane());
+      if (frame == 0) placeCamera(e.scene(), {100, 5, 0}, {110, 5, 0});  // at the edge, looking out
+      if (frame == 1) placeCamera(e.scene(), {100, 5, 0}, {90, 5, 0});   // turned back across the town
+    });
+  };
+  std::vector<float> followed, fixed;
+  const test::Capture c = walk(true, followed);
+  const test::Capture once = walk(false, fixed);
+  ASSERT_EQ(c.exitCode, 0) << c.error;
+  ASSERT_EQ(once.exitCode, 0) << once.error;
+  // The town's far corner from the edge: about 190 units across, 4 units high.
+  EXPECT_GT(followed.back(), 190.0f);
+  EXPECT_LT(fixed.back(), 150.0f);
+  // What a camera that fitted its planes at the edge draws.
+  const test::Capture fresh = test::runHeadless(test::optionsUnderTest(160, 90, 1), [](Scene& s) {
+    boxTown(s);
+    placeCamera(s, {100, 5, 0}, {90, 5, 0});
+    fitClipPlanes(s, sceneBounds(s));
+  });
+  const ImageTolerance exact{0, 0.0};
+  const ImageComparison same = compareImages(c.image, fresh.image, exact);
+  EXPECT_TRUE(same.passes(exact)) << same.describe();
+  const ImageComparison cut = compareImages(once.image, fresh.image, exact);
+  EXPECT_GT(cut.differingPixels, 20) << "the fixed planes should cut the town's far side away";
+}
+
 }  // namespace
 }  // namespace td
