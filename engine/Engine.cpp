@@ -47,6 +47,7 @@ void configureRenderer(SceneRenderer& renderer, const EngineOptions& o) {
   renderer.setOcclusionAutoChunks(o.occlusionAutoChunks);
   renderer.setShadows(o.shadows);
   renderer.setLightRangeCulling(o.lightRangeCulling);
+  renderer.setUnclampedLinearOutput(o.unclampedLinearOutput);
 }
 
 void Engine::recreateGpuResources() {

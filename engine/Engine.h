@@ -43,6 +43,10 @@ struct EngineOptions {
   // deferred). false: every light for every pixel, the reference `teardrop report` measures
   // the culling against (a point light's ambient term is not attenuated by its range).
   bool lightRangeCulling = true;
+  // Tests of hard cases: a float output (context.floatOutput, RGBA32F) receives the linear
+  // light as computed, NaN and Inf included, instead of clamped to [0, 65504], so a readback
+  // sees whatever the lighting produced (tests/gl/NumericHardCasesTest.cpp).
+  bool unclampedLinearOutput = false;
   // Shader hot reload: poll the sources' modification times (every shaderPollSeconds) and
   // rebuild what changed; a failing edit keeps the last good program and is reported.
   bool hotReloadShaders = true;

@@ -61,10 +61,13 @@ vec3 td_toneMap(vec3 c) {
 // TD_OUTPUT_DISPLAY_LINEAR stops before the encode (the FXAA pass encodes).
 // TD_LINEAR_OUTPUT (the scene colour target, float targets of tests and references) keeps
 // linear HDR values, clamped only to the largest half float (65504) so RGBA16F targets never
-// overflow to Inf; NaN is not masked there, so a float readback proves the lighting itself
-// stays finite.
+// overflow to Inf. GLSL does not promise that min() and max() pass NaN on, and the clamp
+// hides Inf, so tests that must see what the lighting computed ask for TD_LINEAR_UNCLAMPED
+// (EngineOptions::unclampedLinearOutput, into RGBA32F outputs only): the value as it is.
 vec3 td_outputColor(vec3 linear) {
-#ifdef TD_LINEAR_OUTPUT
+#if defined(TD_LINEAR_OUTPUT) && defined(TD_LINEAR_UNCLAMPED)
+  return linear;
+#elif defined(TD_LINEAR_OUTPUT)
   return min(max(linear, vec3(0.0)), vec3(65504.0));
 #else
   bvec3 bad = bvec3(uvec3(isnan(linear)) | uvec3(isinf(linear)));  // no short-circuit

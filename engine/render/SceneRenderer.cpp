@@ -295,6 +295,11 @@ std::vector<std::string> SceneRenderer::gbufferDefines() const {
 }
 
 std::vector<std::string> SceneRenderer::outputDefines(bool linear) const {
+  // Unclamped only straight into a 32-bit float output: an RGBA16F target (the scene colour, a
+  // half-float output) would turn values past 65504 into Inf of its own.
+  if (linear && unclampedLinearOutput_ && linearOutput_ && !frameLinear_ &&
+      caps_.formats.outputColor == platform::TextureFormat::RGBA32F)
+    return {"TD_LINEAR_OUTPUT", "TD_LINEAR_UNCLAMPED"};
   if (linear) return {"TD_LINEAR_OUTPUT"};
   std::vector<std::string> d;
   if (frameDisplayLinear_) d.push_back("TD_OUTPUT_DISPLAY_LINEAR");

@@ -51,6 +51,8 @@ class SceneRenderer final : private SceneDrawing {
 
   // Linear output: shaders write linear HDR values (into a float target) instead of sRGB.
   void setLinearOutput(bool on) { linearOutput_ = on; }
+  // Tests: linear output written as computed, NaN and Inf included (EngineOptions).
+  void setUnclampedLinearOutput(bool on) { unclampedLinearOutput_ = on; }
   void setPath(RenderPath p) { path_ = p; }
   RenderPath path() const { return path_; }
   void setVisMode(VisMode v) { vis_ = v; }
@@ -137,6 +139,7 @@ class SceneRenderer final : private SceneDrawing {
   std::map<std::tuple<const Material*, uint64_t, const Shader*>, bool> validated_;
   uint64_t validatedGeneration_ = 0;
   bool linearOutput_ = false;
+  bool unclampedLinearOutput_ = false;
   bool exactSrgb_ = false;
   OutputSettings output_;
   bool frameLinear_ = false;  // this frame's scene passes write linear colour (the output pass converts)

@@ -120,6 +120,8 @@ TEST(Deferred, SixtyFourExtremeLightsStayFinite) {
     GTEST_SKIP() << "float and half-float colour targets are disabled here: no float readback (the other runs cover it)";
   EngineOptions o = deferred(VisMode::Lit, 64, 48, 1);
   o.context.floatOutput = true;
+  // Unclamped where the output is RGBA32F: NaN and Inf would show (NumericHardCases.TheChecker...).
+  o.unclampedLinearOutput = !test::disabledUnderTest("EXT_color_buffer_float");
   const test::Capture c = test::runHeadless(o, [](Scene& s) {
     GameObject& b = s.createObject("ball");
     b.addComponent<Mesh>()->setData(primitives::single(primitives::uvSphere(0.6f, 32, 16)));

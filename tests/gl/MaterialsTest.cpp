@@ -362,6 +362,11 @@ TEST(LightingHardCases, ExtremeSpecularAndZeroDistanceLightsGiveNoNaNOrInf) {
     GTEST_SKIP() << "float and half-float colour targets are disabled here: no float readback (the other runs cover it)";
   EngineOptions o = test::optionsUnderTest(96, 64, 1);
   o.context.floatOutput = true;
+  // Where the output is RGBA32F, the light as computed: neither NaN nor Inf is hidden by the
+  // output's clamp (NumericHardCases.TheCheckerCatchesInjectedNaNAndInf shows the check sees
+  // both there). A half-float output keeps the clamp, which stops its own overflow.
+  const bool unclamped = !test::disabledUnderTest("EXT_color_buffer_float");
+  o.unclampedLinearOutput = unclamped;
   const test::Capture c = test::runHeadless(o, [](Scene& s) {
     // Specular powers 0, 1 and 1e4 on spheres (every N.H from 1 at the highlight through 0 at
     // the terminator to negative behind it) and on a floor lit exactly edge-on (N.L = 0).
@@ -400,7 +405,7 @@ TEST(LightingHardCases, ExtremeSpecularAndZeroDistanceLightsGiveNoNaNOrInf) {
   // The extreme lights really are in the picture: values far above 1 exist.
   const float peak = *std::max_element(c.floatPixels.begin(), c.floatPixels.end());
   EXPECT_GT(peak, 1000.0f);
-  EXPECT_LE(peak, 65504.0f);  // clamped to the largest half float: RGBA16F cannot overflow
+  if (!unclamped) EXPECT_LE(peak, 65504.0f);  // clamped to the largest half float: RGBA16F cannot overflow
 }
 
 // ---- textures from DDS files ----

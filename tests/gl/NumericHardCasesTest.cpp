@@ -2,13 +2,16 @@
 // NaN, clip planes that are equal or not finite, an SSAO radius of 0, 10^9, Inf or NaN, NaN or
 // Inf in a transform, a scale of 0, and a 0x0 output mid-run on every path. Each is refused or
 // clamped where it enters, so the picture stays finite and the frame never fails.
+#include <algorithm>
 #include <cmath>
 
 #include "GlTestSupport.h"
 #include "builders/BuiltinScenes.h"
 #include "scene/Camera.h"
 #include "scene/GameObject.h"
+#include "render/Material.h"
 #include "scene/Mesh.h"
+#include "scene/MeshRenderer.h"
 
 namespace td {
 namespace {
@@ -148,6 +151,35 @@ TEST(NumericHardCases, NonFiniteTransformsAreRefusedAndAZeroScaleStaysFinite) {
     EXPECT_EQ(nonFinite(c), 0);
     EXPECT_TRUE(drewSomething(c));
   }
+}
+
+// The NaN/Inf checker itself: a material that writes NaN, and one that writes Inf, into an
+// unclamped RGBA32F output are caught; through the clamped linear output the Inf is 65504 and
+// could never be seen. (The lighting hard cases then run unclamped: MaterialsTest.)
+TEST(NumericHardCases, TheCheckerCatchesInjectedNaNAndInf) {
+  if (!test::floatOutputUnderTest() || test::disabledUnderTest("EXT_color_buffer_float"))
+    GTEST_SKIP() << "no RGBA32F output here: the unclamped path needs 32-bit float targets (the gl and gles runs have them)";
+  auto withColour = [](glm::vec3 colour, bool unclamped) {
+    EngineOptions o = test::optionsUnderTest(32, 32, 1);
+    o.context.floatOutput = true;
+    o.unclampedLinearOutput = unclamped;
+    return test::runHeadless(o, [colour](Scene& s) {
+      primitives(s);
+      for (const auto& object : s.objects())
+        if (MeshRenderer* r = object->getComponent<MeshRenderer>()) r->setMaterial(Material::basic(colour));
+    });
+  };
+  const test::Capture nan = withColour(glm::vec3(NAN), true);
+  const test::Capture inf = withColour(glm::vec3(INFINITY), true);
+  const test::Capture clamped = withColour(glm::vec3(INFINITY), false);
+  for (const test::Capture* c : {&nan, &inf, &clamped}) ASSERT_EQ(c->exitCode, 0) << c->error;
+  int nans = 0, infs = 0;
+  for (float v : nan.floatPixels) nans += std::isnan(v) ? 1 : 0;
+  for (float v : inf.floatPixels) infs += std::isinf(v) ? 1 : 0;
+  EXPECT_GT(nans, 30);
+  EXPECT_GT(infs, 30);
+  EXPECT_EQ(nonFinite(clamped), 0);
+  EXPECT_EQ(*std::max_element(clamped.floatPixels.begin(), clamped.floatPixels.end()), 65504.0f);
 }
 
 // A 0x0 output mid-run (a minimised window) and back, on every path: the frames in between

@@ -324,6 +324,8 @@ TEST(Ssao, NaNNormalsAndExtremeLightsGiveNoNaN) {
     GTEST_SKIP() << "float and half-float colour targets are disabled here: no float readback (the other runs cover it)";
   EngineOptions o = ssao(VisMode::Lit, 64, 48);
   o.context.floatOutput = true;
+  // Unclamped where the output is RGBA32F: NaN and Inf would show (NumericHardCases.TheChecker...).
+  o.unclampedLinearOutput = !test::disabledUnderTest("EXT_color_buffer_float");
   const test::Capture c = test::runHeadless(o, [](Scene& s) {
     MeshShape quad = primitives::plane(2, 2);
     quad.vertices[0].normal = glm::vec3(NAN, 0.0f, 0.0f);
