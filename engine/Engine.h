@@ -25,6 +25,10 @@ struct EngineOptions {
   GBufferLayout gbufferLayout = GBufferLayout::Wide;
   // The scene's depth (--depth auto|reversed|standard; render/DepthMode.h, docs/depth.md).
   DepthMode depth = DepthMode::Auto;
+  // Test and debug: the whole scene, camera included, placed this far from the world's origin
+  // (--offset X,Y,Z). Rendering is camera-relative (render/RenderSpace.h), so the picture must
+  // be the one at the origin (tests/gl/DepthTest.cpp).
+  glm::dvec3 worldOffset{0.0};
   // The sRGB encode of 8-bit outputs: a fit within 0.25/255 of the curve (default), or the
   // exact pow() (--srgb exact). docs/srgb.md has the error and the cost.
   bool exactSrgb = false;

@@ -1,6 +1,7 @@
 #include "RenderOptionTable.h"
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "Engine.h"
@@ -50,6 +51,15 @@ const std::vector<RenderOption> kTable = {
      [](const std::string& v, EngineOptions& o) { return parseGBufferLayout(v, o.gbufferLayout); }},
     {"depth", "auto, reversed or standard", "the scene's depth: reversed-Z float depth where clip control exists (docs/depth.md)",
      [](const std::string& v, EngineOptions& o) { return parseDepthMode(v, o.depth); }},
+    {"offset", "X,Y,Z: three numbers", "test and debug: place the whole scene this far from the world's origin",
+     [](const std::string& v, EngineOptions& o) {
+       double x = 0, y = 0, z = 0;
+       char tail = 0;
+       if (std::sscanf(v.c_str(), "%lf,%lf,%lf%c", &x, &y, &z, &tail) != 3) return false;
+       if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z)) return false;
+       o.worldOffset = glm::dvec3(x, y, z);
+       return true;
+     }},
     {"srgb", "fast or exact", "the 8-bit output's sRGB encode (docs/srgb.md)",
      [](const std::string& v, EngineOptions& o) {
        if (v != "fast" && v != "exact") return false;

@@ -27,7 +27,10 @@ void main() {
   if (td_visMode == 1) {
     color = g.normal * 0.5 + 0.5;
   } else if (td_visMode == 2) {
-    color = fract(g.position.xyz * 0.25);  // 4-unit bands: position and its gradients
+    // 4-unit bands of the position as the G-buffer holds it, relative to the eye (docs/depth.md):
+    // position and its gradients. (Adding the eye back would put surfaces at whole multiples of
+    // 4 units, such as a floor at y = 0, on the bands' jump, where a rounding flips 0 and 1.)
+    color = fract(g.position.xyz * 0.25);
   } else if (td_visMode == 3) {
     color = g.albedo;
   } else if (td_visMode == 4) {

@@ -127,7 +127,7 @@ void DrawList::build(const std::vector<DrawSource>& sources, const DrawView& vie
 }
 
 void DrawList::hideOccluded(ChunkOcclusion& occlusion, const DrawView& view, FrameStats& stats) {
-  occlusion.beginFrame(view.eye, view.farPlane);
+  occlusion.beginFrame(view.eye, view.worldEye, view.farPlane);
   stats.occlusion.restarted = occlusion.restarted();
   stats.occlusion.results = occlusion.resultsRead();
   for (Shape& shape : shapes) {

@@ -46,7 +46,8 @@ struct DrawSource {
 struct DrawView {
   glm::mat4 viewProjection{1.0f};
   bool zeroToOneDepth = false;  // its clip depth is [0, 1] (reversed depth: Frustum)
-  glm::vec3 eye{0.0f};
+  glm::vec3 eye{0.0f};         // in the frame's space (camera-relative: the origin)
+  glm::dvec3 worldEye{0.0};    // in the world (the occlusion culler's camera cuts)
   float nearPlane = 0.1f, farPlane = 100.0f;
   const GpuLight* lights = nullptr;  // the frame block's lights
   int lightCount = 0;

@@ -20,13 +20,14 @@ OcclusionCuller::~OcclusionCuller() {
         if (s.query) glDeleteQueries(1, &s.query);
 }
 
-void OcclusionCuller::beginFrame(const glm::vec3& eye, float far) {
+void OcclusionCuller::beginFrame(const glm::vec3& eye, const glm::dvec3& worldEye, float far) {
   ++frame_;
   issued_ = read_ = 0;
   boxes_.clear();
   // A cut (a new view, a teleport): last frame's results say nothing about this one.
-  restarted_ = !haveEye_ || glm::length(eye - lastEye_) > jumpFraction * far;
+  restarted_ = !haveEye_ || glm::length(worldEye - lastWorldEye_) > double(jumpFraction) * double(far);
   lastEye_ = eye;
+  lastWorldEye_ = worldEye;
   haveEye_ = true;
   for (auto& [serial, mesh] : meshes_)
     for (auto& shape : mesh.shapes)

@@ -35,7 +35,7 @@ class OcclusionCuller final : public ChunkOcclusion {
 
   // Reads the results that have arrived; starts over after a camera jump. `far` is the
   // camera's far distance.
-  void beginFrame(const glm::vec3& eye, float far) override;
+  void beginFrame(const glm::vec3& eye, const glm::dvec3& worldEye, float far) override;
   // The chunk's state; `chunks` is the shape's chunk count (fixed for a mesh's lifetime).
   Slot& slot(uint64_t meshSerial, size_t shape, size_t shapes, uint32_t chunk, size_t chunks) override;
   // Whether the chunk (inside the frustum this frame, `box` in world space) is drawn; false
@@ -75,7 +75,8 @@ class OcclusionCuller final : public ChunkOcclusion {
   };
   std::vector<Box> boxes_;
   uint64_t frame_ = 0;
-  glm::vec3 lastEye_{0.0f};
+  glm::vec3 lastEye_{0.0f};     // in the frame's space
+  glm::dvec3 lastWorldEye_{0.0};
   bool haveEye_ = false;
   bool restarted_ = true;
   int issued_ = 0, read_ = 0;

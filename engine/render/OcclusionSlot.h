@@ -20,8 +20,9 @@ class ChunkOcclusion {
  public:
   virtual ~ChunkOcclusion() = default;
   // Reads the results that have arrived; starts over after a camera jump (`far`: the camera's
-  // far distance).
-  virtual void beginFrame(const glm::vec3& eye, float far) = 0;
+  // far distance). `eye` in the frame's space (boxes are given in it), `worldEye` in the world
+  // (camera-relative rendering moves the frame's space with the eye: jumps are seen here).
+  virtual void beginFrame(const glm::vec3& eye, const glm::dvec3& worldEye, float far) = 0;
   // The chunk's state; `chunks` is the shape's chunk count (fixed for a mesh's lifetime).
   virtual OcclusionSlot& slot(uint64_t meshSerial, size_t shape, size_t shapes, uint32_t chunk,
                               size_t chunks) = 0;

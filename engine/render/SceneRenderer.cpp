@@ -355,15 +355,23 @@ void SceneRenderer::prepareFrame(Scene& scene, const RenderTarget& target, Frame
     camera->fitClipPlanes(drawn);
   }
   GpuFrameBlock& block = frameBlock_;
+  // Camera-relative (RenderSpace): the frame's space has its origin at the eye, so the view
+  // keeps only its rotation (the view's translation is minus the eye's, undone exactly).
+  frameSpace_.origin = frameSpace_.offset + glm::dvec3(camera->owner().transform().worldPosition());
   block.view = camera->viewMatrix();
+  block.view[3] = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
   block.projection = camera->projectionMatrix(frameReversed_);
   block.viewProjection = block.projection * block.view;
   block.inverseViewProjection = glm::inverse(block.viewProjection);
-  block.cameraPosition = glm::vec4(camera->owner().transform().worldPosition(), 1.0f);
+  block.cameraPosition = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
   // Only lights that can change a visible pixel are uploaded and shaded (FrameLights).
   std::vector<GpuLight>& sceneLights = sceneLights_;
   sceneLights.clear();
-  for (Light* l : scene.lights()) sceneLights.push_back(toGpu(*l));
+  for (Light* l : scene.lights()) {
+    GpuLight g = toGpu(*l);
+    if (isPointLight(g)) g.position = glm::vec4(frameSpace_.point(glm::vec3(g.position)), 1.0f);
+    sceneLights.push_back(g);
+  }
   FrameLightChoice& chosen = frameLightChoice_;
   chooseFrameLights(sceneLights, Frustum(block.viewProjection, frameReversed_), lightRangeCulling_, chosen);
   // The sun whose shadow is drawn goes first: the shaders shadow light 0.
@@ -408,7 +416,8 @@ void SceneRenderer::prepareFrame(Scene& scene, const RenderTarget& target, Frame
   sunShadows_ = false;
   if (sun >= 0) {
     std::string none;
-    sunShadows_ = sun_.prepare(scene, memory_, *camera, shadows_, caps_.limits.maxTextureSize, frameReversed_, block, none);
+    sunShadows_ = sun_.prepare(scene, memory_, *camera, shadows_, caps_.limits.maxTextureSize, frameReversed_, frameSpace_, block,
+                               none);
     if (!sunShadows_) shadowReason = none;
     else if (shadows_.mode == ShadowMode::Auto && shadows_.casterBudget > 0)
       sunShadows_ = shadowBudgetFits(sun_.casterTriangles(), shadows_.casterBudget, shadowReason);
@@ -524,12 +533,14 @@ bool SceneRenderer::drawMeshes(Scene& scene, const RenderTarget& target, FrameSt
   drawSources_.clear();
   forEachDrawable(scene, [&](GameObject& object, Mesh& mesh, MeshRenderer& renderer) {
     const GpuMesh& gpu = mesh.gpu(memory_);
-    drawSources_.push_back({object.transform().worldMatrix(), mesh.data(), &renderer, &gpu, gpu.serial()});
+    drawSources_.push_back({frameSpace_.matrix(object.transform().worldMatrix()), mesh.data(), &renderer, &gpu,
+                            gpu.serial()});
   });
   DrawView view;
   view.viewProjection = block.viewProjection;
   view.zeroToOneDepth = frameReversed_;
   view.eye = glm::vec3(block.cameraPosition);
+  view.worldEye = frameSpace_.origin;
   view.nearPlane = camera->nearPlane();
   view.farPlane = camera->farPlane();
   view.lights = block.lights;

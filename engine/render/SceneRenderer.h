@@ -6,6 +6,7 @@
 #include <tuple>
 
 #include "DepthMode.h"
+#include "RenderSpace.h"
 #include "DrawList.h"
 #include "FrameLights.h"
 #include "FrameStats.h"
@@ -62,6 +63,8 @@ class SceneRenderer final : private SceneDrawing {
   }
   void setGBufferLayout(GBufferLayout l) { layout_ = l; }
   void setDepth(DepthMode m) { depth_ = m; }
+  // Where the scene lies in the world (EngineOptions::worldOffset; RenderSpace).
+  void setWorldOffset(const glm::dvec3& offset) { frameSpace_.offset = offset; }
   void setExactSrgb(bool on) { exactSrgb_ = on; }
   // Exposure, tone map, the linear scene colour and post anti-aliasing (OutputSettings).
   void setOutput(const OutputSettings& o) { output_ = o; }
@@ -133,6 +136,7 @@ class SceneRenderer final : private SceneDrawing {
   GBufferLayout layout_ = GBufferLayout::Wide;
   DepthMode depth_ = DepthMode::Auto;
   bool frameReversed_ = false;  // this frame's depth is reversed (depth_, the context)
+  RenderSpace frameSpace_;      // this frame's camera-relative space
   std::unique_ptr<SsaoKernelBuffer> ssaoKernel_;
   std::shared_ptr<Material> defaultMaterial_;
   // (material, its revision, program) pairs already validated.

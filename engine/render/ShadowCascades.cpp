@@ -119,8 +119,11 @@ bool fitShadowCascades(const ShadowView& view, const glm::vec3& towardsLight, co
     const float radius = sphere * float(resolution) / float(std::max(resolution - 2 * margin, 1));
     const float texel = 2.0f * radius / float(resolution);
     // Snapped to whole texels in the light's plane: the map moves in texel steps only.
-    const float cx = std::floor(glm::dot(centre, ax) / texel) * texel;
-    const float cy = std::floor(glm::dot(centre, ay) / texel) * texel;
+    // In double, in world space: the space's own origin moves with the camera.
+    const double ox = glm::dot(view.spaceOrigin, glm::dvec3(ax)), oy = glm::dot(view.spaceOrigin, glm::dvec3(ay));
+    const double t = double(texel);
+    const float cx = float(std::floor((double(glm::dot(centre, ax)) + ox) / t) * t - ox);
+    const float cy = float(std::floor((double(glm::dot(centre, ay)) + oy) / t) * t - oy);
     const float cz = glm::dot(centre, L);
     const float zmin = cz - radius;
     const float zmax = std::max(cz + radius, castersTop) + texel;

@@ -63,6 +63,10 @@ struct ShadowCascade {
 // What the camera sees, for fitting cascades to it.
 struct ShadowView {
   glm::mat4 cameraWorld{1.0f};  // the camera's world matrix (no scale): eye and axes
+  // Where (0, 0, 0) of the space the view, casters and cascades are given in lies in the world
+  // (camera-relative rendering: the eye): texel snapping happens in world space, so the grid
+  // stays put while the space moves with the camera.
+  glm::dvec3 spaceOrigin{0.0};
   float fovYRadians = 0.785398f;
   float aspect = 1.0f;
   float nearPlane = 0.1f, farPlane = 1000.0f;

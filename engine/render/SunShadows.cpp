@@ -33,7 +33,7 @@ void forEachCaster(Scene& scene, F&& f) {
 
 bool SunShadows::prepare(Scene& scene, GpuMemory& memory, const Camera& camera,
                          const ShadowSettings& settings, int maxTextureSize, bool reversedDepth,
-                         GpuFrameBlock& block, std::string& reason) {
+                         const RenderSpace& space, GpuFrameBlock& block, std::string& reason) {
   draws_.clear();
   casterTriangles_ = 0;
   settings_ = settings;
@@ -47,7 +47,8 @@ bool SunShadows::prepare(Scene& scene, GpuMemory& memory, const Camera& camera,
   // One walk for the casters' bounds and where the receivers in view lie along the view: their
   // chunks inside the camera's frustum.
   ShadowView view;
-  view.cameraWorld = glm::inverse(camera.viewMatrix());
+  view.cameraWorld = glm::inverse(block.view);  // the camera in the frame's space: at its origin
+  view.spaceOrigin = space.origin;
   view.fovYRadians = glm::radians(camera.fieldOfView());
   view.aspect = camera.aspect();
   view.nearPlane = camera.nearPlane();
@@ -58,7 +59,7 @@ bool SunShadows::prepare(Scene& scene, GpuMemory& memory, const Camera& camera,
   bool anyReceiver = false;
   forEachDrawable(scene, [&](GameObject& object, Mesh& mesh, MeshRenderer& renderer) {
     if (!renderer.castShadows && !renderer.receiveShadows) return;
-    const glm::mat4 model = object.transform().worldMatrix();
+    const glm::mat4 model = space.matrix(object.transform().worldMatrix());
     if (renderer.castShadows) casters.expand(transformBounds(mesh.data()->bounds(), model));
     if (!renderer.receiveShadows) return;
     anyReceiver = true;
@@ -91,7 +92,8 @@ bool SunShadows::prepare(Scene& scene, GpuMemory& memory, const Camera& camera,
       Frustum(cascade_[0].viewProjection), Frustum(cascade_[std::min(1, cascades_ - 1)].viewProjection),
       Frustum(cascade_[std::min(2, cascades_ - 1)].viewProjection),
       Frustum(cascade_[std::min(3, cascades_ - 1)].viewProjection)};
-  forEachCaster(scene, [&](Mesh& mesh, const glm::mat4& model) {
+  forEachCaster(scene, [&](Mesh& mesh, const glm::mat4& world) {
+    const glm::mat4 model = space.matrix(world);
     const PackedMesh& packed = *mesh.data();
     const GpuMesh& gpu = mesh.gpu(memory);
     const glm::mat4 drawModel = drawModelMatrix(model, packed);

@@ -9,6 +9,7 @@
 
 #include "FrameStats.h"
 #include "FrameUniforms.h"
+#include "RenderSpace.h"
 
 namespace td {
 
@@ -22,8 +23,11 @@ class SunShadows {
   // fills the block's shadow fields. False, with `reason`, when no caster reaches a cascade
   // (the frame then has no shadow pass). `maxTextureSize` bounds the atlas; `reversedDepth`: the
   // block's view-projection has [0, 1] clip depth (DepthMode).
+  // `space`: the frame's camera-relative space (RenderSpace), which the block's matrices and
+  // lights are in; the casters' matrices and the cascades are put there too.
   bool prepare(Scene& scene, GpuMemory& memory, const Camera& camera, const ShadowSettings& settings,
-               int maxTextureSize, bool reversedDepth, GpuFrameBlock& block, std::string& reason);
+               int maxTextureSize, bool reversedDepth, const RenderSpace& space, GpuFrameBlock& block,
+               std::string& reason);
   // Draws the casters into the atlas bound as `framebuffer`'s depth (depth only).
   bool draw(ShaderLibrary& shaders, unsigned framebuffer, FrameStats& stats, std::string& error);
 

@@ -158,6 +158,57 @@ TEST(Depth, BothModesDrawTheSamePictureOnEveryPath) {
   }
 }
 
+// Peak signal-to-noise ratio of two 8-bit pictures over their colour channels, in dB (infinite
+// when they are equal).
+double psnr(const Image& a, const Image& b) {
+  double sum = 0;
+  size_t n = 0;
+  for (size_t i = 0; i < a.pixels.size() && i < b.pixels.size(); ++i) {
+    if (i % 4 == 3) continue;
+    const double d = double(a.pixels[i]) - double(b.pixels[i]);
+    sum += d * d;
+    ++n;
+  }
+  if (a.pixels.size() != b.pixels.size() || n == 0) return 0.0;
+  return sum == 0 ? INFINITY : 10.0 * std::log10(255.0 * 255.0 / (sum / double(n)));
+}
+
+// Camera-relative rendering (render/RenderSpace.h): the whole scene, camera included, 10^3,
+// 10^5 and 10^6 units from the origin draws the picture it draws at the origin, within 40 dB
+// PSNR, on every path and with sun shadows (their texel grid snapped in world space).
+TEST(LargeWorlds, AnOffsetSceneDrawsThePictureAtTheOrigin) {
+  struct Case {
+    const char* scene;
+    RenderPath path;
+    GBufferLayout layout;
+  };
+  for (const Case& k : {Case{"primitives", RenderPath::Forward, GBufferLayout::Wide},
+                        Case{"primitives", RenderPath::DeferredSsao, GBufferLayout::Compact},
+                        Case{"shadows", RenderPath::Forward, GBufferLayout::Wide},
+                        Case{"shadows", RenderPath::Deferred, GBufferLayout::Wide}}) {
+    SCOPED_TRACE(std::string(k.scene) + " " + renderPathName(k.path) + " " + gbufferLayoutName(k.layout));
+    auto at = [&](glm::dvec3 offset) {
+      EngineOptions o = test::optionsUnderTest(160, 90, 2);
+      o.renderPath = k.path;
+      o.gbufferLayout = k.layout;
+      o.ssao.mode = EffectMode::On;
+      o.worldOffset = offset;
+      const std::string scene = k.scene;
+      return test::runHeadless(o, [scene](Scene& s) {
+        std::string error;
+        ASSERT_TRUE(buildBuiltinScene(scene, s, error)) << error;
+      });
+    };
+    const test::Capture origin = at(glm::dvec3(0.0));
+    ASSERT_EQ(origin.exitCode, 0) << origin.error;
+    for (double d : {1e3, 1e5, 1e6}) {
+      const test::Capture far = at(glm::dvec3(d, 0.0, d));
+      ASSERT_EQ(far.exitCode, 0) << far.error;
+      EXPECT_GE(psnr(far.image, origin.image), 40.0) << "offset " << d;
+    }
+  }
+}
+
 // A town of boxes 200 units across; the camera starts in its middle.
 void boxTown(Scene& s) {
   for (int i = -5; i <= 5; ++i)

@@ -77,7 +77,7 @@ class FakeOcclusion final : public ChunkOcclusion {
   std::set<uint32_t> pending;  // chunks whose query is in flight
   std::vector<uint32_t> queued;
   int frames = 0;
-  void beginFrame(const glm::vec3&, float) override { ++frames; }
+  void beginFrame(const glm::vec3&, const glm::dvec3&, float) override { ++frames; }
   OcclusionSlot& slot(uint64_t serial, size_t shape, size_t, uint32_t chunk, size_t) override {
     OcclusionSlot& s = slots_[{serial, shape, chunk}];
     s.pending = pending.count(chunk) > 0;
