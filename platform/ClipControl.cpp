@@ -26,6 +26,9 @@ namespace td::platform {
 EM_JS(int, tdWebClipControl, (int zeroToOne), {
   var gl = GL.currentContext && GL.currentContext.GLctx;
   if (!gl) return 0;
+  // A lost context has no extensions, and draws nothing either: not a refusal (a frame can
+  // start before the page hears of the loss; the soak's loss cycles caught one).
+  if (gl.isContextLost()) return 1;
   var ext = gl.getExtension("EXT_clip_control");
   if (!ext) return 0;
   ext.clipControlEXT(ext.LOWER_LEFT_EXT, zeroToOne ? ext.ZERO_TO_ONE_EXT : ext.NEGATIVE_ONE_TO_ONE_EXT);
