@@ -21,6 +21,9 @@ endfunction()
 
 teardrop_stage_dir(glm)
 teardrop_stage_file(${TEARDROP_SYSTEM_INCLUDE}/tiny_obj_loader.h tiny_obj_loader.h)
+# tinygltf parses its JSON with nlohmann/json, which it includes as <nlohmann/json.hpp>.
+teardrop_stage_file(${TEARDROP_SYSTEM_INCLUDE}/tiny_gltf.h tiny_gltf.h)
+teardrop_stage_dir(nlohmann)
 # stb_image from third_party/stb (upstream 2.30; its NOTICE says why not the system's 2.27).
 teardrop_stage_file(${CMAKE_SOURCE_DIR}/third_party/stb/stb_image.h stb/stb_image.h)
 teardrop_stage_file(${TEARDROP_SYSTEM_INCLUDE}/stb/stb_image_write.h stb/stb_image_write.h)

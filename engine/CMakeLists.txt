@@ -26,6 +26,9 @@ add_library(teardrop_engine STATIC
   scene/Scene.cpp
   scene/Script.cpp
   scene/Transform.cpp
+  assets/GltfAccessors.cpp
+  assets/GltfLoader.cpp
+  assets/GltfMeshes.cpp
   assets/MeshCache.cpp
   assets/MeshChunking.cpp
   assets/ModelLoader.cpp
@@ -37,6 +40,7 @@ add_library(teardrop_engine STATIC
   assets/Primitives.cpp
   assets/ProceduralTextures.cpp
   assets/Tangents.cpp
+  assets/TinyGltfImplementation.cpp
   assets/TinyObjImplementation.cpp
   render/PassTimer.cpp
   render/CapabilitiesJson.cpp

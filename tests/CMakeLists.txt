@@ -14,6 +14,7 @@ add_executable(teardrop_unit_tests
   unit/DdsTest.cpp
   unit/ErrorIdTest.cpp
   unit/GBufferEncodingTest.cpp
+  unit/GltfLoaderTest.cpp
   unit/DrawListTest.cpp
   unit/FrameLightsTest.cpp
   unit/ImageTest.cpp

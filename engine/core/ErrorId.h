@@ -29,6 +29,8 @@ namespace td {
   X(CacheInvalid, "cache.invalid", "a mesh cache that is truncated, corrupt or of another version")\
   X(ObjInvalid, "obj.invalid", "an OBJ the loader cannot use (bad indices, no triangles)")          \
   X(ObjLineTooLong, "obj.line-too-long", "an OBJ line longer than ObjLoadOptions::maxLineBytes")   \
+  X(GltfInvalid, "gltf.invalid", "a glTF file the loader cannot use (types, indices, ranges, cycles)") \
+  X(GltfUnsupported, "gltf.unsupported", "a glTF file requiring an extension this build does not read")\
   X(JsonSyntax, "json.syntax", "text that is not JSON, or nested deeper than the limit")           \
   X(SceneInvalid, "scene.invalid", "a scene file value of the wrong type, range or name")          \
   X(SceneOverBudget, "scene.over-budget", "a scene file asking for more than SceneFileLimits")     \

@@ -28,6 +28,8 @@ namespace td {
     "bytes of one MTL material library")                                                           \
   X(cacheFileBytes, "file.cache-bytes", int64_t(4) << 30, InputLimit,                              \
     "bytes of a mesh cache (.tdmesh)")                                                             \
+  X(gltfFileBytes, "file.gltf-bytes", int64_t(1) << 30, InputLimit,                                \
+    "bytes of a glTF or GLB file, and of each buffer file (.bin) it names")                        \
   X(imageFileBytes, "file.image-bytes", int64_t(256) << 20, ImageTooLarge,                         \
     "bytes of a PNG, JPEG, BMP or TGA texture file")                                               \
   X(ddsFileBytes, "file.dds-bytes", int64_t(2) << 30, InputLimit,                                  \
