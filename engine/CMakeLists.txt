@@ -29,6 +29,7 @@ add_library(teardrop_engine STATIC
   assets/GltfAccessors.cpp
   assets/GltfLoader.cpp
   assets/GltfMeshes.cpp
+  assets/GltfSchema.cpp
   assets/MeshCache.cpp
   assets/MeshChunking.cpp
   assets/ModelLoader.cpp

@@ -5,6 +5,7 @@
 // the candidates with libFuzzer's -merge into fuzz/corpus/ (see its README).
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -313,10 +314,88 @@ bool untrusted(const fs::path& out) {
   return true;
 }
 
+std::string base64(const std::string& in) {
+  static const char* abc = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < in.size(); i += 3) {
+    const uint32_t v = uint32_t(uint8_t(in[i])) << 16 |
+                       (i + 1 < in.size() ? uint32_t(uint8_t(in[i + 1])) << 8 : 0) |
+                       (i + 2 < in.size() ? uint32_t(uint8_t(in[i + 2])) : 0);
+    out += abc[v >> 18 & 63];
+    out += abc[v >> 12 & 63];
+    out += i + 1 < in.size() ? abc[v >> 6 & 63] : '=';
+    out += i + 2 < in.size() ? abc[v & 63] : '=';
+  }
+  return out;
+}
+
 bool gltf(const fs::path& out) {
-  // The smallest valid glTF 2.0 asset, ready for when the loader exists.
   fs::create_directories(out / "gltf");
   writeText(out / "gltf" / "minimal.gltf", R"({"asset": {"version": "2.0"}})");
+  // One quad's bytes: positions (48), u16 indices (12), u8 normalized uvs (8), a sparse
+  // part's u8 index (padded to 4) and its vec3 value (12): 84 bytes.
+  std::vector<uint8_t> bin(84, 0);
+  const float quad[12] = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0};
+  std::memcpy(bin.data(), quad, 48);
+  const uint16_t indices[6] = {0, 1, 2, 0, 2, 3};
+  std::memcpy(bin.data() + 48, indices, 12);
+  const uint8_t uvs[8] = {0, 0, 255, 0, 255, 255, 0, 255};
+  std::memcpy(bin.data() + 60, uvs, 8);
+  bin[68] = 2;
+  const float moved[3] = {2, 2, 0};
+  std::memcpy(bin.data() + 72, moved, 12);
+  // Every part of the format the loader reads, in one small file.
+  const auto document = [](const std::string& buffer, int mode) {
+    return R"({"asset": {"version": "2.0"},
+"extensionsUsed": ["KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_materials_unlit"],
+"scene": 0, "scenes": [{"nodes": [0]}],
+"nodes": [{"name": "root", "translation": [1, 2, 3], "rotation": [0, 0, 0.7071068, 0.7071068],
+           "scale": [2, 2, 2], "children": [1, 2]},
+          {"mesh": 0, "matrix": [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 5, 1]},
+          {"camera": 0}],
+"cameras": [{"type": "perspective", "perspective": {"yfov": 0.8, "znear": 0.1, "zfar": 100}}],
+"meshes": [{"name": "quad", "primitives": [
+  {"attributes": {"POSITION": 0, "TEXCOORD_0": 2}, "indices": 1, "material": 0, "mode": )" +
+           std::to_string(mode) + R"(},
+  {"attributes": {"POSITION": 3}, "mode": 0}]}],
+"materials": [{"pbrMetallicRoughness": {"baseColorFactor": [1, 0.5, 0.25, 1],
+  "baseColorTexture": {"index": 0, "extensions": {"KHR_texture_transform":
+    {"offset": [0.5, 0], "scale": [2, 2], "rotation": 0.5}}}},
+  "normalTexture": {"index": 0, "scale": 0.5}, "alphaMode": "MASK", "doubleSided": true,
+  "extensions": {"KHR_materials_emissive_strength": {"emissiveStrength": 2},
+                 "KHR_materials_unlit": {}}}],
+"textures": [{"source": 0, "sampler": 0}],
+"samplers": [{"magFilter": 9729, "minFilter": 9987, "wrapS": 33071, "wrapT": 10497}],
+"images": [{"bufferView": 2, "mimeType": "image/png"}],
+"buffers": [{"byteLength": 84)" + buffer + R"(}],
+"bufferViews": [{"buffer": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 12},
+                {"buffer": 0, "byteOffset": 60, "byteLength": 8},
+                {"buffer": 0, "byteOffset": 68, "byteLength": 4},
+                {"buffer": 0, "byteOffset": 72, "byteLength": 12}],
+"accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3"},
+              {"bufferView": 1, "componentType": 5123, "count": 6, "type": "SCALAR"},
+              {"bufferView": 2, "componentType": 5121, "normalized": true, "count": 4, "type": "VEC2"},
+              {"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+               "sparse": {"count": 1, "indices": {"bufferView": 3, "componentType": 5121},
+                          "values": {"bufferView": 4}}}]})";
+  };
+  const std::string bytes(bin.begin(), bin.end());
+  writeText(out / "gltf" / "quad-embedded.gltf",
+            document(R"(, "uri": "data:application/octet-stream;base64,)" + base64(bytes) + "\"", 4));
+  // The same as a GLB with its BIN chunk, drawn as a strip.
+  std::string json = document("", 5);
+  while (json.size() % 4) json += ' ';
+  std::vector<uint8_t> glb(28 + json.size() + bin.size());
+  put32(glb, 0, 0x46546C67);
+  put32(glb, 4, 2);
+  put32(glb, 8, uint32_t(glb.size()));
+  put32(glb, 12, uint32_t(json.size()));
+  put32(glb, 16, 0x4E4F534A);
+  std::memcpy(glb.data() + 20, json.data(), json.size());
+  put32(glb, 20 + json.size(), uint32_t(bin.size()));
+  put32(glb, 24 + json.size(), 0x004E4942);
+  std::memcpy(glb.data() + 28 + json.size(), bin.data(), bin.size());
+  writeBytes(out / "gltf" / "quad-strip.glb", glb.data(), glb.size());
   return true;
 }
 

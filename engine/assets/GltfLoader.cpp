@@ -12,6 +12,7 @@
 
 #include "GltfAccessors.h"
 #include "GltfMeshes.h"
+#include "GltfSchema.h"
 #include "core/ErrorId.h"
 #include "core/InputLimits.h"
 #include "core/MappedFile.h"
@@ -214,9 +215,10 @@ struct Reader {
   }
   void warn(const std::string& text) { out.warnings.push_back(file + ": " + text); }
 
-  // Checks on the JSON tinygltf cannot make in time: required extensions come first (a Draco
-  // file's other errors would hide the real cause), buffer files must exist inside the
-  // folder, and a buffer must have bytes (tinygltf indexes an empty one).
+  // Checks on the JSON tinygltf does not make, or not in time: required extensions come first
+  // (a Draco file's other errors would hide the real cause), then the types of the fields read
+  // (GltfSchema.h); buffer files must exist inside the folder, and a buffer must have bytes
+  // (tinygltf indexes an empty one).
   bool precheck(const char* text, size_t size) {
     const nlohmann::json doc = nlohmann::json::parse(text, text + size, nullptr, false);
     if (doc.is_discarded() || !doc.is_object()) return true;  // tinygltf names the syntax error
@@ -229,19 +231,19 @@ struct Reader {
                           name.get<std::string>() + ", which this build does not support",
                       ErrorId::GltfUnsupported);
       }
+    std::string why;
+    if (!gltf::checkJsonTypes(doc, why)) return fail(why);
     const auto buffers = doc.find("buffers");
-    if (buffers == doc.end() || !buffers->is_array()) return true;
+    if (buffers == doc.end()) return true;
     for (size_t i = 0; i < buffers->size(); ++i) {
       const nlohmann::json& buffer = (*buffers)[i];
-      if (!buffer.is_object()) continue;
       const std::string where = "/buffers/" + std::to_string(i);
       const auto length = buffer.find("byteLength");
-      if (length != buffer.end() && length->is_number() && !(length->get<double>() >= 1))
+      if (length != buffer.end() && !(length->get<double>() >= 1))
         return fail(where + ": byteLength " + length->dump() + " (glTF requires at least 1)");
       const auto uri = buffer.find("uri");
-      if (uri == buffer.end() || !uri->is_string() || isDataUri(uri->get<std::string>())) continue;
+      if (uri == buffer.end() || isDataUri(uri->get<std::string>())) continue;
       const std::string path = resolved(folder, percentDecoded(uri->get<std::string>()));
-      std::string why;
       if (!confinement.allows(path, why)) return fail(where + ": buffer " + why);
       std::error_code ec;
       if (!fs::is_regular_file(path, ec))

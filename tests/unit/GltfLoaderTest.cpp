@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
 
@@ -532,23 +533,28 @@ TEST(GltfLoaderBadFiles, MissingBinIsNamed) {
             path + ": /buffers/0: buffer file '" + (dir / "model.bin").string() + "' not found");
 }
 
-TEST(GltfLoaderBadFiles, WrongJsonTypesNameTheFile) {
-  Builder b;
-  b.mesh(json::array({quadPrimitive(b)}));
-  b.doc["accessors"][0]["count"] = "four";
-  const std::string path = b.gltf(tempDir("bad-types"));
-  const std::string error = failure(path);
-  EXPECT_EQ(error.rfind(path + ": ", 0), 0u) << error;
-  EXPECT_NE(error.find("count"), std::string::npos) << error;
-  // Not JSON at all.
+TEST(GltfLoaderBadFiles, WrongJsonTypesNameTheFileAndPointer) {
+  const auto broken = [](const std::function<void(json&)>& edit) {
+    Builder b;
+    b.mesh(json::array({quadPrimitive(b)}));
+    edit(b.doc);
+    return b.gltf(tempDir("bad-types"));
+  };
+  std::string path = broken([](json& d) { d["accessors"][0]["count"] = "four"; });
+  EXPECT_EQ(failure(path), path + ": /accessors/0/count: \"four\" where a whole number of at least 0 "
+                                  "is expected");
+  // tinygltf alone would read these as absent.
+  path = broken([](json& d) { d["nodes"][0]["children"] = 3; });
+  EXPECT_EQ(failure(path), path + ": /nodes/0/children: 3 where an array of whole numbers of at "
+                                  "least 0 is expected");
+  path = broken([](json& d) { d["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = -1; });
+  EXPECT_EQ(failure(path), path + ": /meshes/0/primitives/0/attributes/NORMAL: -1 where an accessor "
+                                  "index is expected");
+  path = broken([](json& d) { d["meshes"] = json::object(); });
+  EXPECT_EQ(failure(path), path + ": /meshes: not an array");
+  // Not JSON at all: tinygltf's parser names the cause, after the file.
   writeBytes(path, "{\"asset\": {\"version\": \"2.0\"}, ");
   EXPECT_EQ(failure(path).rfind(path + ": ", 0), 0u) << failure(path);
-  // A node's children given as a number.
-  Builder c;
-  c.mesh(json::array({quadPrimitive(c)}));
-  c.doc["nodes"][0]["children"] = 3;
-  const std::string other = c.gltf(tempDir("bad-types"), "children");
-  EXPECT_EQ(failure(other).rfind(other + ": ", 0), 0u) << failure(other);
 }
 
 TEST(GltfLoaderBadFiles, NodeThatIsItsOwnAncestorOrHasTwoParents) {
