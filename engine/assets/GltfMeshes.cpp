@@ -239,7 +239,9 @@ struct PrimitiveReader {
       }
       if (!tangentsRead) warn(named + ": TANGENT has unusable tangents; they are generated");
     }
-    if (!tangentsRead && (normalMapped || options.tangentsForAll)) {
+    // Tangents the file gave but that could not be used are replaced, never left half read.
+    if (!tangentsRead &&
+        (normalMapped || options.tangentsForAll || attribute(p, "TANGENT") >= 0)) {
       generateTangents(shape);
       prim.generatedTangents = true;
     }

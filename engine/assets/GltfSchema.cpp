@@ -10,7 +10,8 @@ namespace {
 using nlohmann::json;
 
 // What a field holds. Every integer the loader reads from glTF is an index, a count, an
-// offset or an enum, so Index is a whole number of at least 0 (written 3 or 3.0).
+// offset or an enum, so Index is a JSON integer from 0 to 2^31 - 1 (the loader's sizes are
+// bounded far below that by file.gltf-bytes).
 enum class Kind { Index, Number, String, Bool, Object, Indices, Numbers, Strings };
 
 struct Field {
@@ -20,24 +21,23 @@ struct Field {
 
 const char* describe(Kind kind) {
   switch (kind) {
-    case Kind::Index: return "a whole number of at least 0";
+    case Kind::Index: return "an integer from 0 to 2147483647";
     case Kind::Number: return "a number";
     case Kind::String: return "a string";
     case Kind::Bool: return "true or false";
     case Kind::Object: return "an object";
-    case Kind::Indices: return "an array of whole numbers of at least 0";
+    case Kind::Indices: return "an array of integers from 0 to 2147483647";
     case Kind::Numbers: return "an array of numbers";
     case Kind::Strings: return "an array of strings";
   }
   return "";
 }
 
+// JSON integers only: tinygltf reads 3.0 as no integer at all (an optional field written so
+// would vanish), and casts to int, so 2^32 + 1 would read as 1.
 bool isIndex(const json& v) {
-  if (v.is_number_unsigned()) return true;
-  if (v.is_number_integer()) return v.get<int64_t>() >= 0;
-  // At most 2^31: tinygltf keeps indices in int.
-  return v.is_number_float() && v.get<double>() >= 0 && v.get<double>() <= 2147483647.0 &&
-         std::floor(v.get<double>()) == v.get<double>();
+  if (v.is_number_unsigned()) return v.get<uint64_t>() <= 2147483647u;
+  return v.is_number_integer() && v.get<int64_t>() >= 0 && v.get<int64_t>() <= 2147483647;
 }
 
 bool fits(const json& v, Kind kind) {

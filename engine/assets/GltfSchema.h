@@ -8,8 +8,8 @@
 
 namespace td::gltf {
 
-// False with `why` as "/nodes/2/children: 3 where an array of whole numbers of at least 0 is
-// expected".
+// False with `why` as "/nodes/2/children: 3 where an array of integers from 0 to 2147483647
+// is expected".
 bool checkJsonTypes(const nlohmann::json& doc, std::string& why);
 
 }  // namespace td::gltf

@@ -541,12 +541,19 @@ TEST(GltfLoaderBadFiles, WrongJsonTypesNameTheFileAndPointer) {
     return b.gltf(tempDir("bad-types"));
   };
   std::string path = broken([](json& d) { d["accessors"][0]["count"] = "four"; });
-  EXPECT_EQ(failure(path), path + ": /accessors/0/count: \"four\" where a whole number of at least 0 "
-                                  "is expected");
+  EXPECT_EQ(failure(path), path + ": /accessors/0/count: \"four\" where an integer from 0 to "
+                                  "2147483647 is expected");
+  // tinygltf would read 1.0 as no mesh, and 2^32 + 1 as 1.
+  path = broken([](json& d) { d["nodes"][0]["mesh"] = 1.0; });
+  EXPECT_EQ(failure(path), path + ": /nodes/0/mesh: 1.0 where an integer from 0 to 2147483647 is "
+                                  "expected");
+  path = broken([](json& d) { d["accessors"][0]["bufferView"] = 4294967297u; });
+  EXPECT_EQ(failure(path), path + ": /accessors/0/bufferView: 4294967297 where an integer from 0 to "
+                                  "2147483647 is expected");
   // tinygltf alone would read these as absent.
   path = broken([](json& d) { d["nodes"][0]["children"] = 3; });
-  EXPECT_EQ(failure(path), path + ": /nodes/0/children: 3 where an array of whole numbers of at "
-                                  "least 0 is expected");
+  EXPECT_EQ(failure(path), path + ": /nodes/0/children: 3 where an array of integers from 0 to "
+                                  "2147483647 is expected");
   path = broken([](json& d) { d["meshes"][0]["primitives"][0]["attributes"]["NORMAL"] = -1; });
   EXPECT_EQ(failure(path), path + ": /meshes/0/primitives/0/attributes/NORMAL: -1 where an accessor "
                                   "index is expected");
