@@ -536,9 +536,14 @@ struct SettingsSection {
 constexpr SettingsSection kSections[] = {
     {"ssao", "ao", "ao-"}, {"shadows", "shadows", "shadow-"}, {"occlusion", "occlusion", "occlusion-"}};
 
+// A table row's name as a scene-file key ("tone-map" is "tone_map"), and back.
 std::string jsonKey(std::string option) {
   std::replace(option.begin(), option.end(), '-', '_');
   return option;
+}
+std::string optionName(std::string key) {
+  std::replace(key.begin(), key.end(), '_', '-');
+  return key;
 }
 
 bool startsWith(const std::string& s, const std::string& prefix) { return s.compare(0, prefix.size(), prefix) == 0; }
@@ -587,8 +592,7 @@ bool SceneReader::renderSettings(const JsonValue& v, const std::string& path) {
     for (const SettingsSection& s : kSections)
       if (key == s.key) section = &s;
     if (!section) {
-      std::string option = key;
-      std::replace(option.begin(), option.end(), '_', '-');
+      const std::string option = optionName(key);
       if (!renderSetting(value, at, option)) return false;
       if (option == "vis") {
         VisMode m;
@@ -609,8 +613,7 @@ bool SceneReader::renderSettings(const JsonValue& v, const std::string& path) {
     checkKeys(value, at, rows);
     for (const auto& [rowKey, rowValue] : value.members()) {
       if (std::find(rows.begin(), rows.end(), rowKey) == rows.end()) continue;
-      std::string option = rowKey == "mode" ? section->mode : section->prefix + rowKey;
-      std::replace(option.begin(), option.end(), '_', '-');
+      const std::string option = optionName(rowKey == "mode" ? section->mode : section->prefix + rowKey);
       if (!renderSetting(rowValue, child(at, rowKey), option)) return false;
     }
   }
