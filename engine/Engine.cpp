@@ -40,6 +40,7 @@ void configureRenderer(SceneRenderer& renderer, const EngineOptions& o) {
   renderer.setSsao(o.ssao);
   renderer.setGBufferLayout(o.gbufferLayout);
   renderer.setDepth(o.depth);
+  renderer.setInfiniteFar(o.infiniteFar);
   renderer.setWorldOffset(o.worldOffset);
   renderer.setExactSrgb(o.exactSrgb);
   renderer.setOutput(o.output);

@@ -25,6 +25,10 @@ struct EngineOptions {
   GBufferLayout gbufferLayout = GBufferLayout::Wide;
   // The scene's depth (--depth auto|reversed|standard; render/DepthMode.h, docs/depth.md).
   DepthMode depth = DepthMode::Auto;
+  // No far plane: nothing is clipped for distance (--far-plane infinite; Camera::projectionMatrix).
+  // Off by default: the report's depth section finds it changes neither error nor cost where the
+  // far plane is fitted to the scene, as the viewer's cameras are.
+  bool infiniteFar = false;
   // Test and debug: the whole scene, camera included, placed this far from the world's origin
   // (--offset X,Y,Z). Rendering is camera-relative (render/RenderSpace.h), so the picture must
   // be the one at the origin (tests/gl/DepthTest.cpp).

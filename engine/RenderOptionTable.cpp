@@ -51,6 +51,12 @@ const std::vector<RenderOption> kTable = {
      [](const std::string& v, EngineOptions& o) { return parseGBufferLayout(v, o.gbufferLayout); }},
     {"depth", "auto, reversed or standard", "the scene's depth: reversed-Z float depth where clip control exists (docs/depth.md)",
      [](const std::string& v, EngineOptions& o) { return parseDepthMode(v, o.depth); }},
+    {"far-plane", "finite or infinite", "infinite: nothing is clipped for distance (docs/depth.md)",
+     [](const std::string& v, EngineOptions& o) {
+       if (v != "finite" && v != "infinite") return false;
+       o.infiniteFar = v == "infinite";
+       return true;
+     }},
     {"offset", "X,Y,Z: three numbers", "test and debug: place the whole scene this far from the world's origin",
      [](const std::string& v, EngineOptions& o) {
        double x = 0, y = 0, z = 0;

@@ -23,16 +23,26 @@ namespace {
 // The engine's depth modes (render/DepthMode.h): how clip space reaches the depth buffer. Both
 // write the headless output's 32-bit float depth (the frame's statistics name the format). The
 // default is the mode EngineOptions{}'s auto picks: reversed where the context has clip control.
+// The infinite far plane (--far-plane infinite) is measured at the shipped near placement only:
+// with far gone, the sweep's far/near ratio would only move near.
 struct DepthMode {
   const char* name;
+  const char* ran;  // the statistics' depth.mode
+  bool infiniteFar;
   const char* text;
   void (*apply)(EngineOptions&);
 };
 const DepthMode kDepthModes[] = {
-    {"standard", "GL [-1, 1] clip depth, GL_LESS (glm::perspective)",
+    {"standard", "standard", false, "GL [-1, 1] clip depth, GL_LESS (glm::perspective)",
      [](EngineOptions& o) { o.depth = td::DepthMode::Standard; }},
-    {"reversed", "[0, 1] clip depth through clip control, near at 1 and far at 0, GL_GREATER",
+    {"reversed", "reversed", false, "[0, 1] clip depth through clip control, near at 1 and far at 0, GL_GREATER",
      [](EngineOptions& o) { o.depth = td::DepthMode::Reversed; }},
+    {"reversed-infinite", "reversed", true,
+     "reversed with no far plane (--far-plane infinite): depth = near / distance, at the shipped placement",
+     [](EngineOptions& o) {
+       o.depth = td::DepthMode::Reversed;
+       o.infiniteFar = true;
+     }},
 };
 
 constexpr double kFar = 2500;  // the farthest strip (2000, tilted) lies within it
@@ -247,8 +257,9 @@ bool measurePairs(const RunSettings& run, const DepthMode& mode, const Setup& se
   };
   if (!renderJob(run, job, frames, res, error)) return false;
   depthFormat = res.last.depth.format;
-  if (std::string(mode.name) != res.last.depth.mode)
-    return error = std::string("depth mode ") + mode.name + " ran as " + res.last.depth.mode + ": " + res.last.depth.reason,
+  if (std::string(mode.ran) != res.last.depth.mode || res.last.depth.far != (mode.infiniteFar ? "infinite" : "finite"))
+    return error = std::string("depth mode ") + mode.name + " ran as " + res.last.depth.mode + " with a " +
+                   res.last.depth.far + " far plane: " + res.last.depth.reason,
            false;
   const Image& img = res.picture;
   const int n = int(setup.distances.size());
@@ -346,6 +357,12 @@ double engineFarOverNear() {
 }
 
 double share(long part, long total) { return total > 0 ? double(part) / double(total) : 0.0; }
+// Over every distance: the share of pixels showing the back plane.
+double backShare(const std::vector<Counts>& perDistance) {
+  Counts all;
+  for (const Counts& c : perDistance) all.front += c.front, all.back += c.back, all.none += c.none;
+  return share(all.back, all.total());
+}
 
 // 24-bit rounding alone: the view-depth step of one unit in the last place, d^2 (f-n) / (f n)
 // / (2^24 - 1), and its mean absolute rounding error, a quarter of it.
@@ -400,10 +417,11 @@ bool measureDepth(const RunSettings& run, Section& s, std::string& error) {
   };
   std::vector<Config> configs;
   for (const DepthMode& m : kDepthModes)
-    for (int k : exponents) configs.push_back({&m, k, {}});
+    for (int k : exponents)
+      if (!m.infiniteFar || k == shippedExponent) configs.push_back({&m, k, {}});
   for (Config& c : configs) {
     c.r.nearPlane = kFar / std::pow(10.0, c.exponent);
-    // The scale from the 24-bit model's error at the farthest depth drawn, with room for the
+    // The scale from the rounding model's error (a 2^-24 step near 1) at the farthest depth drawn, with room for the
     // float32 pipeline's share (measured at 2 to 3 times the model); made smaller until the
     // largest error seen stays within kBandUse.
     const double expected = 16 * roundingModel(kFar, c.r.nearPlane, kFar);
@@ -478,7 +496,8 @@ bool measureDepth(const RunSettings& run, Section& s, std::string& error) {
     Point p;
     p.label = label;
     p.params = {{"near", c.r.nearPlane}, {"far", kFar}};
-    p.textParams = {{"mode", c.mode->name}, {"depth_format", c.r.depthFormat}};
+    p.textParams = {{"mode", c.mode->name}, {"far_plane", c.mode->infiniteFar ? "infinite" : "finite"},
+                    {"depth_format", c.r.depthFormat}};
     p.error = {{"wrong", share(fixed.back + fixed.none, fixed.total())},
                {"zfight", share(fixed.back, fixed.total())},
                {"clipped", share(fixed.none, fixed.total())},
@@ -524,6 +543,22 @@ bool measureDepth(const RunSettings& run, Section& s, std::string& error) {
                       shippedRatio);
       s.notes.push_back(note);
     }
+  }
+  // The infinite far plane beside the finite one at the shipped placement.
+  const Config *finite = nullptr, *infinite = nullptr;
+  for (const Config& c : configs)
+    if (c.exponent == shippedExponent && c.mode == &kDepthModes[1]) finite = &c;
+    else if (c.exponent == shippedExponent && c.mode == &kDepthModes[2]) infinite = &c;
+  if (finite && infinite) {
+    char note[500];
+    std::snprintf(note, sizeof note,
+                  "With no far plane (reversed, near = %.3g): positions rebuilt at 1000 units are off by %.3g units "
+                  "against %.3g with the far plane at %.0f, and %.2f%% of the 1/16-unit pairs' pixels z-fight against "
+                  "%.2f%%: reversed float depth loses almost nothing to an infinite far plane, whose use is that nothing "
+                  "is ever cut away for distance. It stays off by default: the viewer fits its far plane to the scene.",
+                  finite->r.nearPlane, at(infinite->r.errorMean, 1000), at(finite->r.errorMean, 1000), kFar,
+                  100 * backShare(infinite->r.fixedGap), 100 * backShare(finite->r.fixedGap));
+    s.notes.push_back(note);
   }
   s.curves = {errorCurve, fightFixed, fightRelative};
   // A nearer near plane never helps: with far fixed, errors must not grow as near moves out

@@ -1,6 +1,7 @@
 #include "ImageCompare.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
@@ -24,6 +25,20 @@ ImageComparison compareImages(const Image& a, const Image& b, const ImageToleran
   }
   r.differingFraction = n ? double(r.differingPixels) / double(n) : 0.0;
   return r;
+}
+
+double peakSignalToNoise(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height || a.pixels.size() != b.pixels.size() || a.pixels.empty())
+    return 0.0;
+  double sum = 0;
+  size_t n = 0;
+  for (size_t i = 0; i < a.pixels.size(); ++i) {
+    if (i % 4 == 3) continue;
+    const double d = double(a.pixels[i]) - double(b.pixels[i]);
+    sum += d * d;
+    ++n;
+  }
+  return sum == 0 ? INFINITY : 10.0 * std::log10(255.0 * 255.0 / (sum / double(n)));
 }
 
 std::string ImageComparison::describe() const {

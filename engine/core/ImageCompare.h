@@ -25,6 +25,10 @@ struct ImageComparison {
 
 ImageComparison compareImages(const Image& a, const Image& b, const ImageTolerance& t);
 
+// Peak signal-to-noise ratio of two 8-bit pictures over their colour channels (alpha left out),
+// in dB: infinite when they are equal, 0 when their sizes differ.
+double peakSignalToNoise(const Image& a, const Image& b);
+
 // A visual diff: differing pixels red, the rest a dimmed copy of `a`.
 Image diffImage(const Image& a, const Image& b, const ImageTolerance& t);
 

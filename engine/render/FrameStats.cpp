@@ -33,7 +33,7 @@ std::string RunStats::toJson() const {
   j.field("objects_drawn", f.objectsDrawn);
   j.field("chunks_drawn", f.chunksDrawn).field("chunks_culled", f.chunksCulled);
   j.key("depth").beginObject().field("mode", f.depth.mode).field("format", f.depth.format);
-  j.field("reason", f.depth.reason).endObject();
+  j.field("reason", f.depth.reason).field("far", f.depth.far).endObject();
   j.key("occlusion").beginObject().field("active", f.occlusion.active);
   j.field("chunks_hidden", f.occlusion.chunksHidden).field("queries", f.occlusion.queries);
   j.field("boxes", f.occlusion.boxes).field("results", f.occlusion.results);

@@ -38,9 +38,10 @@ struct FrameStats {
     int chunksHidden = 0, queries = 0, boxes = 0, results = 0;
     bool restarted = false;
   } occlusion;
-  // The scene's depth (DepthMode): "reversed" or "standard", the depth buffer's format and why.
+  // The scene's depth (DepthMode): "reversed" or "standard", the depth buffer's format, why, and
+  // the far plane ("finite" or "infinite", EngineOptions::infiniteFar).
   struct Depth {
-    std::string mode, format, reason;
+    std::string mode, format, reason, far;
   } depth;
   int lights = 0;                  // in the frame's light block
   int lightsDropped = 0;           // beyond the block's capacity

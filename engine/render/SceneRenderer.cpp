@@ -117,6 +117,7 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
   const bool drawable = hasDrawable(scene);
   frameReversed_ = depthReversed(depth_, caps_, stats.depth.reason);
   stats.depth.mode = frameReversed_ ? "reversed" : "standard";
+  stats.depth.far = infiniteFar_ ? "infinite" : "finite";
   // The depth buffer the scene's passes test against: the output's when forward draws straight
   // into it, else the graph's (scene.depth, gbuffer.depth).
   // The frame's camera, lights and sun shadows, decided before any pass is set up: the sun
@@ -360,7 +361,7 @@ void SceneRenderer::prepareFrame(Scene& scene, const RenderTarget& target, Frame
   frameSpace_.origin = frameSpace_.offset + glm::dvec3(camera->owner().transform().worldPosition());
   block.view = camera->viewMatrix();
   block.view[3] = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);
-  block.projection = camera->projectionMatrix(frameReversed_);
+  block.projection = camera->projectionMatrix(frameReversed_, infiniteFar_);
   block.viewProjection = block.projection * block.view;
   block.inverseViewProjection = glm::inverse(block.viewProjection);
   block.cameraPosition = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);

@@ -63,6 +63,7 @@ class SceneRenderer final : private SceneDrawing {
   }
   void setGBufferLayout(GBufferLayout l) { layout_ = l; }
   void setDepth(DepthMode m) { depth_ = m; }
+  void setInfiniteFar(bool on) { infiniteFar_ = on; }
   // Where the scene lies in the world (EngineOptions::worldOffset; RenderSpace).
   void setWorldOffset(const glm::dvec3& offset) { frameSpace_.offset = offset; }
   void setExactSrgb(bool on) { exactSrgb_ = on; }
@@ -135,6 +136,7 @@ class SceneRenderer final : private SceneDrawing {
   SsaoSettings ssao_;
   GBufferLayout layout_ = GBufferLayout::Wide;
   DepthMode depth_ = DepthMode::Auto;
+  bool infiniteFar_ = false;
   bool frameReversed_ = false;  // this frame's depth is reversed (depth_, the context)
   RenderSpace frameSpace_;      // this frame's camera-relative space
   std::unique_ptr<SsaoKernelBuffer> ssaoKernel_;

@@ -35,8 +35,20 @@ void Camera::setAspectFromSize(int width, int height) {
 
 glm::mat4 Camera::projectionMatrix() const { return projectionMatrix(false); }
 
-glm::mat4 Camera::projectionMatrix(bool reversedDepth) const {
+glm::mat4 Camera::projectionMatrix(bool reversedDepth) const { return projectionMatrix(reversedDepth, false); }
+
+glm::mat4 Camera::projectionMatrix(bool reversedDepth, bool infiniteFar) const {
   const float fov = std::clamp(fovDegrees_, 1e-3f, 179.0f);
+  if (infiniteFar && reversedDepth) {
+    // The limit of the reversed projection below as far goes to infinity: clip z = near,
+    // w = distance, so depth = near / distance.
+    glm::mat4 m = glm::perspectiveRH_ZO(glm::radians(fov), aspect_, 1.0f, 2.0f);
+    m[2][2] = 0.0f;
+    m[2][3] = -1.0f;
+    m[3][2] = near_;
+    return m;
+  }
+  if (infiniteFar) return glm::tweakedInfinitePerspective(glm::radians(fov), aspect_, near_, kInfiniteFarEpsilon);
   // Reversed: the [0, 1] projection with near and far swapped, so depth = near / distance
   // scaled to reach 0 at the far plane.
   if (reversedDepth) return glm::perspectiveRH_ZO(glm::radians(fov), aspect_, far_, near_);

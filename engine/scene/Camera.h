@@ -48,6 +48,13 @@ class Camera final : public Component {
   // With `reversedDepth`: clip depth in [0, 1] (clip control), the near plane at 1 and the far
   // plane at 0 (DepthMode). x and y are those of the standard projection.
   glm::mat4 projectionMatrix(bool reversedDepth) const;
+  // With `infiniteFar`: nothing is clipped for distance (--far-plane infinite). Reversed, depth
+  // is exactly near / distance, reaching 0 only at infinity; standard, the far plane sits a
+  // hair inside clip depth 1 (kInfiniteFarEpsilon) so that the farthest surfaces still pass
+  // GL_LESS against the cleared 1. farPlane() then bounds only what shadows and the occlusion
+  // culler consider, not what is drawn.
+  static constexpr float kInfiniteFarEpsilon = 1.0f / (1 << 20);
+  glm::mat4 projectionMatrix(bool reversedDepth, bool infiniteFar) const;
   glm::mat4 viewMatrix() const;  // inverse of the owner's world matrix (without scale)
 
  private:

@@ -20,46 +20,54 @@ constexpr float kDistances[kColumns] = {10, 50, 200, 500, 1000, 2000};
 // The back quad's distance beyond the front one's, relative to the distance.
 constexpr float kSeparation = 1e-4f;
 
-// Pairs of facing quads, a green one in front and a red one kSeparation of its distance behind
+// Pairs of parallel quads, a green one in front and a red one kSeparation of its distance behind
 // it, at each of kDistances, each pair in its own column of the picture. The camera sits at the
 // origin looking down -z with the city's near plane (0.05) and a far plane beyond the last pair.
-void stackedPlanes(Scene& s) {
-  // Facing the camera (+Y to +Z), then turned 45 degrees about the vertical like a wall seen at
-  // an angle: each quad spans a range of depths, so its depths round pixel by pixel (a quad
-  // facing the camera has one depth, one rounding, and ties go to the quad drawn first).
-  const glm::quat facing = glm::angleAxis(glm::radians(45.0f), glm::vec3(0, 1, 0)) *
-                           glm::angleAxis(glm::radians(90.0f), glm::vec3(1, 0, 0));
+void stackedPlanes(Scene& s, float farPlane) {
+  // Each pair faces back along its own view ray (+Y to +Z, then about the vertical), turned 45
+  // degrees further like a wall seen at an angle: each quad spans a range of depths, so its
+  // depths round pixel by pixel (a quad facing the camera has one depth, one rounding, and ties
+  // go to the quad drawn first). The same angle in every column: a fixed turn would show the
+  // outer columns edge-on or from behind.
   const float halfWidth = std::tan(glm::radians(30.0f)) * kColumns;  // per unit of distance, aspect 6
   for (int i = 0; i < kColumns; ++i) {
     const float d = kDistances[i];
     const float x = (float(i) + 0.5f - kColumns / 2.0f) * 2.0f * halfWidth / kColumns * d;
+    const float towardsCamera = std::atan2(-x, d);
+    const glm::quat facing = glm::angleAxis(towardsCamera + glm::radians(45.0f), glm::vec3(0, 1, 0)) *
+                             glm::angleAxis(glm::radians(90.0f), glm::vec3(1, 0, 0));
     for (int back = 0; back < 2; ++back) {
       GameObject& o = s.createObject(back ? "back" : "front");
       o.addComponent<Mesh>()->setData(primitives::single(primitives::plane(0.6f * d, 0.8f * d)));
       o.addComponent<MeshRenderer>()->setMaterial(
           Material::basic(back ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
       o.transform().setRotation(facing);
-      o.transform().setPosition(x, 0.0f, -d * (back ? 1.0f + kSeparation : 1.0f));
+      // The back quad kSeparation of the distance behind the front one, along their normal.
+      const glm::vec3 normal = facing * glm::vec3(0, 1, 0);
+      o.transform().setPosition(glm::vec3(x, 0.0f, -d) - (back ? kSeparation * d : 0.0f) * normal);
     }
   }
   s.background = glm::vec3(0.0f);
   GameObject& cam = s.createObject("camera");
   Camera* c = cam.addComponent<Camera>();
   c->setFieldOfView(60.0f);
-  c->setClipPlanes(0.05f, 5000.0f);
+  c->setClipPlanes(0.05f, farPlane);
 }
 
 struct Fighting {
   double share = 0;  // of the quads' pixels, those where the back quad shows through
   int covered = 0;
-  std::string mode, format, reason;
+  int coveredInColumn[kColumns] = {};
+  std::string mode, format, reason, far;
 };
 
-Fighting render(DepthMode mode, RenderPath path) {
-  EngineOptions o = test::optionsUnderTest(240, 40, 1);
+Fighting render(DepthMode mode, RenderPath path, float farPlane = 5000.0f, bool infiniteFar = false) {
+  constexpr int kWidth = 240;
+  EngineOptions o = test::optionsUnderTest(kWidth, 40, 1);
   o.depth = mode;
   o.renderPath = path;
-  const test::Capture c = test::runHeadless(o, stackedPlanes);
+  o.infiniteFar = infiniteFar;
+  const test::Capture c = test::runHeadless(o, [farPlane](Scene& s) { stackedPlanes(s, farPlane); });
   EXPECT_EQ(c.exitCode, 0) << c.error;
   Fighting f;
   int wrong = 0;
@@ -67,8 +75,10 @@ Fighting render(DepthMode mode, RenderPath path) {
     const int r = c.image.pixels[i], g = c.image.pixels[i + 1];
     if (r < 64 && g < 64) continue;  // background
     ++f.covered;
+    ++f.coveredInColumn[int(i / 4 % kWidth) * kColumns / kWidth];
     wrong += r > g;
   }
+  f.far = c.stats.lastFrame.depth.far;
   f.share = f.covered ? double(wrong) / f.covered : 1.0;
   f.mode = c.stats.lastFrame.depth.mode;
   f.format = c.stats.lastFrame.depth.format;
@@ -85,6 +95,8 @@ TEST(Depth, ReversedFloatDepthSeparatesStackedPlanesToTwoThousandUnits) {
     const Fighting reversed = render(DepthMode::Auto, path);
     const Fighting standard = render(DepthMode::Standard, path);
     EXPECT_GT(reversed.covered, 240 * 40 / 10);
+    for (int i = 0; i < kColumns; ++i)  // every distance is in the picture
+      EXPECT_GT(standard.coveredInColumn[i], 240 * 40 / kColumns / 10) << kDistances[i];
     EXPECT_EQ(standard.mode, "standard");
     EXPECT_EQ(standard.reason, "standard (the setting)");
     std::printf("stacked planes, %s: standard depth %.2f%% of pixels wrong, %s %.2f%% (%s)\n",
@@ -100,6 +112,27 @@ TEST(Depth, ReversedFloatDepthSeparatesStackedPlanesToTwoThousandUnits) {
     EXPECT_EQ(reversed.format, "DEPTH_COMPONENT32F");
     EXPECT_LE(reversed.share, 0.001);
     EXPECT_GE(standard.share, 0.05);
+  }
+}
+
+// An infinite far plane (--far-plane infinite): with the camera's far plane at 1000, the pair at
+// 2000 units is cut away, and the one at 1000 in part, unless the projection has no far plane. Reversed, the planes stay
+// apart as with a finite far plane; standard, the farthest pair still passes GL_LESS against
+// the cleared 1 (Camera::kInfiniteFarEpsilon).
+TEST(Depth, AnInfiniteFarPlaneDrawsWhatTheFiniteOneCuts) {
+  for (DepthMode mode : {DepthMode::Auto, DepthMode::Standard}) {
+    const Fighting finite = render(mode, RenderPath::Forward, 1000.0f, false);
+    const Fighting infinite = render(mode, RenderPath::Forward, 1000.0f, true);
+    SCOPED_TRACE(infinite.mode);
+    EXPECT_EQ(finite.far, "finite");
+    EXPECT_EQ(infinite.far, "infinite");
+    EXPECT_EQ(finite.coveredInColumn[kColumns - 1], 0) << "the pair at 2000 units lies past the far plane";
+    EXPECT_GT(infinite.coveredInColumn[kColumns - 1], 240 * 40 / kColumns / 10);
+    // The pair at 1000 units, turned, reaches past the far plane: cut in part.
+    EXPECT_GT(infinite.coveredInColumn[kColumns - 2], finite.coveredInColumn[kColumns - 2]);
+    for (int i = 0; i + 2 < kColumns; ++i) EXPECT_EQ(infinite.coveredInColumn[i], finite.coveredInColumn[i]) << i;
+    std::printf("infinite far, %s: %.2f%% of pixels wrong\n", infinite.mode.c_str(), 100 * infinite.share);
+    if (infinite.mode == "reversed") EXPECT_LE(infinite.share, 0.001);
   }
 }
 
@@ -158,21 +191,6 @@ TEST(Depth, BothModesDrawTheSamePictureOnEveryPath) {
   }
 }
 
-// Peak signal-to-noise ratio of two 8-bit pictures over their colour channels, in dB (infinite
-// when they are equal).
-double psnr(const Image& a, const Image& b) {
-  double sum = 0;
-  size_t n = 0;
-  for (size_t i = 0; i < a.pixels.size() && i < b.pixels.size(); ++i) {
-    if (i % 4 == 3) continue;
-    const double d = double(a.pixels[i]) - double(b.pixels[i]);
-    sum += d * d;
-    ++n;
-  }
-  if (a.pixels.size() != b.pixels.size() || n == 0) return 0.0;
-  return sum == 0 ? INFINITY : 10.0 * std::log10(255.0 * 255.0 / (sum / double(n)));
-}
-
 // Camera-relative rendering (render/RenderSpace.h): the whole scene, camera included, 10^3,
 // 10^5 and 10^6 units from the origin draws the picture it draws at the origin, within 40 dB
 // PSNR, on every path and with sun shadows (their texel grid snapped in world space).
@@ -204,7 +222,7 @@ TEST(LargeWorlds, AnOffsetSceneDrawsThePictureAtTheOrigin) {
     for (double d : {1e3, 1e5, 1e6}) {
       const test::Capture far = at(glm::dvec3(d, 0.0, d));
       ASSERT_EQ(far.exitCode, 0) << far.error;
-      EXPECT_GE(psnr(far.image, origin.image), 40.0) << "offset " << d;
+      EXPECT_GE(peakSignalToNoise(far.image, origin.image), 40.0) << "offset " << d;
     }
   }
 }

@@ -62,6 +62,29 @@ TEST(Camera, ReversedProjectionPutsNearAtOneAndFarAtZero) {
   EXPECT_LE(ulps(windowDepth(p, 2000.0f, false), windowDepth(p, 2000.2f, false)), 2);
 }
 
+// Without a far plane: reversed, depth is near / distance (so 10^9 units is still above the
+// cleared 0); standard, every distance stays below window depth 1, the GL_LESS clear value.
+// x and y are those of the finite projections.
+TEST(Camera, InfiniteFarProjectionsClipNothingForDistance) {
+  GameObject o;
+  Camera* c = o.addComponent<Camera>();
+  c->setClipPlanes(0.05f, 100.0f);
+  const glm::mat4 r = c->projectionMatrix(true, true), s = c->projectionMatrix(false, true);
+  const glm::mat4 finite = c->projectionMatrix(false, false);
+  for (float d : {0.05f, 1.0f, 100.0f, 1e4f, 1e9f}) {
+    const glm::vec4 q = r * glm::vec4(0.3f, -0.2f, -d, 1), p = s * glm::vec4(0.3f, -0.2f, -d, 1);
+    EXPECT_FLOAT_EQ(q.z / q.w, 0.05f / d) << d;
+    EXPECT_GT(q.z / q.w, 0.0f) << d;
+    EXPECT_LT(0.5f * (p.z / p.w) + 0.5f, 1.0f) << d;
+    EXPECT_GE(p.z / p.w, -1.0f - 1e-6f) << d;
+    const glm::vec4 f = finite * glm::vec4(0.3f, -0.2f, -d, 1);
+    EXPECT_FLOAT_EQ(q.x / q.w, f.x / f.w) << d;
+    EXPECT_FLOAT_EQ(q.y / q.w, f.y / f.w) << d;
+  }
+  const glm::vec4 n = r * glm::vec4(0, 0, -0.05f, 1);
+  EXPECT_FLOAT_EQ(n.z / n.w, 1.0f);
+}
+
 // Points on the near and far planes map to NDC depth -1 and +1.
 TEST(Camera, ProjectionMapsClipPlanesToNdc) {
   GameObject o;

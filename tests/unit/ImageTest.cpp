@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -7,6 +8,7 @@
 
 #include "ErrorAssertions.h"
 #include "core/Image.h"
+#include "core/ImageCompare.h"
 
 namespace td {
 namespace {
@@ -230,6 +232,31 @@ TEST(Image, LoadErrorsNameThePath) {
   EXPECT_FALSE(loadImage("/dev/zero", image, error));
   EXPECT_EQ(errorIdOf(error), ErrorId::FileNotRegular) << error;
   EXPECT_EQ(error.rfind("cannot open image '/dev/zero': ", 0), 0u) << error;
+}
+
+}  // namespace
+}  // namespace td
+
+namespace td {
+namespace {
+
+// PSNR over the colour channels: equal pictures are infinite, one channel of one pixel off by
+// 245 in a 2x1 picture gives a mean squared error of 245^2 / 6, alpha differences count
+// for nothing, and pictures of different sizes are 0.
+TEST(ImageCompare, PeakSignalToNoiseOverColourChannels) {
+  Image a;
+  a.width = 2, a.height = 1;
+  a.pixels = {10, 20, 30, 255, 40, 50, 60, 255};
+  Image b = a;
+  EXPECT_TRUE(std::isinf(peakSignalToNoise(a, b)));
+  b.pixels[3] = 0;
+  EXPECT_TRUE(std::isinf(peakSignalToNoise(a, b)));
+  b.pixels[0] = 255;  // 245 off
+  const double expected = 10.0 * std::log10(255.0 * 255.0 / (245.0 * 245.0 / 6.0));
+  EXPECT_NEAR(peakSignalToNoise(a, b), expected, 1e-9);
+  Image c = a;
+  c.width = 1, c.height = 2;
+  EXPECT_EQ(peakSignalToNoise(a, c), 0.0);
 }
 
 }  // namespace
