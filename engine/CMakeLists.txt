@@ -77,6 +77,7 @@ add_library(teardrop_engine STATIC
   text/FontValidation.cpp
   text/StbTruetypeImplementation.cpp
   builders/BuiltinScenes.cpp
+  builders/GltfScene.cpp
   builders/ModelTextures.cpp
   builders/HardCaseScenes.cpp
   builders/SceneFile.cpp

@@ -8,6 +8,7 @@
 #include "core/Log.h"
 #include "core/Progress.h"
 #include "builders/BuiltinScenes.h"
+#include "builders/GltfScene.h"
 #include "builders/SceneFile.h"
 
 namespace td::cli {
@@ -134,7 +135,15 @@ bool buildRequestedScene(const RenderOptions& o, Scene& scene, std::string& load
   std::string model = o.model;
   if (model.empty() && (endsWith(o.scene, ".obj") || endsWith(o.scene, ".tdmesh")))
     model = o.scene;
-  if (!model.empty()) {
+  if (model.empty() && isGltfPath(o.scene)) model = o.scene;
+  if (!model.empty() && isGltfPath(model)) {
+    GltfSceneReport report;
+    GltfSceneOptions options;
+    options.load.allowOutsidePaths = o.load.obj.allowOutsidePaths;
+    if (!buildGltfScene(model, scene, error, &report, options)) return false;
+    log::info() << "loaded " << report.summary();
+    loadJson = report.toJson();
+  } else if (!model.empty()) {
     ObjLoadReport report;
     ModelLoadOptions load = o.load;
     load.obj.progress = terminalProgressBar();

@@ -120,7 +120,7 @@ int usage(FILE* to) {
       "  compare  A.png B.png [--max-channel N] [--max-fraction F]: exit 0 when they match\n"
       "  convert  IN.obj OUT.tdmesh [--compact]: write the binary mesh cache\n"
       "  gen-city --scale S --out DIR [--seed N] [--quiet]: write the generated city (OBJ+MTL+PNG)\n"
-      "options: --scene NAME|FILE.obj|FILE.json  --model FILE.obj|FILE.tdmesh  --camera ex,ey,ez,tx,ty,tz\n"
+      "options: --scene NAME|FILE.obj|FILE.gltf|FILE.glb|FILE.json  --model FILE.obj|FILE.tdmesh|FILE.gltf|FILE.glb  --camera ex,ey,ez,tx,ty,tz\n"
       "         --compact (quantised vertices)  --cache off|read|write (the .tdmesh beside an OBJ)\n"
       "         --allow-outside-paths (a model's files may lie outside its folder)\n"
       "         --input-limit NAME=VALUE (raise a bound on input files: docs/limits.md)\n"

@@ -15,6 +15,7 @@ add_executable(teardrop_unit_tests
   unit/ErrorIdTest.cpp
   unit/GBufferEncodingTest.cpp
   unit/GltfLoaderTest.cpp
+  unit/GltfSceneTest.cpp
   unit/DrawListTest.cpp
   unit/FrameLightsTest.cpp
   unit/ImageTest.cpp
@@ -52,6 +53,7 @@ add_executable(teardrop_gl_tests
   gl/GlTestSupport.cpp
   gl/DeferredTest.cpp
   gl/DepthTest.cpp
+  gl/GltfTextureTest.cpp
   gl/NumericHardCasesTest.cpp
   gl/FrameWorkTest.cpp
   gl/OcclusionTest.cpp
@@ -131,6 +133,24 @@ foreach(api gl gles)
                    ${CMAKE_BINARY_DIR}/test-output/cli)
   set_tests_properties(cli.render.${api} PROPERTIES LABELS "cli;${api}")
 endforeach()
+
+# glTF files made by tools written elsewhere (tools/gltf-corpus: obj2gltf, gltf-transform, each
+# checked by gltf-validator), generated once per run from the OBJ corpus, render like their OBJ.
+find_program(TEARDROP_NODE node)
+if(TEARDROP_NODE)
+  add_test(NAME gltf.corpus COMMAND ${CMAKE_SOURCE_DIR}/tools/gltf-corpus/make.sh ${CMAKE_BINARY_DIR}/gltf-corpus)
+  set_tests_properties(gltf.corpus PROPERTIES FIXTURES_SETUP gltf_corpus LABELS "cli")
+  foreach(api gl gles)
+    add_test(NAME cli.gltf-corpus.${api}
+             COMMAND ${TEARDROP_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/cli/gltf_corpus_test.mjs $<TARGET_FILE:teardrop> ${api}
+                     ${CMAKE_BINARY_DIR}/gltf-corpus ${CMAKE_BINARY_DIR}/test-output/gltf-corpus-${api})
+    set_tests_properties(cli.gltf-corpus.${api} PROPERTIES FIXTURES_REQUIRED gltf_corpus LABELS "cli;${api}")
+  endforeach()
+else()
+  add_test(NAME gltf.corpus COMMAND ${CMAKE_COMMAND} -E false)
+  set_tests_properties(gltf.corpus PROPERTIES LABELS "cli")
+  message(WARNING "node not found: the glTF corpus test (gltf.corpus) fails until it is installed")
+endif()
 
 # The repository stands alone: nothing tracked points at ../shared (the data's origin).
 add_test(NAME repo.standalone COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/standalone_test.sh ${CMAKE_SOURCE_DIR})

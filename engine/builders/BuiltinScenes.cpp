@@ -45,22 +45,6 @@ void addCamera(Scene& scene) {
   cam.addComponent<Camera>();
 }
 
-void addKeyAndFill(Scene& scene) {
-  GameObject& sun = scene.createObject("sun");
-  Light* key = sun.addComponent<Light>();
-  key->type = Light::Type::Directional;
-  key->diffuse = srgb(1.0f, 0.96f, 0.88f);
-  key->ambient = glm::vec3(0.06f);
-  sun.transform().lookAt({-0.5f, -1.0f, -0.35f});
-
-  GameObject& fill = scene.createObject("fill");
-  Light* f = fill.addComponent<Light>();
-  f->type = Light::Type::Directional;
-  f->diffuse = srgb(0.35f, 0.42f, 0.55f);
-  f->specular = glm::vec3(0.0f);
-  f->ambient = glm::vec3(0.02f);
-  fill.transform().lookAt({0.6f, -0.3f, 0.8f});
-}
 
 void buildPrimitives(Scene& scene) {
   scene.background = srgb(0.12f, 0.14f, 0.18f);
@@ -160,6 +144,23 @@ void buildMaterials(Scene& scene) {
 }
 
 }  // namespace
+
+void addKeyAndFill(Scene& scene) {
+  GameObject& sun = scene.createObject("sun");
+  Light* key = sun.addComponent<Light>();
+  key->type = Light::Type::Directional;
+  key->diffuse = srgb(1.0f, 0.96f, 0.88f);
+  key->ambient = glm::vec3(0.06f);
+  sun.transform().lookAt({-0.5f, -1.0f, -0.35f});
+
+  GameObject& fill = scene.createObject("fill");
+  Light* f = fill.addComponent<Light>();
+  f->type = Light::Type::Directional;
+  f->diffuse = srgb(0.35f, 0.42f, 0.55f);
+  f->specular = glm::vec3(0.0f);
+  f->ambient = glm::vec3(0.02f);
+  fill.transform().lookAt({0.6f, -0.3f, 0.8f});
+}
 
 std::vector<std::string> builtinSceneNames() { return {"primitives", "materials", "shadows", "empty"}; }
 

@@ -39,6 +39,10 @@ void buildMeshScene(std::shared_ptr<const PackedMesh> mesh, Scene& scene);
 // slightly above) and sets near/far to enclose it.
 void frameCamera(Scene& scene, const Bounds& bounds);
 
+// A key light (warm, from above front-left) and a cool fill from the other side, the model
+// viewers' lighting.
+void addKeyAndFill(Scene& scene);
+
 // Adds a GuiText in the top-left corner showing the frame time and rate.
 void addFrameTimeOverlay(Scene& scene);
 

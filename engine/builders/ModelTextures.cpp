@@ -7,9 +7,37 @@ namespace td {
 
 std::shared_ptr<Texture> ModelTextures::load(const std::string& path, ColorSpace space,
                                              std::string& warning) {
+  return load(path, space, TextureSampling{}, warning);
+}
+
+std::shared_ptr<Texture> ModelTextures::load(const std::string& path, ColorSpace space, const TextureSampling& sampling,
+                                             std::string& warning) {
   warning.clear();
-  auto& slot = loaded_[{path, int(space)}];
+  auto& slot = loaded_[{path, int(space), sampling}];
   if (slot) return slot;
+  slot = admit(path, [&](std::string& error) { return Texture::fromFile(path, error, space); }, warning);
+  if (slot) slot->setSampling(sampling);
+  return slot ? slot : (slot = placeholder_);
+}
+
+std::shared_ptr<Texture> ModelTextures::loadEncoded(const std::string& key, const std::vector<uint8_t>& bytes,
+                                                    ColorSpace space, const TextureSampling& sampling,
+                                                    std::string& warning) {
+  warning.clear();
+  auto& slot = loaded_[{"\x01" + key, int(space), sampling}];  // never a file's path
+  if (slot) return slot;
+  slot = admit(key, [&](std::string& error) -> std::shared_ptr<Texture> {
+    Image image;
+    if (!decodeImage(bytes.data(), bytes.size(), key, image, error)) return nullptr;
+    return std::make_shared<Texture>(std::move(image), key, space);
+  }, warning);
+  if (slot) slot->setSampling(sampling);
+  return slot ? slot : (slot = placeholder_);
+}
+
+std::shared_ptr<Texture> ModelTextures::admit(const std::string& path,
+                                              const std::function<std::shared_ptr<Texture>(std::string&)>& decode,
+                                              std::string& warning) {
   if (!placeholder_) placeholder_ = Texture::placeholder();
   const int64_t budget = inputLimits().modelTextureBytes;
   if (spent_) {
@@ -18,13 +46,13 @@ std::shared_ptr<Texture> ModelTextures::load(const std::string& path, ColorSpace
                               std::to_string(bytes_) + " decoded bytes, " +
                               overLimit(&InputLimits::modelTextureBytes, budget)) +
               " (showing the placeholder texture)";
-    return slot = placeholder_;
+    return nullptr;
   }
   std::string error;
-  std::shared_ptr<Texture> texture = Texture::fromFile(path, error, space);
+  std::shared_ptr<Texture> texture = decode(error);
   if (!texture) {
     warning = error + " (showing the placeholder texture)";
-    return slot = placeholder_;
+    return nullptr;
   }
   const int64_t bytes = texture->decodedBytes();
   if (bytes > budget - bytes_) {
@@ -37,10 +65,10 @@ std::shared_ptr<Texture> ModelTextures::load(const std::string& path, ColorSpace
                               std::to_string(bytes_ + bytes) + " decoded bytes, " +
                               overLimit(&InputLimits::modelTextureBytes, budget)) +
               " (showing the placeholder texture)";
-    return slot = placeholder_;
+    return nullptr;
   }
   bytes_ += bytes;
-  return slot = std::move(texture);
+  return texture;
 }
 
 }  // namespace td

@@ -20,12 +20,22 @@ bool endsWithIgnoreCase(const std::string& s, const std::string& suffix) {
   return true;
 }
 
-void setFiltering(int levels) {
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER,
-                  levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+GLint wrapEnum(TextureWrap w) {
+  switch (w) {
+    case TextureWrap::ClampToEdge: return GL_CLAMP_TO_EDGE;
+    case TextureWrap::MirroredRepeat: return GL_MIRRORED_REPEAT;
+    default: return GL_REPEAT;
+  }
+}
+
+void setFiltering(int levels, const TextureSampling& s) {
+  const bool mips = levels > 1 && s.mipmaps;
+  const GLint min = s.nearestMinification ? (mips ? GL_NEAREST_MIPMAP_NEAREST : GL_NEAREST)
+                                          : (mips ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, s.nearestMagnification ? GL_NEAREST : GL_LINEAR);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, wrapEnum(s.wrapS));
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wrapEnum(s.wrapT));
   // A file with fewer levels than the full chain must not sample missing ones.
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, levels - 1);
 }
@@ -161,7 +171,7 @@ bool Texture::uploadImage() {
   glGenerateMipmap(GL_TEXTURE_2D);
   int levels = 1;
   for (int s = std::max(image_.width, image_.height); s > 1; s /= 2) ++levels;
-  setFiltering(levels);
+  setFiltering(levels, sampling_);
   // A full mip chain adds a third to the base level.
   bytes_ = static_cast<int64_t>(image_.width) * image_.height * 4 * 4 / 3;
   return true;
@@ -198,7 +208,7 @@ bool Texture::uploadDds(const platform::Capabilities& caps, std::string& error) 
                    GL_UNSIGNED_BYTE, l.data.data());
     bytes_ += int64_t(l.data.size());
   }
-  setFiltering(int(flipped.levels.size()));
+  setFiltering(int(flipped.levels.size()), sampling_);
   if (const GLenum e = glGetError(); e != GL_NO_ERROR) {
     error = withErrorId(ErrorId::GlError, name_ + ": uploading " + ddsFormatName(dds_.format) +
                                               " failed (GL error " + std::to_string(e) + ")");

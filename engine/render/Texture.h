@@ -11,6 +11,16 @@
 
 namespace td {
 
+// How a texture is sampled (glTF samplers; OBJ and scene files keep the default: repeat, trilinear).
+enum class TextureWrap : uint8_t { Repeat, ClampToEdge, MirroredRepeat };
+struct TextureSampling {
+  TextureWrap wrapS = TextureWrap::Repeat, wrapT = TextureWrap::Repeat;
+  bool nearestMagnification = false;  // else bilinear
+  bool nearestMinification = false;   // nearest texel (and nearest level) instead of linear
+  bool mipmaps = true;                // sample the mip chain when minified (trilinear)
+  bool operator==(const TextureSampling&) const = default;
+};
+
 enum class ColorSpace {
   Srgb,    // colours (albedo, matcaps): decoded to linear when sampled
   Linear,  // data (normal maps, masks): sampled as stored
@@ -43,6 +53,9 @@ class Texture {
 
   const std::string& name() const { return name_; }
   ColorSpace colorSpace() const { return space_; }
+  // Set before the first upload (a texture uploaded already keeps its sampling until the next).
+  void setSampling(const TextureSampling& s) { sampling_ = s; }
+  const TextureSampling& sampling() const { return sampling_; }
   int width() const;
   int height() const;
   // Bytes the texture holds on the CPU (what ModelTextures counts against model.texture-bytes).
@@ -74,6 +87,7 @@ class Texture {
   bool isDds_ = false;
   std::string name_;
   ColorSpace space_;
+  TextureSampling sampling_;
   unsigned id_ = 0;
   int64_t bytes_ = 0;
   std::weak_ptr<GpuMemory> memory_;  // the owning renderer's accounting; expired: it is gone

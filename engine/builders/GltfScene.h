@@ -1,0 +1,56 @@
+#pragma once
+// A loaded glTF model (assets/GltfLoader.h) as the engine's own objects: one GameObject per
+// node, with the node's hierarchy and transform; one Mesh + MeshRenderer per node that has a
+// mesh, each primitive a shape packed and cut into culling chunks as OBJ shapes are; the
+// file's materials as engine materials; its cameras as (disabled) Camera components on their
+// nodes. docs/gltf.md says what each glTF feature becomes.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "assets/GltfLoader.h"
+#include "scene/Scene.h"
+
+namespace td {
+
+class Material;
+class ModelTextures;
+
+struct GltfSceneOptions {
+  GltfLoadOptions load;
+  // Shapes with more triangles are sorted along a Morton curve and cut into chunks of this
+  // many (ObjLoadOptions::cullTriangles), so culling works on them as on OBJ shapes.
+  uint32_t cullTriangles = 2048;
+};
+
+struct GltfSceneReport {
+  std::string file;
+  double milliseconds = 0;  // load and build
+  size_t nodes = 0, meshes = 0, primitives = 0, materials = 0, textures = 0, cameras = 0;
+  size_t vertices = 0, triangles = 0, chunks = 0;
+  std::vector<std::string> warnings;  // the loader's and the builder's, each naming the file
+  std::string summary() const;  // one line for the log
+  std::string toJson() const;   // the statistics' "load"
+};
+
+// True for a .gltf or .glb path (by extension, case-insensitive).
+bool isGltfPath(const std::string& path);
+
+// An engine material for a glTF one (metallic-roughness; KHR_materials_unlit as an unlit
+// colour). Textures come from `textures` (decoded once, within model.texture-bytes); a texture
+// that cannot be had is the placeholder, with a warning in `warnings`.
+std::shared_ptr<Material> fromGltfMaterial(const GltfModel& model, const GltfMaterial& m,
+                                           ModelTextures& textures, std::vector<std::string>& warnings);
+
+// Adds the model's default scene to `scene` under one new root object named `name` (the
+// nodes' trees keep their own transforms under it). Returns the root.
+GameObject& addGltfModel(const GltfModel& model, const std::string& name, Scene& scene,
+                         ModelTextures& textures, GltfSceneReport* report = nullptr,
+                         const GltfSceneOptions& options = {});
+
+// The model at `path`, lit by a key and a fill light, with a camera framed on its bounds (as
+// buildModelScene does for OBJ). False with `error` from the loader.
+bool buildGltfScene(const std::string& path, Scene& scene, std::string& error,
+                    GltfSceneReport* report = nullptr, const GltfSceneOptions& options = {});
+
+}  // namespace td
