@@ -21,6 +21,7 @@ UniformType typeOf(const MaterialValue& v) {
     case 2: return UniformType::Vec2;
     case 3: return UniformType::Vec3;
     case 4: return UniformType::Vec4;
+    case 6: return UniformType::Mat3;
     default: return UniformType::Sampler2D;
   }
 }
@@ -56,12 +57,26 @@ const MaterialValue* Material::get(const std::string& uniform) const {
   return it == params_.end() ? nullptr : &it->second;
 }
 
+Material& Material::setAlphaMode(AlphaMode mode) {
+  alphaMode_ = mode;
+  ++revision_;  // another variant: validated again
+  return *this;
+}
+
+Material& Material::setDoubleSided(bool on) {
+  doubleSided_ = on;
+  ++revision_;
+  return *this;
+}
+
 std::vector<std::string> Material::defines() const {
   std::vector<std::string> out;
   for (const auto& [name, value] : params_)
     if (std::holds_alternative<std::shared_ptr<Texture>>(value) &&
         std::get<std::shared_ptr<Texture>>(value))
       out.push_back(defineFor(name));
+  if (alphaMode_ == AlphaMode::Mask) out.push_back("TD_ALPHA_MASK");
+  if (alphaMode_ == AlphaMode::Blend) out.push_back("TD_ALPHA_BLEND");
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -126,6 +141,7 @@ int Material::apply(const Shader& program, unsigned firstUnit) const {
       case 2: glUniform2fv(loc, 1, glm::value_ptr(std::get<glm::vec2>(value))); break;
       case 3: glUniform3fv(loc, 1, glm::value_ptr(std::get<glm::vec3>(value))); break;
       case 4: glUniform4fv(loc, 1, glm::value_ptr(std::get<glm::vec4>(value))); break;
+      case 6: glUniformMatrix3fv(loc, 1, GL_FALSE, glm::value_ptr(std::get<glm::mat3>(value))); break;
       default:
         std::get<std::shared_ptr<Texture>>(value)->bind(unit);
         glUniform1i(loc, int(unit++));
@@ -182,6 +198,19 @@ std::shared_ptr<Material> Material::normalMapped(const glm::vec3& diffuse,
   m->set("normalMap", std::move(normalMap));
   m->set("normalScale", normalScale);
   if (diffuseMap) m->set("diffuseMap", std::move(diffuseMap));
+  return m;
+}
+
+std::shared_ptr<Material> Material::pbr(const glm::vec4& baseColor, float metallic, float roughness) {
+  auto m = std::make_shared<Material>("pbr");
+  m->set("baseColorFactor", baseColor);
+  m->set("metallicFactor", metallic);
+  m->set("roughnessFactor", roughness);
+  m->set("emissiveFactor", glm::vec3(0.0f));
+  m->set("normalScale", 1.0f);
+  m->set("occlusionStrength", 1.0f);
+  m->set("alphaCutoff", 0.5f);  // glTF's default
+  m->set("uvTransform", glm::mat3(1.0f));
   return m;
 }
 
