@@ -34,7 +34,10 @@ void main() {
   } else if (td_visMode == 3) {
     color = g.albedo;
   } else if (td_visMode == 4) {
-    color = (g.model == TD_MODEL_LIT ? vec3(0.9, 0.55, 0.1) : vec3(0.2, 0.5, 0.95)) * (0.4 + 0.6 * g.specular);
+    // Lit orange, pbr green (brighter with metallic), unlit blue.
+    vec3 hue = g.model == TD_MODEL_LIT ? vec3(0.9, 0.55, 0.1)
+             : g.model == TD_MODEL_PBR ? vec3(0.3, 0.85, 0.35) : vec3(0.2, 0.5, 0.95);
+    color = hue * (0.4 + 0.6 * g.specular);
   } else if (td_visMode == 5) {
     color = vec3(ao);
   } else if (g.model == TD_MODEL_UNLIT) {
@@ -49,8 +52,20 @@ void main() {
     s.specular = vec3(g.specular);
     s.shininess = g.position.w;
     s.receivesShadows = g.receivesShadows;
+#ifdef TD_PBR_MODEL
+    // Metallic-roughness pixels (the frame draws pbr materials): metallic where Phong keeps its
+    // specular level, roughness where it keeps its shininess.
+    s.pbr = g.model == TD_MODEL_PBR;
+    s.metallic = g.specular;
+    s.roughness = td_pbrRoughness(g.position.w);
+#endif
     vec3 ambient, direct;
     td_shadeAllSplit(s, ambient, direct);
+#ifdef TD_PBR_MODEL
+    // The lights' ambient colours summed are the sky's radiance; the occlusion texture and AO
+    // darken only that.
+    if (s.pbr) ambient = td_pbrAmbient(s, ambient) * g.occlusion;
+#endif
     color = ambient * ao + direct + g.emissive;
   }
   // Visualisations are data, not light: shown as stored, without the sRGB encode.

@@ -8,9 +8,15 @@
 // the depth buffer) and stores the normal octahedrally in 2 x 16 bits:
 //   packed.x = half(albedo.r, albedo.g)     packed.y = half(albedo.b, shininess)
 //   packed.z = snorm16(octahedral normal)   packed.w as above
+// Metallic-roughness (pbr.frag) keeps metallic in the specular byte, perceptual roughness where
+// Phong keeps its shininess, and its occlusion texture's value in bits 2-6 of the model byte
+// (5 bits: it scales only the ambient light). docs/gbuffer.md has the table.
+//   packed.w = model (bits 0-1) | occlusion5 << 2 (pbr) | no-shadows bit 7 | ...
 #define TD_MODEL_BACKGROUND 0u
 #define TD_MODEL_UNLIT 1u
 #define TD_MODEL_LIT 2u
+#define TD_MODEL_PBR 3u
+#define TD_MODEL_MASK 3u
 // Flag bit of the model byte: no shadow falls on this surface (td_ignoresShadows).
 #define TD_MODEL_NO_SHADOWS 128u
 
@@ -62,6 +68,14 @@ void td_writeGBuffer(vec3 albedo, vec3 normal, vec3 worldPos, float specularLeve
   o_position = vec4(worldPos, max(shininess, 0.0));
 #endif
 #endif
+}
+
+// A metallic-roughness surface: metallic in 8 bits, roughness as the shininess is kept (float32,
+// or half float in the compact layout and the RGBA16F fallback), occlusion in 5 bits.
+void td_writeGBufferPbr(vec3 baseColor, vec3 normal, vec3 worldPos, float metallic, float roughness,
+                        float occlusion, vec3 emissive, uint flags) {
+  uint o = uint(clamp(occlusion, 0.0, 1.0) * 31.0 + 0.5);
+  td_writeGBuffer(baseColor, normal, worldPos, metallic, roughness, emissive, TD_MODEL_PBR | (o << 2) | flags);
 }
 #else
 layout(location = 0) out vec4 o_color;

@@ -34,14 +34,16 @@ struct TdGSample {
   uint model;
   float receivesShadows;  // 0 where the surface's object does not receive shadows
   vec3 albedo, normal, emissive;
-  float specular;
-  vec4 position;  // world xyz, shininess
+  float specular;  // Phong's specular level; metallic for TD_MODEL_PBR
+  float occlusion;  // TD_MODEL_PBR: the occlusion texture's value (5 bits); else 1
+  vec4 position;  // world xyz, shininess (TD_MODEL_PBR: perceptual roughness)
 };
 
 TdGSample td_readGBuffer(ivec2 p) {
   uvec4 g = texelFetch(td_gbufferPacked, p, 0);
   TdGSample s;
-  s.model = g.w & 127u;
+  s.model = g.w & TD_MODEL_MASK;
+  s.occlusion = s.model == TD_MODEL_PBR ? float((g.w >> 2) & 31u) / 31.0 : 1.0;
   s.receivesShadows = (g.w & TD_MODEL_NO_SHADOWS) == 0u ? 1.0 : 0.0;
   vec2 a = unpackHalf2x16(g.x), b = unpackHalf2x16(g.y), c = unpackHalf2x16(g.z);
   s.albedo = vec3(a, b.x);

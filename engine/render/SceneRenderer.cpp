@@ -83,8 +83,10 @@ void SceneRenderer::clearTo(Scene& scene, const RenderTarget& target) {
 }
 
 Shader* SceneRenderer::programFor(const Material& m, bool gbuffer,
-                                  const std::vector<std::string>& lightVariant, std::string& error) {
+                                  const std::vector<std::string>& lightVariant, std::string& error,
+                                  const std::vector<std::string>& extra) {
   std::vector<std::string> defines = m.defines();
+  defines.insert(defines.end(), extra.begin(), extra.end());
   if (gbuffer) {
     defines.push_back("TD_GBUFFER");
     for (const auto& d : gbufferDefines()) defines.push_back(d);
@@ -125,6 +127,8 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
   const bool sized = target.width > 0 && target.height > 0;
   if (drawable && sized) prepareFrame(scene, target, stats);
   else sunShadows_ = false;
+  framePbr_ = frameBlended_ = false;
+  if (drawable) scanMaterials(scene);
   // The frame as a graph of pass objects (passes/): the shadow pass when a light casts, the
   // render path's passes, and "gui" over the output when the scene has text.
   FrameGraph frame;
@@ -171,6 +175,7 @@ bool SceneRenderer::render(Scene& scene, const RenderTarget& target, FrameStats&
     if (path_ == RenderPath::Forward) {
       addForwardPath(frame, setup, sceneInto);
     } else {
+      setup.blended = frameBlended_;
       setup.gbufferDefines = gbufferDefines();
       setup.lightingDefines = lightingDefines(readsAo);
       setup.updateAoKernel = [this] {
@@ -336,12 +341,25 @@ std::vector<std::string> SceneRenderer::lightingDefines(bool withAo) const {
   std::vector<std::string> defines = gbufferDefines();
   for (const auto& d : outputDefines(linearOutput_ || frameLinear_)) defines.push_back(d);
   if (withAo) defines.push_back("TD_SSAO");
+  // Per-pixel metallic-roughness only where the frame draws it: Phong-only frames keep their
+  // program (and its cost) as it was.
+  if (framePbr_) defines.push_back("TD_PBR_MODEL");
   // Every light of the frame, in order, each skipped per pixel out of its range.
   for (const auto& d : lightVariantDefines(frameLights_, true, framePointMask_, frameSpecularMask_))
     defines.push_back(d);
   if (lightRangeCulling_) defines.push_back("TD_PER_PIXEL_RANGE");
   if (sunShadows_) for (const auto& d : shadowDefines(true)) defines.push_back(d);
   return defines;
+}
+
+void SceneRenderer::scanMaterials(Scene& scene) {
+  forEachDrawable(scene, [&](GameObject&, Mesh&, MeshRenderer& renderer) {
+    for (const auto& m : renderer.materials()) {
+      if (!m) continue;
+      framePbr_ = framePbr_ || m->shader() == "pbr";
+      frameBlended_ = frameBlended_ || m->alphaMode() == Material::AlphaMode::Blend;
+    }
+  });
 }
 
 void SceneRenderer::prepareFrame(Scene& scene, const RenderTarget& target, FrameStats& stats) {
@@ -553,13 +571,109 @@ bool SceneRenderer::drawMeshes(Scene& scene, const RenderTarget& target, FrameSt
     occlusionCuller_ = std::make_unique<OcclusionCuller>(caps_);
   drawList_.build(drawSources_, view, occlusionCuller_.get(), stats);
 
-  for (const DrawList::Shape& d : drawList_.shapes) {
+  if (!drawShapes(stats, error, gbuffer, false, 0)) return false;
+  if (drawList_.occlusionActive) {
+    // The hidden chunks' boxes against everything drawn: their answers arrive next frame.
+    Shader* box = shaders_.get("occlusion_box", {}, error);
+    if (!box) return false;
+    if (!emptyVao_) glGenVertexArrays(1, &emptyVao_);
+    stats.occlusion.boxes = occlusionCuller_->drawBoxes(*box, emptyVao_, frameReversed_);
+    stats.drawCalls += stats.occlusion.boxes;
+    stats.occlusion.queries = occlusionCuller_->queriesIssued();
+    occlusionCuller_->endFrame();
+  }
+  // Forward: the blended materials after every opaque surface, into the same depth buffer. The
+  // G-buffer has no room for them: the deferred paths' transparent pass draws them.
+  if (!gbuffer && !drawShapes(stats, error, false, true, 0)) return false;
+  glBindVertexArray(0);
+  glUseProgram(0);
+  return true;
+}
+
+bool SceneRenderer::drawTransparent(PassContext& ctx, const RenderTarget& into, unsigned sceneDepth) {
+  glBindFramebuffer(GL_FRAMEBUFFER, into.framebuffer);
+  glViewport(0, 0, into.width, into.height);
+  // The shader compares with the G-buffer's depth (its framebuffer here has none of it).
+  glDisable(GL_DEPTH_TEST);
+  glDepthMask(GL_FALSE);
+  if (frameReversed_ && !platform::setClipDepthZeroToOne(caps_, true)) {
+    ctx.error = "the context refused clip control, which it reported (" + caps_.clipControl.reason + ")";
+    return false;
+  }
+  struct ClipDepthRestore {
+    const platform::Capabilities& caps;
+    bool on;
+    ~ClipDepthRestore() {
+      if (on) platform::setClipDepthZeroToOne(caps, false);
+    }
+  } restoreClipDepth{caps_, frameReversed_};
+  if (sunShadows_) {
+    const unsigned atlas = targets_.texture(frameShadowMap_, ctx.error);
+    if (!atlas) return false;
+    glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
+    glBindTexture(GL_TEXTURE_2D, atlas);
+  }
+  glActiveTexture(GL_TEXTURE0 + kSceneDepthTextureUnit);
+  glBindTexture(GL_TEXTURE_2D, sceneDepth);
+  glActiveTexture(GL_TEXTURE0);
+  const bool ok = drawShapes(ctx.stats, ctx.error, false, true, sceneDepth);
+  glActiveTexture(GL_TEXTURE0 + kSceneDepthTextureUnit);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glActiveTexture(GL_TEXTURE0);
+  glEnable(GL_DEPTH_TEST);
+  glDepthMask(GL_TRUE);
+  glBindVertexArray(0);
+  glUseProgram(0);
+  return ok;
+}
+
+bool SceneRenderer::drawShapes(FrameStats& stats, std::string& error, bool gbuffer, bool blended,
+                               unsigned sceneDepth) {
+  auto materialOf = [&](const DrawList::Shape& d) {
+    const Material* m = drawList_.objects[d.object].source.renderer->materialFor(d.shape);
+    return m ? m : defaultMaterial_.get();
+  };
+  auto isBlended = [&](const DrawList::Shape& d) { return materialOf(d)->alphaMode() == Material::AlphaMode::Blend; };
+  blendOrder_.clear();
+  if (blended) {
+    // Back to front by the distance from the eye (the frame's origin) to the centre of each
+    // shape's bounds: exact for separate convex pieces, the usual compromise otherwise.
+    std::vector<std::pair<float, size_t>> order;
+    for (size_t i = 0; i < drawList_.shapes.size(); ++i) {
+      const DrawList::Shape& d = drawList_.shapes[i];
+      if (d.runCount == 0 || !isBlended(d)) continue;
+      const DrawList::Object& o = drawList_.objects[d.object];
+      const Bounds box = transformBounds(o.source.packed->shapes[d.shape].bounds, o.source.model);
+      const glm::vec3 c = 0.5f * (box.min + box.max);
+      order.push_back({glm::dot(c, c), i});
+    }
+    if (order.empty()) return true;
+    std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (const auto& e : order) blendOrder_.push_back(e.second);
+    // Premultiplied alpha (pbr.frag writes colour x alpha): over whatever the target holds.
+    glEnable(GL_BLEND);
+    glBlendFunc(GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
+    glDepthMask(GL_FALSE);
+  } else {
+    for (size_t i = 0; i < drawList_.shapes.size(); ++i)
+      if (!isBlended(drawList_.shapes[i])) blendOrder_.push_back(i);
+  }
+  const std::vector<std::string> sceneDepthDefine =
+      sceneDepth ? std::vector<std::string>{"TD_SCENE_DEPTH"} : std::vector<std::string>{};
+  bool culling = true;
+  for (size_t index : blendOrder_) {
+    const DrawList::Shape& d = drawList_.shapes[index];
     if (d.runCount == 0) continue;  // every chunk hidden
     const DrawList::Object& o = drawList_.objects[d.object];
     const auto& shape = o.source.gpu->shapes()[d.shape];
-    const Material* m = o.source.renderer->materialFor(d.shape);
-    if (!m) m = defaultMaterial_.get();
-    Shader* program = programFor(*m, gbuffer, o.lightVariant, error);
+    const Material* m = materialOf(d);
+    // Double-sided materials show their back faces (the shaders light them as the side seen).
+    if (m->doubleSided() == culling) {
+      culling = !m->doubleSided();
+      if (culling) glEnable(GL_CULL_FACE);
+      else glDisable(GL_CULL_FACE);
+    }
+    Shader* program = programFor(*m, gbuffer, o.lightVariant, error, sceneDepthDefine);
     if (!program) return false;
     auto key = std::make_tuple(m, m->revision(), static_cast<const Shader*>(program));
     if (!validated_.count(key)) {
@@ -572,7 +686,7 @@ bool SceneRenderer::drawMeshes(Scene& scene, const RenderTarget& target, FrameSt
                                      rejected + "')");
         log::error() << stats.shaderErrors.back();
         error.clear();
-        program = programFor(*m, gbuffer, o.lightVariant, error);
+        program = programFor(*m, gbuffer, o.lightVariant, error, sceneDepthDefine);
         if (!program || !m->validate(*program, error)) return false;
         key = std::make_tuple(m, m->revision(), static_cast<const Shader*>(program));
       }
@@ -590,6 +704,11 @@ bool SceneRenderer::drawMeshes(Scene& scene, const RenderTarget& target, FrameSt
       glUniform1f(program->uniform("td_ignoresShadows"), o.source.renderer->receiveShadows ? 0.0f : 1.0f);
       stats.uniformCalls += 2;
     }
+    if (sceneDepth) {
+      glUniform1i(program->uniform("td_sceneDepth"), kSceneDepthTextureUnit);
+      glUniform1f(program->uniform("td_depthReversed"), frameReversed_ ? 1.0f : 0.0f);
+      stats.uniformCalls += 2;
+    }
     glBindVertexArray(shape.vao);
     for (size_t r = d.firstRun; r < d.firstRun + d.runCount; ++r) {
       const DrawList::Run& run = drawList_.runs[r];
@@ -603,18 +722,11 @@ bool SceneRenderer::drawMeshes(Scene& scene, const RenderTarget& target, FrameSt
       stats.triangles += int64_t(run.indexCount / 3);
     }
   }
-  if (drawList_.occlusionActive) {
-    // The hidden chunks' boxes against everything drawn: their answers arrive next frame.
-    Shader* box = shaders_.get("occlusion_box", {}, error);
-    if (!box) return false;
-    if (!emptyVao_) glGenVertexArrays(1, &emptyVao_);
-    stats.occlusion.boxes = occlusionCuller_->drawBoxes(*box, emptyVao_, frameReversed_);
-    stats.drawCalls += stats.occlusion.boxes;
-    stats.occlusion.queries = occlusionCuller_->queriesIssued();
-    occlusionCuller_->endFrame();
+  if (blended) {
+    glDisable(GL_BLEND);
+    glDepthMask(GL_TRUE);
   }
-  glBindVertexArray(0);
-  glUseProgram(0);
+  if (!culling) glEnable(GL_CULL_FACE);
   return true;
 }
 

@@ -105,9 +105,18 @@ class SceneRenderer final : private SceneDrawing {
     return drawMeshes(ctx.scene, into, ctx.stats, ctx.error, gbuffer);
   }
   void clearOutput(PassContext& ctx) override { clearTo(ctx.scene, ctx.output); }
+  bool drawTransparent(PassContext& ctx, const RenderTarget& into, unsigned sceneDepth) override;
+  // Whether the scene's drawn materials include pbr ones (the deferred lighting's TD_PBR_MODEL)
+  // and blended ones (the deferred paths' transparent pass): framePbr_, frameBlended_.
+  void scanMaterials(Scene& scene);
+  // The draw list's shapes of one kind: opaque and masked (`blended` false) in the list's near
+  // to far order, or the blended ones back to front; forward-lit, or into the G-buffer.
+  // `sceneDepth`: blended shapes test that depth texture themselves (TD_SCENE_DEPTH), 0: the
+  // bound depth buffer tests them.
+  bool drawShapes(FrameStats& stats, std::string& error, bool gbuffer, bool blended, unsigned sceneDepth);
   void clearTo(Scene& scene, const RenderTarget& target);
   Shader* programFor(const Material& m, bool gbuffer, const std::vector<std::string>& lightVariant,
-                     std::string& error);
+                     std::string& error, const std::vector<std::string>& extra = {});
   bool drawMeshes(Scene& scene, const RenderTarget& target, FrameStats& stats, std::string& error,
                   bool gbuffer);
   // The deferred lighting program's variant: the frame's lights, AO, shadows, the G-buffer.
@@ -165,6 +174,10 @@ class SceneRenderer final : private SceneDrawing {
   RenderGraph::Resource frameShadowMap_ = -1;  // ... its atlas in the frame's graph, while it runs
   // Above the units materials and full-screen passes bind (from 0 up); GLES 3.0 has 16.
   static constexpr int kShadowTextureUnit = 15;
+  static constexpr int kSceneDepthTextureUnit = 14;  // the transparent pass's opaque depth
+  bool framePbr_ = false;      // the scene draws pbr materials (scanMaterials)
+  bool frameBlended_ = false;  // ... and blended ones
+  std::vector<size_t> blendOrder_;  // the draw list's blended shapes, back to front
   GpuFrameBlock frameBlock_{};  // this frame's camera, lights and shadow cascades
   // The frame's lights before and after FrameLights' choice: kept between frames (cleared,
   // not freed), as the draw list is.

@@ -100,6 +100,9 @@ void addDeferredPath(FrameGraph& frame, const FrameSetup& setup, RenderGraph::Re
     glUniform1i(program.uniform("td_visMode"), int(vis));
     glUniform3fv(program.uniform("td_background"), 1, glm::value_ptr(ctx.scene.background));
   };
+  // Only lit pictures: the G-buffer views show data, over which blended light means nothing.
+  if (setup.blended && setup.vis == VisMode::Lit)
+    frame.add(std::make_unique<TransparentPass>(setup.drawing, color, depth, setup.shadowMap));
 }
 
 }  // namespace td

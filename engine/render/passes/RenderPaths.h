@@ -25,6 +25,7 @@ struct FrameSetup {
   const SsaoSettings& ssao;
   GBufferLayout layout = GBufferLayout::Wide;
   bool readsAo = false;                    // the deferred path sets up its AO passes
+  bool blended = false;                    // the scene draws AlphaMode::Blend materials
   RenderGraph::Resource shadowMap = -1;    // the sun's atlas when a light casts, else -1
   std::vector<std::string> gbufferDefines;   // how full-screen passes read the G-buffer
   std::vector<std::string> lightingDefines;  // the deferred lighting program's variant
@@ -36,7 +37,9 @@ struct FrameSetup {
 void addForwardPath(FrameGraph& frame, const FrameSetup& setup, RenderGraph::Resource color);
 
 // Deferred and deferred + SSAO: the G-buffer, the AO passes when setup.readsAo (estimate,
-// separable blur, upsample for half resolution) and the lighting into `color`.
+// separable blur, upsample for half resolution) and the lighting into `color`; blended
+// materials (setup.blended) are drawn forward over the lit picture after it ("transparent"),
+// depth tested against the G-buffer's depth.
 void addDeferredPath(FrameGraph& frame, const FrameSetup& setup, RenderGraph::Resource color);
 
 }  // namespace td

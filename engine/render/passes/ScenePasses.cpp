@@ -40,6 +40,20 @@ bool GBufferPass::execute(PassContext& ctx) {
   return fbo && drawing_.drawScene(ctx, {fbo, ctx.output.width, ctx.output.height}, true);
 }
 
+void TransparentPass::declare(RenderGraph::PassBuilder& b) const {
+  if (shadowMap_ >= 0) b.read(shadowMap_);
+  b.read(depth_);
+  b.read(color_);
+  b.write(color_);
+}
+
+bool TransparentPass::execute(PassContext& ctx) {
+  RenderTarget into;
+  if (!ctx.drawTarget(color_, into)) return false;
+  const unsigned depth = ctx.targets.texture(depth_, ctx.error);
+  return depth && drawing_.drawTransparent(ctx, into, depth);
+}
+
 bool ShadowPass::execute(PassContext& ctx) {
   const unsigned fbo = ctx.targets.framebuffer({}, atlas_, ctx.error);
   return fbo && sun_.draw(ctx.shaders, fbo, ctx.stats, ctx.error);

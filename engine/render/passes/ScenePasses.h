@@ -19,6 +19,9 @@ class SceneDrawing {
   virtual bool drawScene(PassContext& ctx, const RenderTarget& into, bool gbuffer) = 0;
   // What the output shows where nothing was drawn (no camera, no mesh yet).
   virtual void clearOutput(PassContext& ctx) = 0;
+  // The blended materials (AlphaMode::Blend) of the last drawScene's list, lit and blended over
+  // `into` back to front, each fragment tested against `sceneDepth` (the opaque depth).
+  virtual bool drawTransparent(PassContext& ctx, const RenderTarget& into, unsigned sceneDepth) = 0;
 
  protected:
   ~SceneDrawing() = default;
@@ -66,6 +69,22 @@ class GBufferPass : public RenderPass {
  private:
   SceneDrawing& drawing_;
   RenderGraph::Resource packed_, position_, depth_;
+};
+
+// The deferred paths' blended materials, forward-lit over the lit picture in `color` after
+// the lighting pass: they must see the opaque surfaces' depth (the G-buffer's), and what lies
+// behind them must already be shaded.
+class TransparentPass : public RenderPass {
+ public:
+  TransparentPass(SceneDrawing& drawing, RenderGraph::Resource color, RenderGraph::Resource depth,
+                  RenderGraph::Resource shadowMap)
+      : RenderPass("transparent"), drawing_(drawing), color_(color), depth_(depth), shadowMap_(shadowMap) {}
+  void declare(RenderGraph::PassBuilder& b) const override;
+  bool execute(PassContext& ctx) override;
+
+ private:
+  SceneDrawing& drawing_;
+  RenderGraph::Resource color_, depth_, shadowMap_;
 };
 
 // The sun's cascades into its depth atlas (SunShadows decided them in the frame's set-up).
