@@ -64,6 +64,7 @@ add_executable(teardrop_gl_tests
   gl/MaterialsTest.cpp
   gl/OversizedTextureTest.cpp
   gl/PackedMeshTest.cpp
+  gl/PbrTest.cpp
   gl/RenderHardCasesTest.cpp
   gl/SsaoTest.cpp
   gl/ShadowTest.cpp

@@ -143,6 +143,32 @@ void buildMaterials(Scene& scene) {
   placeCamera(scene, {0.0f, 3.4f, 9.0f}, {0.0f, 0.55f, 0.0f});
 }
 
+// Metallic-roughness: a grid of spheres, metallic 0 to 1 bottom to top, roughness 0 to 1 left
+// to right, under a key light, a point light and the sky the lights' ambient colours make
+// (docs/pbr.md). No floor: the metals reflect the analytic sky, not a floor it cannot see.
+void buildPbr(Scene& scene) {
+  scene.background = srgb(0.18f, 0.2f, 0.24f);
+  constexpr int kSteps = 5;
+  const glm::vec4 gold(srgb(1.0f, 0.78f, 0.34f), 1.0f);
+  for (int m = 0; m < kSteps; ++m) {
+    for (int r = 0; r < kSteps; ++r) {
+      const float metallic = float(m) / float(kSteps - 1), roughness = float(r) / float(kSteps - 1);
+      const std::string name = "pbr-m" + std::to_string(m) + "-r" + std::to_string(r);
+      addShape(scene, name.c_str(), primitives::uvSphere(0.42f, 40, 20), Material::pbr(gold, metallic, roughness),
+               {1.0f * float(r - kSteps / 2), 1.0f * float(m - kSteps / 2), 0.0f});
+    }
+  }
+  GameObject& sun = scene.createObject("sun");
+  Light* key = sun.addComponent<Light>();
+  key->diffuse = srgb(1.0f, 0.97f, 0.9f);
+  key->intensity = 2.0f;
+  key->ambient = glm::vec3(0.2f);  // doubled by the intensity: the sky's radiance, 0.4
+  sun.transform().lookAt({-0.4f, -0.5f, -1.0f});
+  addPointLight(scene, "cool-lamp", srgb(0.4f, 0.6f, 1.0f), {2.8f, 1.5f, 2.2f}, 3.0f, 6.0f);
+  addCamera(scene);
+  placeCamera(scene, {0.0f, 0.0f, 7.2f}, {0.0f, 0.0f, 0.0f});
+}
+
 }  // namespace
 
 void addKeyAndFill(Scene& scene) {
@@ -162,7 +188,7 @@ void addKeyAndFill(Scene& scene) {
   fill.transform().lookAt({0.6f, -0.3f, 0.8f});
 }
 
-std::vector<std::string> builtinSceneNames() { return {"primitives", "materials", "shadows", "empty"}; }
+std::vector<std::string> builtinSceneNames() { return {"primitives", "materials", "pbr", "shadows", "empty"}; }
 
 bool buildBuiltinScene(const std::string& name, Scene& scene, std::string& error) {
   if (name == "primitives") {
@@ -171,6 +197,10 @@ bool buildBuiltinScene(const std::string& name, Scene& scene, std::string& error
   }
   if (name == "materials") {
     buildMaterials(scene);
+    return true;
+  }
+  if (name == "pbr") {
+    buildPbr(scene);
     return true;
   }
   if (name == "shadows") {
