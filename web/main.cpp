@@ -33,6 +33,8 @@
 #include "scene/FPSController.h"
 #include "scene/Light.h"
 #include "builders/BuiltinScenes.h"
+#include "builders/GltfScene.h"
+#include "core/Clock.h"
 #include "builders/SceneFile.h"
 
 namespace {
@@ -120,6 +122,42 @@ bool endsWith(const std::string& s, const char* suffix) {
   return s.size() >= n && s.compare(s.size() - n, n, suffix) == 0;
 }
 
+// Walk through the model: the FPS camera, its speed scaled to the model (a town is crossed in
+// about a minute at walking pace, in seconds running).
+void addWalker(td::Scene& scene, const td::Bounds& bounds) {
+  if (td::Camera* cam = scene.currentCamera()) {
+    auto* walk = cam->owner().addComponent<td::FPSController>(web()->input());
+    walk->maxSpeed = std::clamp(bounds.radius() / 40.0f, 2.0f, 50.0f);
+    walk->acceleration = 4.0f * walk->maxSpeed;
+  }
+}
+
+// A .gltf or .glb in memory (its external buffers and images fetched beside it, in `path`'s
+// folder) as the scene. Returns 1, or 0 with teardrop_error() set.
+int loadGltfBuffer(const uint8_t* data, uint32_t size, const std::string& path) {
+  const int64_t start = td::monotonicNs();
+  td::GltfModel model;
+  std::string error;
+  if (!td::loadGltfFromMemory(data, size, path, model, error)) {
+    state.error = error;
+    return 0;
+  }
+  state.error.clear();
+  td::Scene& scene = web()->scene();
+  scene.clear();
+  td::GltfSceneReport report;
+  td::buildGltfModelScene(model, path, scene, &report);
+  report.milliseconds = double(td::monotonicNs() - start) / 1e6;
+  const td::Bounds bounds = td::sceneBounds(scene);
+  state.loadJson = report.toJson();
+  addBounds(state.loadJson, bounds);
+  td::log::info() << "loaded " << report.summary();
+  if (web()->overlay()) td::addFrameTimeOverlay(scene);
+  addWalker(scene, bounds);
+  web()->restartCapture();
+  return 1;
+}
+
 }  // namespace
 
 extern "C" {
@@ -153,6 +191,7 @@ EMSCRIPTEN_KEEPALIVE int teardrop_load_buffer(uint8_t* data, uint32_t size, cons
   std::shared_ptr<uint8_t> owned(data, [](uint8_t* p) { std::free(p); });
   if (!web()) return 0;
   const std::string path = name;
+  if (td::isGltfPath(path)) return loadGltfBuffer(data, size, path);
   auto mesh = std::make_shared<td::PackedMesh>();
   td::ObjLoadReport report;
   std::string error;
@@ -182,13 +221,7 @@ EMSCRIPTEN_KEEPALIVE int teardrop_load_buffer(uint8_t* data, uint32_t size, cons
   const td::Bounds bounds = mesh->bounds();
   td::buildMeshScene(std::move(mesh), scene);
   if (web()->overlay()) td::addFrameTimeOverlay(scene);
-  // Walk through the model: the FPS camera, its speed scaled to the model (a town is
-  // crossed in about a minute at walking pace, in seconds running).
-  if (td::Camera* cam = scene.currentCamera()) {
-    auto* walk = cam->owner().addComponent<td::FPSController>(web()->input());
-    walk->maxSpeed = std::clamp(bounds.radius() / 40.0f, 2.0f, 50.0f);
-    walk->acceleration = 4.0f * walk->maxSpeed;
-  }
+  addWalker(scene, bounds);
   web()->restartCapture();
   return 1;
 }

@@ -225,11 +225,13 @@ std::string GltfSceneReport::summary() const {
 }
 
 std::string GltfSceneReport::toJson() const {
+  const auto n = [](size_t v) { return uint64_t(v); };  // size_t is 32 bits in WebAssembly
   JsonWriter j;
   j.beginObject().field("file", file).field("source", "gltf").field("milliseconds", milliseconds);
-  j.field("nodes", nodes).field("meshes", meshes).field("primitives", primitives).field("vertices", vertices);
-  j.field("triangles", triangles).field("chunks", chunks).field("materials", materials).field("textures", textures);
-  j.field("cameras", cameras).key("warnings").beginArray();
+  j.field("nodes", n(nodes)).field("meshes", n(meshes)).field("primitives", n(primitives));
+  j.field("vertices", n(vertices)).field("triangles", n(triangles)).field("chunks", n(chunks));
+  j.field("materials", n(materials)).field("textures", n(textures)).field("cameras", n(cameras));
+  j.key("warnings").beginArray();
   for (const std::string& w : warnings) j.value(w);
   j.endArray().endObject();
   return j.str();
@@ -325,23 +327,30 @@ GameObject& addGltfModel(const GltfModel& model, const std::string& name, Scene&
   return root;
 }
 
-bool buildGltfScene(const std::string& path, Scene& scene, std::string& error, GltfSceneReport* report,
-                    const GltfSceneOptions& options) {
-  const int64_t start = monotonicNs();
-  GltfModel model;
-  if (!loadGltf(path, model, error, options.load)) return false;
+void buildGltfModelScene(const GltfModel& model, const std::string& file, Scene& scene, GltfSceneReport* report,
+                         const GltfSceneOptions& options) {
   scene.background = srgb(0.12f, 0.14f, 0.18f);
   // The viewer's camera first: the first enabled camera is the scene's current one.
   scene.createObject("camera").addComponent<Camera>();
   ModelTextures textures;
   GltfSceneReport local;
   GltfSceneReport& r = report ? *report : local;
+  r.file = file;
   addGltfModel(model, "model", scene, textures, &r, options);
-  r.file = path;
-  r.milliseconds = double(monotonicNs() - start) / 1e6;
   for (const std::string& w : r.warnings) log::warning() << w;
   addKeyAndFill(scene);
   frameCamera(scene, sceneBounds(scene));
+}
+
+bool buildGltfScene(const std::string& path, Scene& scene, std::string& error, GltfSceneReport* report,
+                    const GltfSceneOptions& options) {
+  const int64_t start = monotonicNs();
+  GltfModel model;
+  if (!loadGltf(path, model, error, options.load)) return false;
+  GltfSceneReport local;
+  GltfSceneReport& r = report ? *report : local;
+  buildGltfModelScene(model, path, scene, &r, options);
+  r.milliseconds = double(monotonicNs() - start) / 1e6;
   return true;
 }
 

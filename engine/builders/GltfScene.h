@@ -48,6 +48,10 @@ GameObject& addGltfModel(const GltfModel& model, const std::string& name, Scene&
                          ModelTextures& textures, GltfSceneReport* report = nullptr,
                          const GltfSceneOptions& options = {});
 
+// A loaded model (from `file`, as the report names it) as buildGltfScene makes it.
+void buildGltfModelScene(const GltfModel& model, const std::string& file, Scene& scene,
+                         GltfSceneReport* report = nullptr, const GltfSceneOptions& options = {});
+
 // The model at `path`, lit by a key and a fill light, with a camera framed on its bounds (as
 // buildModelScene does for OBJ). False with `error` from the loader.
 bool buildGltfScene(const std::string& path, Scene& scene, std::string& error,
