@@ -245,23 +245,30 @@ std::shared_ptr<Material> fromGltfMaterial(const GltfModel& model, const GltfMat
   std::shared_ptr<Texture> baseMap = textureFor(model, m.baseColorTexture, ColorSpace::Srgb, textures, warnings);
   std::shared_ptr<Material> out;
   if (m.unlit) {
-    out = Material::basic(base, baseMap);
+    out = Material::basic(base, baseMap);  // KHR_materials_unlit: the base colour as it is
   } else {
-    // Phong standing in for metallic-roughness: the diffuse part is the dielectric share of the
-    // base colour, the specular its Fresnel at normal incidence (0.04 for dielectrics, the base
-    // colour for metals), dimmed as roughness spreads it; the exponent is the Blinn-Phong one
-    // whose lobe matches GGX at that roughness (2 / alpha^2 - 2, alpha = roughness^2).
-    const float metallic = std::clamp(m.metallicFactor, 0.0f, 1.0f);
-    const float roughness = std::clamp(m.roughnessFactor, 0.05f, 1.0f);
-    const float alpha = roughness * roughness;
-    const glm::vec3 diffuse = base * (1.0f - metallic);
-    const glm::vec3 specular = glm::mix(glm::vec3(0.04f), base, metallic) * (1.0f - 0.7f * roughness);
-    const float shininess = std::clamp(2.0f / (alpha * alpha) - 2.0f, 1.0f, 2048.0f);
-    std::shared_ptr<Texture> normalMap = textureFor(model, m.normalTexture, ColorSpace::Linear, textures, warnings);
-    out = normalMap ? Material::normalMapped(diffuse, normalMap, m.normalScale, baseMap)
-                    : Material::phong(diffuse, specular, shininess, baseMap);
-    if (normalMap) out->set("specular", specular).set("shininess", shininess);
+    out = Material::pbr(m.baseColorFactor, m.metallicFactor, m.roughnessFactor);
+    out->set("emissiveFactor", m.emissiveFactor * m.emissiveStrength);
+    out->set("normalScale", m.normalScale).set("occlusionStrength", m.occlusionStrength);
+    out->set("alphaCutoff", m.alphaCutoff);
+    // KHR_texture_transform is baked into the shape's one uv set (buildMesh), so the shader's
+    // uvTransform stays the identity.
+    if (baseMap) out->set("baseColorMap", baseMap);
+    const struct {
+      const GltfTextureRef& ref;
+      ColorSpace space;
+      const char* uniform;
+    } maps[] = {{m.metallicRoughnessTexture, ColorSpace::Linear, "metallicRoughnessMap"},
+                {m.normalTexture, ColorSpace::Linear, "normalMap"},
+                {m.occlusionTexture, ColorSpace::Linear, "occlusionMap"},
+                {m.emissiveTexture, ColorSpace::Srgb, "emissiveMap"}};
+    for (const auto& map : maps)
+      if (std::shared_ptr<Texture> t = textureFor(model, map.ref, map.space, textures, warnings)) out->set(map.uniform, t);
   }
+  out->setAlphaMode(m.alphaMode == GltfAlphaMode::Mask    ? Material::AlphaMode::Mask
+                    : m.alphaMode == GltfAlphaMode::Blend ? Material::AlphaMode::Blend
+                                                          : Material::AlphaMode::Opaque);
+  out->setDoubleSided(m.doubleSided);
   out->setName(m.name);
   return out;
 }

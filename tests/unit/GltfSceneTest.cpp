@@ -225,7 +225,34 @@ TEST(GltfScene, UnlitMaterialsAndTheDefaultMaterial) {
   const MaterialValue* color = materials[0]->get("color");
   ASSERT_NE(color, nullptr);
   EXPECT_EQ(std::get<glm::vec3>(*color), glm::vec3(0.2f, 0.4f, 0.6f));
-  EXPECT_NE(materials[1]->shader(), "basic");
+  EXPECT_EQ(materials[1]->shader(), "pbr");
+}
+
+// A metallic-roughness material's factors, emissive strength, alpha mode and sidedness.
+TEST(GltfScene, MaterialsCarryTheirFactorsAlphaModeAndSides) {
+  GltfModel m;
+  GltfMaterial g;
+  g.baseColorFactor = {0.5f, 0.25f, 1.0f, 0.5f};
+  g.metallicFactor = 0.25f;
+  g.roughnessFactor = 0.75f;
+  g.emissiveFactor = {1.0f, 0.5f, 0.0f};
+  g.emissiveStrength = 4.0f;
+  g.alphaMode = GltfAlphaMode::Mask;
+  g.alphaCutoff = 0.3f;
+  g.doubleSided = true;
+  m.materials = {g};
+  ModelTextures textures;
+  std::vector<std::string> warnings;
+  const auto material = fromGltfMaterial(m, m.materials[0], textures, warnings);
+  EXPECT_EQ(material->shader(), "pbr");
+  EXPECT_EQ(std::get<glm::vec4>(*material->get("baseColorFactor")), g.baseColorFactor);
+  EXPECT_EQ(std::get<float>(*material->get("metallicFactor")), 0.25f);
+  EXPECT_EQ(std::get<float>(*material->get("roughnessFactor")), 0.75f);
+  EXPECT_EQ(std::get<glm::vec3>(*material->get("emissiveFactor")), glm::vec3(4.0f, 2.0f, 0.0f));
+  EXPECT_EQ(std::get<float>(*material->get("alphaCutoff")), 0.3f);
+  EXPECT_EQ(material->alphaMode(), Material::AlphaMode::Mask);
+  EXPECT_TRUE(material->doubleSided());
+  EXPECT_TRUE(warnings.empty());
 }
 
 TEST(GltfScene, GltfPathsAreToldByExtension) {
