@@ -25,6 +25,7 @@
 #include "scene/Script.h"
 #include "scene/FPSController.h"
 #include "builders/BuiltinScenes.h"
+#include "builders/GltfScene.h"
 #include "builders/ModelTextures.h"
 #include "core/Log.h"
 #include "core/PathConfinement.h"
@@ -172,6 +173,8 @@ struct ObjectSpec {
   std::vector<std::function<void(GameObject&)>> steps;  // components, in the order added
   std::vector<ScriptSpec> scripts;
   bool hasCamera = false;
+  // A glTF model (mesh.model FILE.gltf|FILE.glb): its node trees go under the object.
+  std::shared_ptr<const GltfModel> gltf;
 };
 
 using Keys = std::initializer_list<const char*>;
@@ -414,6 +417,7 @@ class SceneReader {
   // within model.texture-bytes.
   ModelTextures textures_;
   std::map<std::pair<std::string, int>, std::shared_ptr<PackedMesh>> models_;
+  std::map<std::string, std::shared_ptr<const GltfModel>> gltfModels_;
 };
 
 bool SceneReader::colorValue(const JsonValue& v, const std::string& path, bool alpha,
@@ -818,6 +822,21 @@ bool SceneReader::mesh(const JsonValue& v, const std::string& path, ObjectSpec& 
     options.obj.encoding = compact ? VertexEncoding::Compact : VertexEncoding::Exact;
     const std::string resolved = resolve(file);
     if (std::string why; !inside(resolved, why)) return fail(v.get("model"), path + ".model", why);
+    if (isGltfPath(resolved)) {
+      if (v.has("compact")) warn(v.get("compact"), path + ".compact", "a glTF model is drawn as its file stores it; ignored");
+      auto& gltf = gltfModels_[resolved];
+      if (!gltf) {
+        auto loaded = std::make_shared<GltfModel>();
+        GltfLoadOptions gltfOptions;
+        gltfOptions.allowOutsidePaths = load_.obj.allowOutsidePaths;
+        std::string error;
+        if (!loadGltf(resolved, *loaded, error, gltfOptions)) return fail(v.get("model"), path + ".model", error);
+        for (const std::string& w : loaded->warnings) settings_.warnings.push_back(w);
+        gltf = std::move(loaded);
+      }
+      spec.gltf = gltf;
+      return true;
+    }
     auto& cached = models_[{resolved, int(options.obj.encoding)}];
     if (!cached) {
       auto data = std::make_shared<PackedMesh>();
@@ -1087,7 +1106,9 @@ bool SceneReader::object(const JsonValue& v, size_t index) {
     if (!this->material(*mat, child(path, "material"), material)) return false;
     if (!m) warn(*mat, child(path, "material"), "no mesh to draw with it; ignored");
   }
-  if (m) {
+  if (m && spec.gltf) {
+    if (material) warn(v.get("material"), child(path, "material"), "a glTF model brings its own materials; ignored");
+  } else if (m) {
     std::vector<std::shared_ptr<Material>> perShape;
     if (material) {
       perShape.push_back(material);
@@ -1247,6 +1268,14 @@ bool SceneReader::build(Scene& scene) {
   for (const ObjectSpec& spec : specs_) {
     GameObject& o = scene.createObject(spec.name);
     for (const auto& step : spec.steps) step(o);
+    if (spec.gltf) {
+      GltfSceneReport report;
+      GameObject& model = addGltfModel(*spec.gltf, spec.name + " (glTF)", scene, textures_, &report);
+      model.transform().setParent(&o.transform());
+      for (const std::string& w : report.warnings)
+        if (std::find(settings_.warnings.begin(), settings_.warnings.end(), w) == settings_.warnings.end())
+          settings_.warnings.push_back(w);
+    }
     made.push_back(&o);
   }
   for (size_t i = 0; i < specs_.size(); ++i)

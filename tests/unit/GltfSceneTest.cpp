@@ -4,13 +4,19 @@
 // of a transform says why.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
 #include "assets/PackedMesh.h"
 #include "builders/GltfScene.h"
 #include "builders/ModelTextures.h"
+#include "builders/SceneFile.h"
 #include "render/Material.h"
 #include "scene/Camera.h"
 #include "scene/Mesh.h"
@@ -260,6 +266,48 @@ TEST(GltfScene, GltfPathsAreToldByExtension) {
   EXPECT_TRUE(isGltfPath("B.GLB"));
   EXPECT_FALSE(isGltfPath("model.obj"));
   EXPECT_FALSE(isGltfPath("gltf"));
+}
+
+}  // namespace
+}  // namespace td
+
+namespace td {
+namespace {
+
+// A scene file's mesh.model may name a .gltf: its nodes go under the object, which keeps its
+// own transform; a material given beside it is ignored with a warning.
+TEST(GltfScene, SceneFilesPlaceAGltfModelUnderTheirObject) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("teardrop-gltf-scene-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const float positions[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  std::ofstream(dir / "tri.bin", std::ios::binary).write(reinterpret_cast<const char*>(positions), sizeof positions);
+  std::ofstream(dir / "tri.gltf") << R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+    "nodes": [{"name": "tri", "mesh": 0, "translation": [0, 0, -1]}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3",
+                   "min": [0, 0, 0], "max": [1, 1, 0]}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36}],
+    "buffers": [{"uri": "tri.bin", "byteLength": 36}]})";
+  std::ofstream(dir / "scene.json") << R"({"objects": [
+    {"name": "holder", "transform": {"position": [5, 0, 0]},
+     "mesh": {"model": "tri.gltf"}, "material": {"basic": {"color": [1, 0, 0]}}},
+    {"name": "cam", "camera": {}}]})";
+  Scene scene;
+  SceneFileSettings settings;
+  std::string error;
+  ASSERT_TRUE(loadSceneFile((dir / "scene.json").string(), scene, settings, error)) << error;
+  GameObject* tri = scene.find("tri");
+  ASSERT_NE(tri, nullptr);
+  ASSERT_NE(tri->getComponent<Mesh>(), nullptr);
+  const glm::vec3 p = glm::vec3(tri->transform().worldMatrix()[3]);
+  EXPECT_EQ(p, glm::vec3(5, 0, -1));
+  ASSERT_NE(scene.find("holder (glTF)"), nullptr);
+  EXPECT_EQ(scene.find("holder (glTF)")->transform().parent(), &scene.find("holder")->transform());
+  EXPECT_TRUE(std::any_of(settings.warnings.begin(), settings.warnings.end(), [](const std::string& w) {
+    return w.find("brings its own materials") != std::string::npos;
+  })) << settings.warnings.size();
+  fs::remove_all(dir);
 }
 
 }  // namespace
