@@ -20,6 +20,7 @@ add_library(teardrop_engine STATIC
   scene/Camera.cpp
   scene/FrameTimeOverlay.cpp
   scene/FPSController.cpp
+  scene/NodeAnimation.cpp
   scene/GameObject.cpp
   scene/Input.cpp
   scene/Mesh.cpp
