@@ -28,6 +28,7 @@ add_library(teardrop_engine STATIC
   scene/Script.cpp
   scene/Transform.cpp
   assets/GltfAccessors.cpp
+  assets/GltfAnimations.cpp
   assets/GltfLoader.cpp
   assets/GltfMeshes.cpp
   assets/GltfSchema.cpp

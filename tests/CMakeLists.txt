@@ -16,6 +16,7 @@ add_executable(teardrop_unit_tests
   unit/GBufferEncodingTest.cpp
   unit/GltfLoaderTest.cpp
   unit/GltfSceneTest.cpp
+  unit/GltfAnimationTest.cpp
   unit/NodeAnimationTest.cpp
   unit/DrawListTest.cpp
   unit/FrameLightsTest.cpp

@@ -1,5 +1,6 @@
 #include "GltfLoader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include "GltfTinygltf.h"
 
 #include "GltfAccessors.h"
+#include "GltfAnimations.h"
 #include "GltfMeshes.h"
 #include "GltfSchema.h"
 #include "core/ErrorId.h"
@@ -208,6 +210,7 @@ struct Reader {
   PathConfinement confinement;
   GltfModel& out;
   std::string& error;
+  nlohmann::json doc;  // the JSON, kept by precheck: animations are read from it
 
   bool fail(const std::string& why, ErrorId id = ErrorId::GltfInvalid) {
     error = withErrorId(id, file + ": " + why);
@@ -220,7 +223,7 @@ struct Reader {
   // (GltfSchema.h); buffer files must exist inside the folder, and a buffer must have bytes
   // (tinygltf indexes an empty one).
   bool precheck(const char* text, size_t size) {
-    const nlohmann::json doc = nlohmann::json::parse(text, text + size, nullptr, false);
+    doc = nlohmann::json::parse(text, text + size, nullptr, false);
     if (doc.is_discarded() || !doc.is_object()) return true;  // tinygltf names the syntax error
     const auto required = doc.find("extensionsRequired");
     if (required != doc.end() && required->is_array())
@@ -427,6 +430,7 @@ struct Reader {
         float m[16];
         if (!factor(src.matrix, 16, where + "/matrix", m)) return false;
         node.local = glm::make_mat4(m);  // both column-major
+        node.fromMatrix = true;
       } else {
         float t[3] = {0, 0, 0}, r[4] = {0, 0, 0, 1}, s[3] = {1, 1, 1};
         if ((!src.translation.empty() && !factor(src.translation, 3, where + "/translation", t)) ||
@@ -494,15 +498,23 @@ struct Reader {
       if (!supported(model.extensionsUsed[i]))
         warn("/extensionsUsed/" + std::to_string(i) + ": extension " + model.extensionsUsed[i] +
              " is not read (what it adds is ignored)");
-    if (!model.animations.empty()) warn("/animations: animations are not read");
     if (!model.skins.empty()) warn("/skins: skins are not read (meshes draw in their bind pose)");
     if (!images(model) || !materials(model)) return false;
     cameras(model);
-    return nodes(model) && scenes(model) && gltf::convertMeshes(model, file, options, out, error);
+    return nodes(model) && scenes(model) && gltf::convertMeshes(model, file, options, out, error) &&
+           gltf::convertAnimations(model, doc, file, out, error);
   }
 };
 
 }  // namespace
+
+float GltfAnimation::duration() const {
+  float last = 0.0f;
+  for (const GltfAnimationChannel& c : channels)
+    if (c.sampler >= 0 && size_t(c.sampler) < samplers.size() && !samplers[size_t(c.sampler)].times.empty())
+      last = std::max(last, samplers[size_t(c.sampler)].times.back());
+  return last;
+}
 
 glm::mat4 GltfModel::worldMatrix(int node) const {
   glm::mat4 m(1.0f);
@@ -520,7 +532,7 @@ bool loadGltfFromMemory(const uint8_t* data, size_t size, const std::string& pat
   out = GltfModel{};
   const std::string folder = fs::path(path).parent_path().string();
   Reader reader{path, folder, options,
-                PathConfinement(folder, options.allowOutsidePaths), out, error};
+                PathConfinement(folder, options.allowOutsidePaths), out, error, {}};
   const bool glb = size >= 4 && le32(data) == kGlbMagic;
   const char* json = reinterpret_cast<const char*>(data);
   size_t jsonSize = size;

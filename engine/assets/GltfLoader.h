@@ -104,6 +104,7 @@ struct GltfNode {
   int parent = -1;            // into GltfModel::nodes; -1 = a root
   std::vector<int> children;  // into GltfModel::nodes
   glm::mat4 local{1.0f};      // from `matrix`, or T * R * S
+  bool fromMatrix = false;    // `local` is the file's `matrix`
   int mesh = -1, camera = -1;
 };
 
@@ -121,6 +122,37 @@ struct GltfMesh {
   std::vector<GltfPrimitive> primitives;  // the triangle ones, in file order
 };
 
+// Animations (glTF 2.0, 3.11): keyframes of node translation, rotation and scale. `weights`
+// channels (morph targets) are skipped with a warning naming the animation; the player is
+// scene/NodeAnimation.h.
+enum class GltfInterpolation { Linear, Step, CubicSpline };
+enum class GltfAnimationPath { Translation, Rotation, Scale };
+
+struct GltfAnimationSampler {
+  GltfInterpolation interpolation = GltfInterpolation::Linear;
+  std::vector<float> times;  // seconds: finite, times[0] >= 0, strictly increasing
+  // One per key (CUBICSPLINE: three per key, in-tangent, value, out-tangent, as the file stores
+  // them); translation and scale in xyz (w = 0), rotations as the file's (x, y, z, w), normalized
+  // integers decoded. Finite.
+  std::vector<glm::vec4> values;
+  // False for a sampler no translation, rotation or scale channel uses: its accessors are not
+  // read (weights samplers), and times and values stay empty.
+  bool read = false;
+};
+
+struct GltfAnimationChannel {
+  int sampler = -1;  // into GltfAnimation::samplers, always a read one
+  int node = -1;     // into GltfModel::nodes
+  GltfAnimationPath path = GltfAnimationPath::Translation;
+};
+
+struct GltfAnimation {
+  std::string name;
+  std::vector<GltfAnimationSampler> samplers;
+  std::vector<GltfAnimationChannel> channels;  // translation, rotation and scale ones, in file order
+  float duration() const;  // the last key time of its channels' samplers; 0 without channels
+};
+
 struct GltfModel {
   std::vector<GltfNode> nodes;
   std::vector<int> sceneRoots;  // the default scene's nodes (scene 0 where none is named)
@@ -130,6 +162,7 @@ struct GltfModel {
   std::vector<GltfImage> images;
   std::vector<GltfSampler> samplers;
   std::vector<GltfCamera> cameras;
+  std::vector<GltfAnimation> animations;  // as the file numbers them (one may have no channel)
   std::vector<std::string> warnings;  // each names the file
   // The world matrix of a node: its ancestors' local matrices times its own.
   glm::mat4 worldMatrix(int node) const;

@@ -197,7 +197,36 @@ bool checkJsonTypes(const json& doc, std::string& why) {
   const auto scene = [&](const json& o, const std::string& at) {
     return check(o, at, {{"nodes", Kind::Indices}}, why);
   };
-  return forEach(doc, "", "nodes", why, node) && forEach(doc, "", "accessors", why, accessor) &&
+  // Animations are read from this JSON (GltfAnimations.h), so the fields glTF requires are
+  // checked here too: tinygltf 2.7 drops a channel without target.node silently, which would
+  // renumber the channels after it.
+  const auto required = [&](const json& o, const std::string& at, std::initializer_list<const char*> names) {
+    for (const char* name : names)
+      if (o.find(name) == o.end()) {
+        why = at + ": no " + name + " (glTF requires it)";
+        return false;
+      }
+    return true;
+  };
+  const auto animationSampler = [&](const json& o, const std::string& at) {
+    return check(o, at,
+                 {{"input", Kind::Index}, {"output", Kind::Index}, {"interpolation", Kind::String}},
+                 why) &&
+           required(o, at, {"input", "output"});
+  };
+  const auto channel = [&](const json& o, const std::string& at) {
+    if (!check(o, at, {{"sampler", Kind::Index}, {"target", Kind::Object}}, why) ||
+        !required(o, at, {"sampler", "target"}))
+      return false;
+    const json& target = o.at("target");
+    return check(target, at + "/target", {{"node", Kind::Index}, {"path", Kind::String}}, why) &&
+           required(target, at + "/target", {"path"});
+  };
+  const auto animation = [&](const json& o, const std::string& at) {
+    return check(o, at, {{"name", Kind::String}}, why) && required(o, at, {"channels", "samplers"}) &&
+           forEach(o, at, "samplers", why, animationSampler) && forEach(o, at, "channels", why, channel);
+  };
+  return forEach(doc, "", "nodes", why, node) && forEach(doc, "", "animations", why, animation) && forEach(doc, "", "accessors", why, accessor) &&
          forEach(doc, "", "bufferViews", why, view) && forEach(doc, "", "buffers", why, buffer) &&
          forEach(doc, "", "meshes", why, mesh) && forEach(doc, "", "materials", why, material) &&
          forEach(doc, "", "textures", why, texture) && forEach(doc, "", "images", why, image) &&

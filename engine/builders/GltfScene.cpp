@@ -19,6 +19,7 @@
 #include "scene/Light.h"
 #include "scene/Mesh.h"
 #include "scene/MeshRenderer.h"
+#include "scene/NodeAnimation.h"
 
 namespace td {
 
@@ -218,9 +219,9 @@ std::string GltfSceneReport::summary() const {
   char line[512];
   std::snprintf(line, sizeof line,
                 "%s (glTF): %zu nodes, %zu meshes, %zu primitives, %zu vertices, %zu triangles, %zu chunks, "
-                "%zu materials, %zu textures, %zu cameras in %.0f ms; %zu warnings",
+                "%zu materials, %zu textures, %zu cameras, %zu animations in %.0f ms; %zu warnings",
                 file.c_str(), nodes, meshes, primitives, vertices, triangles, chunks, materials, textures, cameras,
-                milliseconds, warnings.size());
+                animations, milliseconds, warnings.size());
   return line;
 }
 
@@ -231,6 +232,7 @@ std::string GltfSceneReport::toJson() const {
   j.field("nodes", n(nodes)).field("meshes", n(meshes)).field("primitives", n(primitives));
   j.field("vertices", n(vertices)).field("triangles", n(triangles)).field("chunks", n(chunks));
   j.field("materials", n(materials)).field("textures", n(textures)).field("cameras", n(cameras));
+  j.field("animations", n(animations));
   j.key("warnings").beginArray();
   for (const std::string& w : warnings) j.value(w);
   j.endArray().endObject();
@@ -238,6 +240,37 @@ std::string GltfSceneReport::toJson() const {
 }
 
 bool isGltfPath(const std::string& path) { return endsWithNoCase(path, ".gltf") || endsWithNoCase(path, ".glb"); }
+
+std::shared_ptr<AnimationClip> clipFromGltf(const GltfAnimation& animation, size_t index,
+                                            const std::vector<int>& nodeTargets, std::vector<std::string>& warnings) {
+  auto clip = std::make_shared<AnimationClip>();
+  clip->name = animation.name;
+  for (size_t c = 0; c < animation.channels.size(); ++c) {
+    const GltfAnimationChannel& ch = animation.channels[c];
+    const std::string where = "/animations/" + std::to_string(index) + "/channels/" + std::to_string(c);
+    if (ch.node < 0 || size_t(ch.node) >= nodeTargets.size() || nodeTargets[size_t(ch.node)] < 0) {
+      warnings.push_back(where + ": node " + std::to_string(ch.node) +
+                         " is not in the scene shown; the channel is not played");
+      continue;
+    }
+    if (ch.sampler < 0 || size_t(ch.sampler) >= animation.samplers.size() ||
+        !animation.samplers[size_t(ch.sampler)].read)
+      continue;  // the loader gives every channel a read sampler; a model built by hand may not
+    const GltfAnimationSampler& s = animation.samplers[size_t(ch.sampler)];
+    AnimationTrack t;
+    t.target = size_t(nodeTargets[size_t(ch.node)]);
+    t.property = ch.path == GltfAnimationPath::Translation ? AnimatedProperty::Position
+                 : ch.path == GltfAnimationPath::Rotation  ? AnimatedProperty::Rotation
+                                                           : AnimatedProperty::Scale;
+    t.interpolation = s.interpolation == GltfInterpolation::Step          ? AnimationInterpolation::Step
+                      : s.interpolation == GltfInterpolation::CubicSpline ? AnimationInterpolation::CubicSpline
+                                                                          : AnimationInterpolation::Linear;
+    t.times = s.times;
+    t.values = s.values;
+    clip->tracks.push_back(std::move(t));
+  }
+  return clip;
+}
 
 std::shared_ptr<Material> fromGltfMaterial(const GltfModel& model, const GltfMaterial& m, ModelTextures& textures,
                                            std::vector<std::string>& warnings) {
@@ -329,6 +362,20 @@ GameObject& addGltfModel(const GltfModel& model, const std::string& name, Scene&
       ++report.cameras;
     }
     for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) stack.push_back(*it);
+  }
+  // The players: each node's object as a target, indexed by node (the scene's nodes only).
+  std::vector<Transform*> targets;
+  std::vector<int> nodeTargets(model.nodes.size(), -1);
+  for (size_t n = 0; n < objects.size(); ++n)
+    if (objects[n]) {
+      nodeTargets[n] = int(targets.size());
+      targets.push_back(&objects[n]->transform());
+    }
+  for (size_t a = 0; a < model.animations.size(); ++a) {
+    std::shared_ptr<AnimationClip> clip = clipFromGltf(model.animations[a], a, nodeTargets, report.warnings);
+    if (clip->tracks.empty()) continue;
+    NodeAnimation* player = root.addComponent<NodeAnimation>(std::move(clip), targets);
+    if (report.animations++ > 0) player->pause();
   }
   report.textures = model.textures.size();
   return root;
