@@ -269,6 +269,7 @@ test("create() options are the engine's render settings, checked by the engine",
         badValue: await attempt({ toneMap: "filmic" }),
         badNumber: await attempt({ fxaaThreshold: 2 }),
         standardDepth: await attempt({ depth: "standard" }),
+        infiniteFar: await attempt({ farPlane: "infinite" }),
       };
     }).catch((e) => assert.fail(e.message + "\n" + logs.slice(-20).join("\n")));
     assert.deepEqual(result.aaOff.passes, ["forward"], JSON.stringify(result.aaOff));
@@ -280,7 +281,9 @@ test("create() options are the engine's render settings, checked by the engine",
     assert.match(result.badNumber.error, /--fxaa-threshold 2: expected a number from 0 to 1/);
     assert.equal(result.aaOff.depth.mode, "reversed", JSON.stringify(result.aaOff.depth));
     assert.deepEqual(result.standardDepth.depth,
-                     { mode: "standard", format: "DEPTH_COMPONENT24", reason: "standard (the setting)" });
+                     { mode: "standard", format: "DEPTH_COMPONENT24", reason: "standard (the setting)", far: "finite" });
+    assert.equal(result.infiniteFar.depth.far, "infinite", JSON.stringify(result.infiniteFar));
+    assert.equal(result.infiniteFar.depth.mode, "reversed", JSON.stringify(result.infiniteFar.depth));
   } finally {
     await page.close();
   }
