@@ -213,7 +213,7 @@ struct AnimationReader {
       if (readFor[size_t(s)] < 0) {
         if (!sampler(samplers[size_t(s)], samplerAt, channel.path, anim.samplers[size_t(s)])) return false;
         readFor[size_t(s)] = kind;
-      } else if (!reserve(samplerAt, samplers[size_t(s)].at("input").get<int>(),
+      } else if (!reserve(at, samplers[size_t(s)].at("input").get<int>(),
                           samplers[size_t(s)].at("output").get<int>())) {
         return false;
       }

@@ -15,6 +15,7 @@
 #include "assets/GltfLoader.h"
 #include "builders/GltfScene.h"
 #include "builders/ModelTextures.h"
+#include "core/InputLimits.h"
 #include "scene/NodeAnimation.h"
 
 namespace td {
@@ -238,6 +239,35 @@ TEST(GltfAnimationBadFiles, WrongTypesAndMissingFieldsNameTheirPointer) {
   path = f.gltf(tempDir("anim-node-type"));
   EXPECT_EQ(failure(path), path + ": /animations/0/channels/0/target/node: \"mover\" where an integer from 0 to "
                                   "2147483647 is expected");
+}
+
+// Channels sharing a sampler each cost a copy of it in the player, so the keyframes of all
+// channels together are bounded (file.gltf-bytes as floats) before they are read: 1000 keys
+// (1000 times + 1000 values of 4 floats) per channel against 16384 floats fail at the fourth.
+TEST(GltfAnimationBadFiles, KeyframesOverTheSizeLimitAreRefusedBeforeReading) {
+  Builder b;
+  std::vector<float> times(1000);
+  for (size_t i = 0; i < times.size(); ++i) times[i] = float(i);
+  const int input = b.floats(times, "SCALAR", 1);
+  const int output = b.accessor(-1, kFloat, 1000, "VEC3");  // zeros: no bufferView
+  json channels = json::array();
+  for (int n = 0; n < 4; ++n) {
+    b.doc["nodes"].push_back({{"name", "n" + std::to_string(n)}});
+    channels.push_back(channel(0, n, "translation"));
+  }
+  b.doc["animations"] = json::array(
+      {{{"samplers", json::array({{{"input", input}, {"output", output}}})}, {"channels", channels}}});
+  const std::string path = b.gltf(tempDir("anim-limit"));
+  InputLimits limits;
+  limits.gltfFileBytes = 65536;  // the .bin is 4000 bytes, the .gltf a few hundred
+  ScopedInputLimits scoped(limits);
+  const std::string error = failure(path, ErrorId::InputLimit);
+  EXPECT_EQ(error.rfind(path + ": /animations/0/channels/3: the animations' keyframes come to more than 16384 "
+                               "floats in all",
+                        0),
+            0u)
+      << error;
+  EXPECT_NE(error.find("file.gltf-bytes"), std::string::npos) << error;
 }
 
 // The builder's player: the pose after 0.5 s and 0.75 s of frames is the clip's, on the nodes'
