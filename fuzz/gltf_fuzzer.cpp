@@ -3,11 +3,13 @@
 // every byte the loader reads comes from the input (a GLB's BIN chunk, data: URIs). Any
 // result is fine as long as it is a clean success with a consistent model, or a clean error
 // naming the file: sanitizers catch the rest.
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
 
 #include "assets/GltfLoader.h"
+#include "scene/NodeAnimation.h"
 
 namespace {
 
@@ -54,6 +56,35 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       require(inRange(t->texture, model.textures.size()));
   for (const td::GltfTexture& t : model.textures)
     require(inRange(t.image, model.images.size()) && inRange(t.sampler, model.samplers.size()));
+  // Animations: every channel names a node and a read sampler whose keys agree (finite times,
+  // strictly increasing from 0 up, one value per key or three for CUBICSPLINE); the player's
+  // sampling of each is finite at, between and beyond its keys.
+  for (const td::GltfAnimation& a : model.animations) {
+    for (const td::GltfAnimationChannel& c : a.channels) {
+      require(c.node >= 0 && size_t(c.node) < model.nodes.size());
+      require(c.sampler >= 0 && size_t(c.sampler) < a.samplers.size());
+      const td::GltfAnimationSampler& s = a.samplers[size_t(c.sampler)];
+      require(s.read && !s.times.empty() && s.times[0] >= 0.0f);
+      for (size_t k = 1; k < s.times.size(); ++k) require(s.times[k] > s.times[k - 1]);
+      const bool cubic = s.interpolation == td::GltfInterpolation::CubicSpline;
+      require(s.values.size() == (cubic ? 3 : 1) * s.times.size());
+      td::AnimationTrack t;
+      t.property = c.path == td::GltfAnimationPath::Rotation ? td::AnimatedProperty::Rotation
+                                                             : td::AnimatedProperty::Position;
+      t.interpolation = cubic ? td::AnimationInterpolation::CubicSpline
+                        : s.interpolation == td::GltfInterpolation::Step ? td::AnimationInterpolation::Step
+                                                                         : td::AnimationInterpolation::Linear;
+      t.times = s.times;
+      t.values = s.values;
+      require(t.valid());
+      for (double time : {-1.0, 0.0, double(s.times.back()) * 0.37, double(s.times.back()), 1e30}) {
+        const glm::vec4 v = td::sampleTrack(t, time);
+        // Finite keys can still overflow in a spline (tangents near FLT_MAX): only NaN is wrong.
+        require(!std::isnan(v.x) && !std::isnan(v.y) && !std::isnan(v.z) && !std::isnan(v.w));
+      }
+    }
+    require(std::isfinite(a.duration()) && a.duration() >= 0.0f);
+  }
   for (const std::string& w : model.warnings) require(w.rfind(name + ": ", 0) == 0);
   return 0;
 }

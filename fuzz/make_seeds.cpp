@@ -329,6 +329,49 @@ std::string base64(const std::string& in) {
   return out;
 }
 
+// Two nodes animated by every interpolation and output type the loader reads: a LINEAR
+// translation, a STEP rotation of normalized shorts, a CUBICSPLINE scale, and a weights channel
+// (skipped with a warning). Bytes: times {0, 0.5, 1} (12), 3 translations (36), times {0, 1} (8),
+// 2 rotations as i16 (16), 2 cubic keys of 3 vec3 (72), 2 weights (8): 152.
+bool animatedGltf(const fs::path& out) {
+  std::vector<uint8_t> bin;
+  const auto append = [&](const void* data, size_t size) {
+    const auto* p = static_cast<const uint8_t*>(data);
+    bin.insert(bin.end(), p, p + size);
+  };
+  const float times3[3] = {0, 0.5f, 1}, translations[9] = {0, 0, 0, 1, 2, 3, -4, 0.25f, 8}, times2[2] = {0, 1};
+  const int16_t rotations[8] = {0, 0, 0, 32767, 0, 23170, 0, 23170};
+  const float scales[18] = {0, 0, 0, 1, 1, 1, 0.5f, 0, 0, -0.5f, 0, 0, 2, 3, 4, 0, 0, 0}, weights[2] = {0, 1};
+  append(times3, 12);
+  append(translations, 36);
+  append(times2, 8);
+  append(rotations, 16);
+  append(scales, 72);
+  append(weights, 8);
+  const std::string bytes(bin.begin(), bin.end());
+  writeText(out / "gltf" / "animated.gltf", R"({"asset": {"version": "2.0"},
+"scene": 0, "scenes": [{"nodes": [0]}],
+"nodes": [{"name": "mover", "children": [1]}, {"name": "spinner"}],
+"animations": [{"name": "dance",
+  "samplers": [{"input": 0, "output": 1}, {"input": 2, "output": 3, "interpolation": "STEP"},
+               {"input": 2, "output": 4, "interpolation": "CUBICSPLINE"}, {"input": 2, "output": 5}],
+  "channels": [{"sampler": 0, "target": {"node": 0, "path": "translation"}},
+               {"sampler": 1, "target": {"node": 1, "path": "rotation"}},
+               {"sampler": 2, "target": {"node": 0, "path": "scale"}},
+               {"sampler": 3, "target": {"node": 1, "path": "weights"}}]}],
+"buffers": [{"byteLength": 152, "uri": "data:application/octet-stream;base64,)" + base64(bytes) + R"("}],
+"bufferViews": [{"buffer": 0, "byteLength": 12}, {"buffer": 0, "byteOffset": 12, "byteLength": 36},
+                {"buffer": 0, "byteOffset": 48, "byteLength": 8}, {"buffer": 0, "byteOffset": 56, "byteLength": 16},
+                {"buffer": 0, "byteOffset": 72, "byteLength": 72}, {"buffer": 0, "byteOffset": 144, "byteLength": 8}],
+"accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "SCALAR", "min": [0], "max": [1]},
+              {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"},
+              {"bufferView": 2, "componentType": 5126, "count": 2, "type": "SCALAR", "min": [0], "max": [1]},
+              {"bufferView": 3, "componentType": 5122, "normalized": true, "count": 2, "type": "VEC4"},
+              {"bufferView": 4, "componentType": 5126, "count": 6, "type": "VEC3"},
+              {"bufferView": 5, "componentType": 5126, "count": 2, "type": "SCALAR"}]})");
+  return true;
+}
+
 bool gltf(const fs::path& out) {
   fs::create_directories(out / "gltf");
   writeText(out / "gltf" / "minimal.gltf", R"({"asset": {"version": "2.0"}})");
@@ -396,7 +439,7 @@ bool gltf(const fs::path& out) {
   put32(glb, 24 + json.size(), 0x004E4942);
   std::memcpy(glb.data() + 28 + json.size(), bin.data(), bin.size());
   writeBytes(out / "gltf" / "quad-strip.glb", glb.data(), glb.size());
-  return true;
+  return animatedGltf(out);
 }
 
 }  // namespace
