@@ -144,7 +144,11 @@ void farView(Scene& s) {
 TEST(LargeWorlds, TheCityFarFromTheOriginDrawsThePictureAtTheOrigin) {
   for (const char* path : {"forward", "ssao"}) {
     using View = void (*)(Scene&);
-    for (const auto& [name, view] : {std::pair<const char*, View>{"street", streetView}, std::pair<const char*, View>{"far", farView}}) {
+    for (const std::pair<const char*, View>& entry : {std::pair<const char*, View>{"street", streetView},
+                                                        std::pair<const char*, View>{"far", farView}}) {
+      // Not a structured binding: clang 14 (the sanitizer build) cannot capture one in a lambda.
+      const char* name = entry.first;
+      const View view = entry.second;
       SCOPED_TRACE(std::string(path) + ", " + name + " view");
       auto at = [&](double offset) {
         return renderCity(view, [&](EngineOptions& o) {
