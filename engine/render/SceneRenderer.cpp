@@ -49,6 +49,31 @@ GpuLight toGpu(const Light& l) {
   return g;
 }
 
+// Clip depth in [0, 1] for a scene pass's draws where the frame's depth is reversed (DepthMode),
+// and GL's default again when the pass ends, however it ends: the passes after it (the shadow
+// pass of the next frame, full-screen passes) expect the default.
+class ReversedClipDepth {
+ public:
+  ReversedClipDepth(const platform::Capabilities& caps, bool reversed) : caps_(caps), reversed_(reversed) {}
+  ReversedClipDepth(const ReversedClipDepth&) = delete;
+  ReversedClipDepth& operator=(const ReversedClipDepth&) = delete;
+  ~ReversedClipDepth() {
+    if (entered_) platform::setClipDepthZeroToOne(caps_, false);
+  }
+  bool enter(std::string& error) {
+    if (!reversed_) return true;
+    if (!platform::setClipDepthZeroToOne(caps_, true)) {
+      error = "the context refused clip control, which it reported (" + caps_.clipControl.reason + ")";
+      return false;
+    }
+    return entered_ = true;
+  }
+
+ private:
+  const platform::Capabilities& caps_;
+  bool reversed_, entered_ = false;
+};
+
 }  // namespace
 
 SceneRenderer::SceneRenderer(const platform::Capabilities& caps, std::string shaderDirectory)
@@ -489,12 +514,9 @@ bool SceneRenderer::drawMeshes(Scene& scene, const RenderTarget& target, FrameSt
   glBindFramebuffer(GL_FRAMEBUFFER, target.framebuffer);
   glViewport(0, 0, target.width, target.height);
   glEnable(GL_DEPTH_TEST);
-  // Reversed depth: clip depth in [0, 1] for these draws (restored below), the far plane at 0,
-  // nearer is greater.
-  if (frameReversed_ && !platform::setClipDepthZeroToOne(caps_, true)) {
-    error = "the context refused clip control, which it reported (" + caps_.clipControl.reason + ")";
-    return false;
-  }
+  // Reversed depth: clip depth in [0, 1] for these draws, the far plane at 0, nearer is greater.
+  ReversedClipDepth clipDepth(caps_, frameReversed_);
+  if (!clipDepth.enter(error)) return false;
   glDepthFunc(frameReversed_ ? GL_GREATER : GL_LESS);
   const float farDepth = frameReversed_ ? 0.0f : 1.0f;
   glDepthMask(GL_TRUE);
@@ -528,14 +550,6 @@ bool SceneRenderer::drawMeshes(Scene& scene, const RenderTarget& target, FrameSt
     glClearDepthf(farDepth);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }
-  // Whatever happens below, the passes after this one see GL's default clip depth again.
-  struct ClipDepthRestore {
-    const platform::Capabilities& caps;
-    bool on;
-    ~ClipDepthRestore() {
-      if (on) platform::setClipDepthZeroToOne(caps, false);
-    }
-  } restoreClipDepth{caps_, frameReversed_};
 
   Camera* camera = scene.currentCamera();
   if (!camera) return true;
@@ -596,17 +610,8 @@ bool SceneRenderer::drawTransparent(PassContext& ctx, const RenderTarget& into, 
   // The shader compares with the G-buffer's depth (its framebuffer here has none of it).
   glDisable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE);
-  if (frameReversed_ && !platform::setClipDepthZeroToOne(caps_, true)) {
-    ctx.error = "the context refused clip control, which it reported (" + caps_.clipControl.reason + ")";
-    return false;
-  }
-  struct ClipDepthRestore {
-    const platform::Capabilities& caps;
-    bool on;
-    ~ClipDepthRestore() {
-      if (on) platform::setClipDepthZeroToOne(caps, false);
-    }
-  } restoreClipDepth{caps_, frameReversed_};
+  ReversedClipDepth clipDepth(caps_, frameReversed_);
+  if (!clipDepth.enter(ctx.error)) return false;
   if (sunShadows_) {
     const unsigned atlas = targets_.texture(frameShadowMap_, ctx.error);
     if (!atlas) return false;

@@ -50,54 +50,11 @@ std::string smallCityScene() {
   return scene;
 }
 
-class CityGolden : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(CityGolden, StreetViewMatchesItsGolden) {
-  const std::string renderer = GetParam();
-  EngineOptions o = test::optionsUnderTest(320, 180, 3);
-  // As the page does: the file's settings, then the renderer the URL asks for.
-  {
-    Scene probe;
-    Input input;
-    probe.setInput(&input);
-    SceneFileSettings settings;
-    std::string error;
-    ASSERT_TRUE(loadSceneFile(smallCityScene(), probe, settings, error)) << error;
-    applySceneFileSettings(settings, o);
-  }
-  ASSERT_TRUE(parseRenderPath(renderer, o.renderPath));
-  const test::Capture c = test::runHeadless(o, [&](Scene& s) {
-    SceneFileSettings settings;
-    std::string error;
-    ASSERT_TRUE(loadSceneFile(smallCityScene(), s, settings, error)) << error;
-    ASSERT_NE(s.currentCamera(), nullptr);
-    // The page's start view: the street camera gen-city wrote, through viewer.setCamera
-    // (placeCamera + fitClipPlanes).
-    JsonValue view;
-    const std::string viewFile = (fs::path(smallCityScene()).parent_path() / "city.view.json").string();
-    ASSERT_TRUE(readJsonFile(viewFile, view, error)) << error;
-    const JsonValue &eye = view.get("eye"), &target = view.get("target");
-    ASSERT_EQ(eye.size(), 3u);
-    ASSERT_EQ(target.size(), 3u);
-    placeCamera(s, glm::vec3(eye[0].asNumber(), eye[1].asNumber(), eye[2].asNumber()),
-                glm::vec3(target[0].asNumber(), target[1].asNumber(), target[2].asNumber()));
-    fitClipPlanes(s, sceneBounds(s));
-  });
-  ASSERT_EQ(c.exitCode, 0) << c.error;
-  EXPECT_GT(c.stats.lastFrame.triangles, 0);
-  EXPECT_GT(c.stats.lastFrame.chunksCulled, 0);  // from inside the town, much is behind
-  // Golden tolerance as in GoldenTest.cpp (4/255; 0.5% here: the city is mostly edges).
-  EXPECT_TRUE(test::matchesGolden(c.image, "city_" + renderer,
-                                  ImageTolerance{4, 0.005}));
-}
-
-INSTANTIATE_TEST_SUITE_P(Renderers, CityGolden, ::testing::Values("forward", "deferred", "ssao"),
-                         [](const auto& info) { return std::string(info.param); });
-
 // The small town from the page's settings (its scene file) and the view `place` sets up, with
 // `tune` changing the engine's options last.
-test::Capture renderCity(const std::function<void(Scene&)>& place, const std::function<void(EngineOptions&)>& tune) {
-  EngineOptions o = test::optionsUnderTest(320, 180, 2);
+test::Capture renderCity(const std::function<void(Scene&)>& place, const std::function<void(EngineOptions&)>& tune,
+                         int frames = 2) {
+  EngineOptions o = test::optionsUnderTest(320, 180, frames);
   {
     Scene probe;
     Input input;
@@ -117,17 +74,39 @@ test::Capture renderCity(const std::function<void(Scene&)>& place, const std::fu
   });
 }
 
-// The street view gen-city writes for the page (city.view.json).
+// The page's start view: the street camera gen-city wrote (city.view.json), through
+// viewer.setCamera (placeCamera + fitClipPlanes).
 void streetView(Scene& s) {
   JsonValue view;
   std::string error;
   const std::string viewFile = (fs::path(smallCityScene()).parent_path() / "city.view.json").string();
   ASSERT_TRUE(readJsonFile(viewFile, view, error)) << error;
   const JsonValue &eye = view.get("eye"), &target = view.get("target");
+  ASSERT_EQ(eye.size(), 3u);
+  ASSERT_EQ(target.size(), 3u);
   placeCamera(s, glm::vec3(eye[0].asNumber(), eye[1].asNumber(), eye[2].asNumber()),
               glm::vec3(target[0].asNumber(), target[1].asNumber(), target[2].asNumber()));
   fitClipPlanes(s, sceneBounds(s));
 }
+
+class CityGolden : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(CityGolden, StreetViewMatchesItsGolden) {
+  const std::string renderer = GetParam();
+  // As the page does: the file's settings, then the renderer the URL asks for.
+  const test::Capture c = renderCity(streetView, [&](EngineOptions& o) {
+    ASSERT_TRUE(parseRenderPath(renderer, o.renderPath));
+  }, 3);
+  ASSERT_EQ(c.exitCode, 0) << c.error;
+  EXPECT_GT(c.stats.lastFrame.triangles, 0);
+  EXPECT_GT(c.stats.lastFrame.chunksCulled, 0);  // from inside the town, much is behind
+  // Golden tolerance as in GoldenTest.cpp (4/255; 0.5% here: the city is mostly edges).
+  EXPECT_TRUE(test::matchesGolden(c.image, "city_" + renderer,
+                                  ImageTolerance{4, 0.005}));
+}
+
+INSTANTIATE_TEST_SUITE_P(Renderers, CityGolden, ::testing::Values("forward", "deferred", "ssao"),
+                         [](const auto& info) { return std::string(info.param); });
 
 // From outside the town, above the roofs, looking down across all of it.
 void farView(Scene& s) {

@@ -59,21 +59,6 @@ Builder dance() {
   return b;
 }
 
-GltfModel load(const std::string& path) {
-  GltfModel model;
-  std::string error;
-  EXPECT_TRUE(loadGltf(path, model, error)) << error;
-  return model;
-}
-
-std::string failure(const std::string& path, ErrorId id = ErrorId::GltfInvalid) {
-  GltfModel model;
-  std::string error;
-  EXPECT_FALSE(loadGltf(path, model, error)) << path;
-  EXPECT_TRUE(model.animations.empty() && model.nodes.empty());
-  return test::withoutId(error, id);
-}
-
 TEST(GltfAnimation, TranslationRotationAndScaleAreReadExactly) {
   const std::string path = dance().gltf(tempDir("anim-read"));
   const GltfModel m = load(path);

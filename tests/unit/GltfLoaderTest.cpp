@@ -34,22 +34,6 @@ json quadPrimitive(Builder& b, int mode = 4) {
           {"mode", mode}};
 }
 
-GltfModel load(const std::string& path) {
-  GltfModel model;
-  std::string error;
-  EXPECT_TRUE(loadGltf(path, model, error)) << error;
-  return model;
-}
-
-// The error of a file that must fail, without its id (checked to be `id`).
-std::string failure(const std::string& path, ErrorId id = ErrorId::GltfInvalid) {
-  GltfModel model;
-  std::string error;
-  EXPECT_FALSE(loadGltf(path, model, error)) << path;
-  EXPECT_TRUE(model.meshes.empty() && model.nodes.empty());
-  return test::withoutId(error, id);
-}
-
 std::vector<uint32_t> indicesOf(const GltfModel& m) {
   return m.meshes.at(0).primitives.at(0).shape.indices;
 }

@@ -10,7 +10,11 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include "ErrorAssertions.h"
+#include "assets/GltfLoader.h"
 
 namespace td::test {
 
@@ -126,5 +130,23 @@ struct Builder {
     return (dir / "model.glb").string();
   }
 };
+
+// A file that must load.
+inline GltfModel load(const std::string& path) {
+  GltfModel model;
+  std::string error;
+  EXPECT_TRUE(loadGltf(path, model, error)) << error;
+  return model;
+}
+
+// The error of a file that must fail, without its id (checked to be `id`); a failed load
+// leaves nothing behind.
+inline std::string failure(const std::string& path, ErrorId id = ErrorId::GltfInvalid) {
+  GltfModel model;
+  std::string error;
+  EXPECT_FALSE(loadGltf(path, model, error)) << path;
+  EXPECT_TRUE(model.meshes.empty() && model.animations.empty() && model.nodes.empty());
+  return withoutId(error, id);
+}
 
 }  // namespace td::test
